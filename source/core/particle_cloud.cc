@@ -27,6 +27,12 @@ namespace pfem
     alpha_size.push_back(h);
     normal.emplace_back();
     flags.push_back(0u);
+    contact_normal_force.emplace_back();
+    contact_tangential_force.emplace_back();
+    sliding_velocity.emplace_back();
+    contact_traction.emplace_back();
+    sliding_distance.push_back(0.);
+    contact_status.push_back(0u);
     return size() - 1;
   }
 
@@ -60,6 +66,8 @@ namespace pfem
         for (unsigned int q = 0; q < n_internal_variables; ++q)
           internal[i][q] += w * internal[p][q];
         alpha_size[i] += w * alpha_size[p];
+        contact_traction[i] += w * contact_traction[p];
+        sliding_distance[i] += w * sliding_distance[p];
       }
     boundary_mask[i] = 0u;
     flags[i]         = ParticleFlags::inserted;
@@ -105,6 +113,12 @@ namespace pfem
     compact(alpha_size, remove);
     compact(normal, remove);
     compact(flags, remove);
+    compact(contact_normal_force, remove);
+    compact(contact_tangential_force, remove);
+    compact(sliding_velocity, remove);
+    compact(contact_traction, remove);
+    compact(sliding_distance, remove);
+    compact(contact_status, remove);
   }
 
   template <int dim>
@@ -127,6 +141,12 @@ namespace pfem
     alpha_size.reserve(n);
     normal.reserve(n);
     flags.reserve(n);
+    contact_normal_force.reserve(n);
+    contact_tangential_force.reserve(n);
+    sliding_velocity.reserve(n);
+    contact_traction.reserve(n);
+    sliding_distance.reserve(n);
+    contact_status.reserve(n);
   }
 
   template <int dim>
@@ -147,7 +167,11 @@ namespace pfem
            deformation_gradient.size() == n && internal.size() == n &&
            body.size() == n && material.size() == n &&
            boundary_mask.size() == n && id.size() == n &&
-           alpha_size.size() == n && normal.size() == n && flags.size() == n;
+           alpha_size.size() == n && normal.size() == n && flags.size() == n &&
+           contact_normal_force.size() == n &&
+           contact_tangential_force.size() == n &&
+           sliding_velocity.size() == n && contact_traction.size() == n &&
+           sliding_distance.size() == n && contact_status.size() == n;
   }
 
   template class ParticleCloud<2>;

@@ -20,6 +20,8 @@
 #include <Teuchos_ParameterList.hpp>
 
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
 #include <limits>
 #include <stdexcept>
 
@@ -244,9 +246,12 @@ namespace pfem
     const FESpace<dim>                         &space,
     const std::vector<MaterialPointState<dim>> &old_states,
     const double                                time,
-    const double                                dt) const
+    const double                                dt,
+    const std::vector<ContactElement<dim>>     &contact,
+    const unsigned int                          active_set_iterations) const
   {
-    return do_solve(cloud, topology, space, old_states, time, dt, false);
+    return do_solve(cloud, topology, space, old_states, time, dt, false,
+                    contact, active_set_iterations);
   }
 
   template <int dim>
@@ -258,8 +263,10 @@ namespace pfem
     const std::vector<MaterialPointState<dim>> &states,
     const double                                time) const
   {
+    // The initial acceleration ignores contact: the bodies start at the
+    // prior gap or apart, where the contact stress is zero.
     StepResult<dim> r =
-      do_solve(cloud, topology, space, states, time, 1., true);
+      do_solve(cloud, topology, space, states, time, 1., true, {}, 1);
     if (!r.converged)
       throw std::runtime_error("the initial acceleration could not be "
                                "computed: " +
@@ -281,7 +288,9 @@ namespace pfem
     const std::vector<MaterialPointState<dim>> &old_states,
     const double                                time,
     const double                                dt,
-    const bool                                  initial) const
+    const bool                                  initial,
+    const std::vector<ContactElement<dim>>     &contact,
+    const unsigned int                          active_set_iterations) const
   {
     StepResult<dim> result;
     StepSetup<dim>  s;
@@ -364,6 +373,13 @@ namespace pfem
                         // trapezoidal: exact for the linear ramp
                         target = 0.5 * dt *
                                  (bc.value_at(time)[d] + bc.value_at(t_new)[d]);
+                      else if (bc.type == ConditionType::rigid_motion)
+                        // from the current position, so that the closed
+                        // form motion is followed without drift
+                        target = bc.rigid_motion_position(cloud.position[p],
+                                                          time,
+                                                          t_new)[d] -
+                                 cloud.position[p][d];
                       if (initial)
                         target = 0.; // prescribed acceleration: zero
                       s.prescribed[dof]       = true;
@@ -431,6 +447,22 @@ namespace pfem
             cell->get_dof_indices(dofs);
             s.constraints.add_entries_local_to_global(dofs, dsp, false);
           }
+      // Contact elements couple particles that share no body element. Each
+      // rank assembles the rows it owns of every contact element (all ranks
+      // hold all of them), so only owned rows get entries here.
+      for (const auto &e : contact)
+        for (const unsigned int p : e.nodes)
+          for (unsigned int a = 0; a < dim; ++a)
+            {
+              const auto row = space.particle_dofs[p][a];
+              if (!space.locally_owned_dofs.is_element(row) ||
+                  s.prescribed[row])
+                continue;
+              for (const unsigned int q : e.nodes)
+                for (unsigned int b = 0; b < dim; ++b)
+                  if (!s.prescribed[space.particle_dofs[q][b]])
+                    dsp.add(row, space.particle_dofs[q][b]);
+            }
       SparsityTools::distribute_sparsity_pattern(dsp,
                                                  space.locally_owned_dofs,
                                                  comm,
@@ -472,6 +504,12 @@ namespace pfem
      * iterate du, and (if with_matrix) the tangent dR/d(du). rhs = -R on the
      * free DoFs. Returns false when an element inverts (on any rank).
      */
+    // Contact state of each contact element at the last assembly, for the
+    // active-set test.
+    std::vector<std::uint8_t> contact_state(contact.size(), 255u);
+    unsigned int              contact_changes = 0;
+    double                    contact_energy  = 0.;
+
     auto assemble = [&](const bool with_matrix, std::string &why) -> bool {
       ScopedPhase phase(result.timings.build);
       if (with_matrix)
@@ -630,6 +668,55 @@ namespace pfem
           else
             s.constraints.distribute_local_to_global(cell_rhs, dofs, s.rhs);
         }
+      // contact elements (§3.2): every rank evaluates all of them (the
+      // increments are replicated) and adds the rows it owns
+      contact_changes = 0;
+      contact_energy  = 0.;
+      if (ok && !initial)
+        for (unsigned int c = 0; c < contact.size(); ++c)
+          {
+            const ContactElement<dim>          &e = contact[c];
+            std::array<Tensor<1, dim>, dim + 1> u;
+            std::array<types::global_dof_index, dim *(dim + 1)> dofs;
+            for (unsigned int k = 0; k <= dim; ++k)
+              for (unsigned int a = 0; a < dim; ++a)
+                {
+                  dofs[k * dim + a] = space.particle_dofs[e.nodes[k]][a];
+                  u[k][a]           = du[dofs[k * dim + a]];
+                }
+            const ContactResponse<dim> r =
+              Contact<dim>::evaluate(e, u, with_matrix);
+            const std::uint8_t state =
+              r.pressure > 0. ? r.status : ContactStatus::open;
+            if (state != contact_state[c])
+              ++contact_changes;
+            contact_state[c] = state;
+            if (r.pressure > 0.)
+              {
+                // psi = K/2 (ln J)^2 on the volume a g^ (within the range
+                // of the logarithm; beyond it the energy is not reported)
+                const double J = std::max(r.jacobian, 0.05);
+                contact_energy += e.area * e.prior_gap * 0.5 *
+                                  e.bulk_modulus * std::log(J) * std::log(J);
+              }
+            if (r.pressure <= 0.)
+              continue;
+            for (unsigned int i = 0; i < dim * (dim + 1); ++i)
+              {
+                const auto row = dofs[i];
+                if (!space.locally_owned_dofs.is_element(row) ||
+                    s.prescribed[row])
+                  continue;
+                const double R = r.force[i / dim][i % dim];
+                s.rhs[row] -= R;
+                full_residual[row] += R;
+                if (with_matrix)
+                  for (unsigned int j = 0; j < dim * (dim + 1); ++j)
+                    if (!s.prescribed[dofs[j]] && r.tangent[i][j] != 0.)
+                      s.matrix.add(row, dofs[j], r.tangent[i][j]);
+              }
+          }
+
       // point loads and tractions, added once (by the owner of the DoF)
       if (ok)
         for (const auto dof : space.locally_owned_dofs)
@@ -680,9 +767,22 @@ namespace pfem
           }
         if (it == 0)
           reference = std::max(residual, external_norm);
+        if (std::getenv("PFEM_DEBUG"))
+          std::cerr << "  it " << it << " residual " << residual
+                    << " contact " << contact.size() << " changes "
+                    << contact_changes << "\n";
         const double tol = newton.residual_tolerance * reference;
-        if (!initial && residual <= tol)
+        if (contact_changes > 0 && it > 0)
+          ++result.active_set_iterations;
+        // Box 4 step 5h: the contact active set must be stable, unless it
+        // has kept changing for the allowed number of iterations.
+        const bool active_set_ok =
+          contact_changes == 0 || it == 0 ||
+          result.active_set_iterations >= active_set_iterations;
+        if (!initial && residual <= tol && active_set_ok)
           {
+            result.active_set_changes  = (it == 0) ? 0 : contact_changes;
+            result.active_set_unstable = (it > 0 && contact_changes > 0);
             const double du_norm = du.l2_norm();
             if (it == 0 || residual <= 1e-3 * tol ||
                 correction <= newton.displacement_tolerance * du_norm)
@@ -807,6 +907,7 @@ namespace pfem
     result.strain_energy  = Utilities::MPI::sum(strain, comm);
     result.gravity_energy = Utilities::MPI::sum(pe, comm);
     result.mass           = Utilities::MPI::sum(mass, comm);
+    result.contact_energy = contact_energy; // the same on every rank
     (void)my_rank;
     return result;
   }

@@ -24,8 +24,15 @@ namespace pfem
     // type, at the root of the file with dotted names ("cloud.position").
     // Every dataset is chunked with the Fletcher-32 checksum filter, so a
     // flipped byte is refused at read time like a truncated file; a chunk
-    // holds at most this many rows (a few MB).
+    // holds at most this many rows (a few MB). The metadata is checksummed
+    // too (write_file), so that overwritten bytes anywhere in the file are
+    // refused.
     constexpr hsize_t chunk_rows = 65536;
+
+    // The links to the datasets are kept in the root group's object header
+    // (checksummed) rather than in a fractal heap, whose unused space is
+    // not; above the number of datasets of a checkpoint.
+    constexpr unsigned int max_compact_links = 1000;
 
     /// Closes an HDF5 handle on scope exit (the C API has no RAII).
     struct Handle
@@ -428,9 +435,21 @@ namespace pfem
     {
       Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
       H5Pset_obj_track_times(fcpl.id, false);
-      Handle file(
-        H5Fcreate(filename.c_str(), H5F_ACC_TRUNC, fcpl.id, H5P_DEFAULT),
-        H5Fclose);
+      H5Pset_link_phase_change(fcpl.id,
+                               max_compact_links,
+                               max_compact_links - 1);
+      // The HDF5 1.10 file format checksums all metadata (superblock,
+      // object headers) and stores a one-chunk dataset without a B-tree.
+      // The default, oldest format has unchecksummed object headers and
+      // B-tree nodes with unused space, in which overwritten bytes went
+      // unnoticed. No metadata aggregation either: its blocks' slack is
+      // never read, so it could not be checked.
+      Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+      H5Pset_libver_bounds(fapl.id, H5F_LIBVER_V110, H5F_LIBVER_V110);
+      H5Pset_meta_block_size(fapl.id, 0);
+      H5Pset_small_data_block_size(fapl.id, 0);
+      Handle file(H5Fcreate(filename.c_str(), H5F_ACC_TRUNC, fcpl.id, fapl.id),
+                  H5Fclose);
       if (file.id < 0)
         throw std::runtime_error("cannot create " + filename);
       const hid_t f = file.id;
@@ -497,6 +516,14 @@ namespace pfem
       put(f, "cloud.alpha_size", cloud.alpha_size, 1);
       put_field(f, "cloud.normal", cloud.normal);
       put(f, "cloud.flags", cloud.flags, 1);
+      put_field(f, "cloud.contact_normal_force", cloud.contact_normal_force);
+      put_field(f,
+                "cloud.contact_tangential_force",
+                cloud.contact_tangential_force);
+      put_field(f, "cloud.sliding_velocity", cloud.sliding_velocity);
+      put_field(f, "cloud.contact_traction", cloud.contact_traction);
+      put(f, "cloud.sliding_distance", cloud.sliding_distance, 1);
+      put(f, "cloud.contact_status", cloud.contact_status, 1);
 
       // the previous mesh
       const MeshTopology<dim> &t = state.previous_topology;
@@ -699,6 +726,18 @@ namespace pfem
         cloud.alpha_size = get_rows<double>(f, "cloud.alpha_size", 1, n);
         cloud.normal     = get_field<Tensor<1, dim>>(f, "cloud.normal", n);
         cloud.flags      = get_rows<std::uint8_t>(f, "cloud.flags", 1, n);
+        cloud.contact_normal_force =
+          get_field<Tensor<1, dim>>(f, "cloud.contact_normal_force", n);
+        cloud.contact_tangential_force =
+          get_field<Tensor<1, dim>>(f, "cloud.contact_tangential_force", n);
+        cloud.sliding_velocity =
+          get_field<Tensor<1, dim>>(f, "cloud.sliding_velocity", n);
+        cloud.contact_traction =
+          get_field<Tensor<1, dim>>(f, "cloud.contact_traction", n);
+        cloud.sliding_distance =
+          get_rows<double>(f, "cloud.sliding_distance", 1, n);
+        cloud.contact_status =
+          get_rows<std::uint8_t>(f, "cloud.contact_status", 1, n);
         const std::uint64_t next_id = integers[i_next_particle_id];
         for (const auto id : cloud.id)
           if (id >= next_id)

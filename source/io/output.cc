@@ -152,6 +152,22 @@ namespace pfem
       scalar_field("alpha_size", "Float64",
                    [&](unsigned int p) { return cloud.alpha_size[p]; });
       scalar_field("id", "Int64", [&](unsigned int p) { return cloud.id[p]; });
+      // the contact results of the last step (contact room, DESIGN.md)
+      vector_field("contact_normal_force", cloud.contact_normal_force);
+      scalar_field("contact_normal_force_magnitude",
+                   "Float64",
+                   [&](unsigned int p) {
+                     return cloud.contact_normal_force[p].norm();
+                   });
+      vector_field("contact_tangential_force", cloud.contact_tangential_force);
+      vector_field("sliding_velocity", cloud.sliding_velocity);
+      scalar_field("sliding_distance", "Float64", [&](unsigned int p) {
+        return cloud.sliding_distance[p];
+      });
+      // 0 open, 1 stick, 2 slip; an int, or the stream writes a character
+      scalar_field("contact_status", "Int32", [&](unsigned int p) {
+        return static_cast<int>(cloud.contact_status[p]);
+      });
       out << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
     }
   } // namespace
@@ -242,6 +258,17 @@ namespace pfem
                 << "<PDataArray type=\"Int32\" Name=\"free_flying\"/>\n"
                 << "<PDataArray type=\"Float64\" Name=\"alpha_size\"/>\n"
                 << "<PDataArray type=\"Int64\" Name=\"id\"/>\n"
+                << "<PDataArray type=\"Float64\" Name=\"contact_normal_force\" "
+                   "NumberOfComponents=\"3\"/>\n"
+                << "<PDataArray type=\"Float64\" "
+                   "Name=\"contact_normal_force_magnitude\"/>\n"
+                << "<PDataArray type=\"Float64\" "
+                   "Name=\"contact_tangential_force\" "
+                   "NumberOfComponents=\"3\"/>\n"
+                << "<PDataArray type=\"Float64\" Name=\"sliding_velocity\" "
+                   "NumberOfComponents=\"3\"/>\n"
+                << "<PDataArray type=\"Float64\" Name=\"sliding_distance\"/>\n"
+                << "<PDataArray type=\"Int32\" Name=\"contact_status\"/>\n"
                 << "</PPointData>\n";
             for (unsigned int r = 0; r < n_ranks; ++r)
               out << "<Piece Source=\"" << name << "."

@@ -176,6 +176,7 @@ namespace pfem
       classify_and_finish(
         const std::vector<std::array<unsigned int, dim + 1>> &kept,
         const std::vector<std::array<unsigned int, dim + 1>> &slivers,
+        const std::vector<std::array<unsigned int, dim + 1>> &rejected,
         ParticleCloud<dim>                                   &cloud,
         const bool                                            use_box2,
         const double                                          box2_tolerance,
@@ -192,6 +193,7 @@ namespace pfem
           if (use_box2 && box2_rejects<dim>(cell, cloud, box2_tolerance))
             {
               ++topology.n_removed_box2;
+              topology.open_cells.push_back(cell);
               continue;
             }
           topology.cells.push_back(cell);
@@ -219,6 +221,16 @@ namespace pfem
       for (const auto &cell : slivers)
         if (single_body<dim>(cell, cloud))
           fillers.push_back(cell);
+      for (std::array<unsigned int, dim + 1> cell : fillers)
+        {
+          orient_positively<dim>(cell, cloud);
+          topology.open_cells.push_back(cell);
+        }
+      for (std::array<unsigned int, dim + 1> cell : rejected)
+        {
+          orient_positively<dim>(cell, cloud);
+          topology.open_cells.push_back(cell);
+        }
       const unsigned int n_cells = topology.cells.size();
       auto element = [&](const unsigned int e) -> const auto & {
         return e < n_cells ? topology.cells[e] : fillers[e - n_cells];
@@ -276,6 +288,90 @@ namespace pfem
     }
   } // namespace
 
+  namespace
+  {
+    /**
+     * The surface particles that face a surface particle of another body
+     * within band * h (h the larger alpha size of the two): the points of
+     * the contact-domain tessellation. Only these: a thin element across a
+     * gap has a huge circumcircle, and any other surface particle in it
+     * (one on a lateral face near a corner, say) would break the
+     * tessellation of the gap. "Facing": each lies on the outer side of
+     * the other's tangent plane.
+     */
+    template <int dim>
+    std::vector<unsigned int>
+      contact_band_particles(const ParticleCloud<dim> &cloud,
+                             const MeshTopology<dim>  &topology,
+                             const double              band)
+    {
+      std::vector<unsigned int> surface;
+      double                    h_max = 0.;
+      for (unsigned int p = 0; p < cloud.size(); ++p)
+        if (topology.particle_in_mesh[p] &&
+            cloud.has_flag(p, ParticleFlags::free_surface) &&
+            cloud.normal[p].norm_square() > 0.)
+          {
+            surface.push_back(p);
+            h_max = std::max(h_max, cloud.alpha_size[p]);
+          }
+      std::vector<unsigned int> result;
+      if (surface.empty() || !(h_max > 0.))
+        return result;
+      // uniform grid of cell size band * h_max: neighbours are in the 3^dim
+      // cells around
+      const double cell = band * h_max;
+      using Key         = std::array<long, dim>;
+      auto key_of       = [&](const Point<dim> &x) {
+        Key k;
+        for (unsigned int d = 0; d < dim; ++d)
+          k[d] = static_cast<long>(std::floor(x[d] / cell));
+        return k;
+      };
+      std::vector<std::pair<Key, unsigned int>> grid;
+      grid.reserve(surface.size());
+      for (const unsigned int p : surface)
+        grid.emplace_back(key_of(cloud.position[p]), p);
+      std::sort(grid.begin(), grid.end());
+      std::vector<bool> in_band(cloud.size(), false);
+      for (const unsigned int p : surface)
+        {
+          if (in_band[p])
+            continue;
+          const Key k = key_of(cloud.position[p]);
+          const int n_neighbours = (dim == 2) ? 9 : 27;
+          for (int m = 0; m < n_neighbours && !in_band[p]; ++m)
+            {
+              Key q = k;
+              int r = m;
+              for (unsigned int d = 0; d < dim; ++d, r /= 3)
+                q[d] += (r % 3) - 1;
+              auto it = std::lower_bound(
+                grid.begin(), grid.end(), std::make_pair(q, 0u));
+              for (; it != grid.end() && it->first == q; ++it)
+                {
+                  const unsigned int o = it->second;
+                  if (cloud.body[o] == cloud.body[p])
+                    continue;
+                  const Tensor<1, dim> d = cloud.position[o] - cloud.position[p];
+                  const double         l = d.norm();
+                  if (l > band * std::max(cloud.alpha_size[p],
+                                          cloud.alpha_size[o]) ||
+                      d * cloud.normal[p] <= 0.05 * l ||
+                      -(d * cloud.normal[o]) <= 0.05 * l)
+                    continue;
+                  in_band[p] = in_band[o] = true;
+                  break;
+                }
+            }
+        }
+      for (const unsigned int p : surface)
+        if (in_band[p])
+          result.push_back(p);
+      return result;
+    }
+  } // namespace
+
   template <int dim>
   double
     MeshTopology<dim>::volume(const ParticleCloud<dim> &cloud,
@@ -317,6 +413,15 @@ namespace pfem
       "degenerate one; l_rms is the root mean square edge length). Elements "
       "below it (slivers, near-collinear triangles) are dropped.");
     prm.declare_entry(
+      "Contact band",
+      Patterns::Tools::to_string(defaults.contact_band),
+      Patterns::Double(0.),
+      "Radius of the contact search, dimensionless, times the larger alpha "
+      "size of a particle pair: a surface particle takes part in the "
+      "tessellation of the contact domain between bodies (Fig. 8) when a "
+      "surface particle of another body faces it within this distance. "
+      "Must exceed Contact/Detection distance plus about half a spacing.");
+    prm.declare_entry(
       "Box 2 refinement",
       defaults.box2_refinement ? "true" : "false",
       Patterns::Bool(),
@@ -344,6 +449,7 @@ namespace pfem
     sliver_threshold = prm.get_double("Sliver threshold");
     box2_refinement  = prm.get_bool("Box 2 refinement");
     box2_tolerance   = prm.get_double("Box 2 tolerance");
+    contact_band     = prm.get_double("Contact band");
     prm.leave_subsection();
   }
 
@@ -354,10 +460,34 @@ namespace pfem
     Assert(cloud.is_consistent(), ExcInternalError());
     MeshTopology<dim> topology;
 
-    std::vector<std::array<unsigned int, dim + 1>> kept, slivers;
-    if (cloud.size() > dim)
+    std::vector<std::array<unsigned int, dim + 1>> kept, slivers, rejected;
+    // Each body is tessellated on its own: in one Delaunay of all particles
+    // a body close to another loses the elements of its surface layer (the
+    // other body's particles fall into their circumcircles). The contact
+    // domain between bodies is tessellated afterwards from the surfaces.
+    unsigned int n_bodies = 0;
+    for (unsigned int p = 0; p < cloud.size(); ++p)
+      n_bodies = std::max(n_bodies, cloud.body[p] + 1);
+    std::vector<std::array<unsigned int, dim + 1>> delaunay;
+    for (unsigned int b = 0; b < n_bodies; ++b)
       {
-        const auto delaunay       = Delaunay<dim>::elements(cloud.position);
+        std::vector<unsigned int> index;
+        for (unsigned int p = 0; p < cloud.size(); ++p)
+          if (cloud.body[p] == b)
+            index.push_back(p);
+        if (index.size() <= dim)
+          continue;
+        std::vector<Point<dim>> x(index.size());
+        for (unsigned int k = 0; k < index.size(); ++k)
+          x[k] = cloud.position[index[k]];
+        for (auto cell : Delaunay<dim>::elements(x))
+          {
+            for (auto &i : cell)
+              i = index[i];
+            delaunay.push_back(cell);
+          }
+      }
+    {
         topology.n_delaunay_cells = delaunay.size();
         kept.reserve(delaunay.size());
         for (const auto &cell : delaunay)
@@ -371,6 +501,8 @@ namespace pfem
             if (!(simplex::circumradius<dim>(x) <= alpha * h))
               {
                 ++topology.n_removed_alpha;
+                if (simplex::signed_volume<dim>(x) != 0.)
+                  rejected.push_back(cell);
                 continue;
               }
             if (simplex::quality<dim>(x) < sliver_threshold)
@@ -383,8 +515,41 @@ namespace pfem
           }
       }
 
-    classify_and_finish<dim>(
-      kept, slivers, cloud, box2_refinement, box2_tolerance, topology);
+    classify_and_finish<dim>(kept,
+                             slivers,
+                             rejected,
+                             cloud,
+                             box2_refinement,
+                             box2_tolerance,
+                             topology);
+
+    // The contact domain (Fig. 8): a Delaunay of the surface particles of
+    // all bodies; its elements with nodes of two or more bodies fill the
+    // gaps between them. Their shape does not matter (a thin element across
+    // a small gap has a large circumradius): the contact room selects them
+    // by the gap across them.
+    if (n_bodies > 1)
+      {
+        const std::vector<unsigned int> index =
+          contact_band_particles(cloud, topology, contact_band);
+        if (index.size() > dim)
+          {
+            std::vector<Point<dim>> x(index.size());
+            for (unsigned int k = 0; k < index.size(); ++k)
+              x[k] = cloud.position[index[k]];
+            for (auto cell : Delaunay<dim>::elements(x))
+              {
+                for (auto &i : cell)
+                  i = index[i];
+                if (single_body<dim>(cell, cloud) ||
+                    simplex::signed_volume<dim>(vertices_of<dim>(cell, cloud)) ==
+                      0.)
+                  continue;
+                orient_positively<dim>(cell, cloud);
+                topology.interface_cells.push_back(cell);
+              }
+          }
+      }
     return topology;
   }
 
@@ -401,7 +566,7 @@ namespace pfem
           (void)i;
           AssertIndexRange(i, cloud.size());
         }
-    classify_and_finish<dim>(cells, {}, cloud, false, 0., topology);
+    classify_and_finish<dim>(cells, {}, {}, cloud, false, 0., topology);
     return topology;
   }
 

@@ -12,6 +12,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <iostream>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -150,6 +152,7 @@ namespace pfem
                         "minutes; 0: off.");
     }
     prm.leave_subsection();
+    ContactParameters::declare_parameters(prm);
     prm.enter_subsection("Monitor");
     prm.declare_entry("Points", "", Patterns::Anything(),
                       "Semicolon-separated points 'x, y[, z]; ...': the "
@@ -197,6 +200,8 @@ namespace pfem
     ParticleRefinement<dim>                     refinement;
     bool                                        remesh = true;
     TransferParameters                          transfer;
+    ContactParameters                           contact_parameters;
+    Contact<dim>                                contact;
 
     double end_time = 1., time_step = 0.01, min_time_step = 1e-9;
 
@@ -332,6 +337,13 @@ namespace pfem
         prm.leave_subsection();
         m.conditions.push_back(bc);
       }
+    m.contact_parameters.parse_parameters(prm, layout.n_bodies);
+    if (m.contact_parameters.enabled && !m.remesh && layout.n_bodies > 1)
+      throw InputError("Contact/Enabled",
+                       "contact is detected from the new mesh of every "
+                       "step and needs Meshing/Remesh = true (or set "
+                       "Enabled = false)");
+    m.contact.set_parameters(m.contact_parameters);
     m.checkpoint_layout.body_names   = names;
     m.checkpoint_layout.n_conditions = layout.n_conditions;
     m.checkpoint_layout.remesh       = m.remesh;
@@ -379,6 +391,43 @@ namespace pfem
     // Eq. (1) on the initial mesh (Box 4 step 2).
     m.previous_topology = m.mesher.from_cells(cloud, m.initial_cells);
     compute_alpha_sizes(m.previous_topology, cloud);
+
+    // Particles of two bodies at the same place would be merged by the
+    // Delaunay tessellation (one of them would vanish from the mesh).
+    if (m.bodies.size() > 1)
+      {
+        std::vector<unsigned int> order(cloud.size());
+        for (unsigned int p = 0; p < cloud.size(); ++p)
+          order[p] = p;
+        std::sort(order.begin(), order.end(), [&](unsigned a, unsigned b) {
+          for (unsigned int d = 0; d < dim; ++d)
+            if (cloud.position[a][d] != cloud.position[b][d])
+              return cloud.position[a][d] < cloud.position[b][d];
+          return a < b;
+        });
+        for (unsigned int k = 1; k < order.size(); ++k)
+          {
+            const unsigned int a = order[k - 1], b = order[k];
+            if (cloud.body[a] != cloud.body[b] &&
+                cloud.position[a].distance(cloud.position[b]) <=
+                  1e-9 * std::max(cloud.alpha_size[a], cloud.alpha_size[b]))
+              {
+                std::ostringstream why;
+                why << "a particle of body " << cloud.body[a] + 1
+                    << " and one of body " << cloud.body[b] + 1
+                    << " coincide at " << cloud.position[a]
+                    << "; bodies that touch must be placed apart by about "
+                       "the contact prior gap (Contact/Prior gap times the "
+                       "finer spacing)";
+                throw InputError("Body " +
+                                   std::to_string(std::max(cloud.body[a],
+                                                           cloud.body[b]) +
+                                                  1) +
+                                   "/Geometry",
+                                 why.str());
+              }
+          }
+      }
 
     for (unsigned int c = 0; c < m.conditions.size(); ++c)
       {
@@ -457,12 +506,31 @@ namespace pfem
         read_checkpoint(resumed_from, m.checkpoint_layout, cloud, restored);
         vtu.restore(restored.vtu_counter, restored.vtu_records);
       }
+    // per-body contact data from the alpha sizes (fixed since setup)
+    {
+      std::vector<double> moduli;
+      for (const auto &body : m.bodies)
+        moduli.push_back(body.material.bulk_modulus());
+      m.contact.setup_bodies(cloud, moduli);
+    }
+    const bool contact_on = m.contact_parameters.enabled;
 
     std::vector<std::string> columns = {
       "step", "time", "dt", "newton_iterations", "step_cuts", "particles",
-      "elements", "interface_elements", "slivers", "inserted", "released",
+      "elements", "contact_elements", "slivers", "inserted", "released",
       "kinetic_energy", "strain_energy", "gravity_energy", "external_work",
       "total_energy", "mass"};
+    if (contact_on)
+      {
+        for (const char *c : {"self_contact_elements", "contact_active",
+                              "contact_stick", "contact_slip",
+                              "active_set_iterations", "contact_energy"})
+          columns.push_back(c);
+        for (unsigned int b = 0; b < m.bodies.size(); ++b)
+          for (unsigned int d = 0; d < dim; ++d)
+            columns.push_back("contact_force_" + std::to_string(b + 1) + "_" +
+                              axes[d]);
+      }
     for (unsigned int c = 0; c < m.conditions.size(); ++c)
       for (unsigned int d = 0; d < dim; ++d)
         columns.push_back("reaction_" + std::to_string(c + 1) + "_" + axes[d]);
@@ -556,6 +624,16 @@ namespace pfem
               out << "  body " << b + 1 << " '" << m.bodies[b].name
                   << "': " << m.materials[b]->name() << ", volume "
                   << topology.volume(cloud, b) << " m^" << dim << "\n";
+            if (contact_on && m.bodies.size() > 1)
+              {
+                out << "  contact prior gap:";
+                for (unsigned int a = 0; a < m.bodies.size(); ++a)
+                  for (unsigned int b = a + 1; b < m.bodies.size(); ++b)
+                    out << (a + b > 1 ? "," : "") << " bodies " << a + 1
+                        << "-" << b + 1 << " " << m.contact.prior_gap(a, b)
+                        << " m";
+                out << "\n";
+              }
           }
         if (m.write_vtu)
           vtu.write(
@@ -626,9 +704,11 @@ namespace pfem
             refined = m.refinement.refine(cloud, m.previous_topology);
           }
 
-        MeshTopology<dim>            topology;
-        std::unique_ptr<FESpace<dim>> space;
-        StepResult<dim>              result;
+        MeshTopology<dim>                topology;
+        std::unique_ptr<FESpace<dim>>    space;
+        StepResult<dim>                  result;
+        std::vector<ContactElement<dim>> contact_elements;
+        ContactStatistics                contact_statistics;
         {
           ScopedPhase phase(timings.mesh);
           // Box 4 step 7: the new mesh of the particles
@@ -636,6 +716,16 @@ namespace pfem
                                 m.mesher.from_cells(cloud, m.initial_cells);
           space = std::make_unique<FESpace<dim>>(m.comm);
           space->reinit(cloud, topology);
+          // §3.1: the contact elements of this mesh
+          if (contact_on)
+            contact_elements =
+              m.contact.detect(cloud, topology, contact_statistics);
+          if (std::getenv("PFEM_DEBUG"))
+            std::cerr << "  detect: interface " << topology.interface_cells.size()
+                      << " open " << topology.open_cells.size() << " elements "
+                      << contact_statistics.elements << " rejected "
+                      << contact_statistics.rejected << " self "
+                      << contact_statistics.self_contact << "\n";
         }
         std::vector<MaterialPointState<dim>> states;
         {
@@ -655,7 +745,9 @@ namespace pfem
         while (true)
           {
             result = solver.solve_step(cloud, topology, *space, states, time,
-                                       dt_try);
+                                       dt_try, contact_elements,
+                                       m.contact_parameters
+                                         .active_set_iterations);
             timings.build += result.timings.build;
             timings.solve += result.timings.solve;
             if (result.converged)
@@ -677,6 +769,16 @@ namespace pfem
                   << "; retrying with dt = " << dt_try << " s\n";
           }
         summary.step_cuts += cuts;
+        if (result.active_set_unstable && m.root)
+          out << "step " << step + 1 << ": the contact active set still "
+              << "changed in " << result.active_set_changes
+              << " elements after " << result.active_set_iterations
+              << " iterations; accepted on the residual (Contact/Active set "
+                 "iterations)\n";
+        ContactSummary<dim> contact_summary;
+        if (contact_on)
+          contact_summary = m.contact.update_particles(
+            contact_elements, result.delta_u, dt_try, cloud);
         if (!m.remesh)
           {
             // Each rank has the states of its own cells: sum a dense copy
@@ -753,7 +855,8 @@ namespace pfem
         external_work += 0.5 * dt_try * (last_power + result.external_power);
         last_power = result.external_power;
         const double total = result.kinetic_energy + result.strain_energy +
-                             result.gravity_energy - external_work;
+                             result.contact_energy + result.gravity_energy -
+                             external_work;
 
         // output
         const bool last = time >= m.end_time - eps_time;
@@ -782,10 +885,22 @@ namespace pfem
         std::vector<double> row = {
           double(step), time, dt_try, double(result.newton_iterations),
           double(cuts), double(cloud.size()), double(topology.cells.size()),
-          double(topology.interface_cells.size()), double(topology.n_slivers),
+          double(contact_elements.size()), double(topology.n_slivers),
           double(refined.inserted), double(refined.released),
           result.kinetic_energy, result.strain_energy, result.gravity_energy,
           external_work, total, result.mass};
+        if (contact_on)
+          {
+            for (double v :
+                 {double(contact_statistics.self_contact),
+                  double(contact_summary.active), double(contact_summary.stick),
+                  double(contact_summary.slip),
+                  double(result.active_set_iterations), result.contact_energy})
+              row.push_back(v);
+            for (const auto &f : contact_summary.body_force)
+              for (unsigned int d = 0; d < dim; ++d)
+                row.push_back(f[d]);
+          }
         for (const auto &r : result.reactions)
           for (unsigned int d = 0; d < dim; ++d)
             row.push_back(r[d]);
@@ -808,6 +923,8 @@ namespace pfem
         summary.gravity_energy = result.gravity_energy;
         summary.external_work  = external_work;
         summary.reactions      = result.reactions;
+        if (contact_on)
+          summary.contact_force = contact_summary.body_force;
         m.previous_topology    = std::move(topology);
 
         // after a success the step grows back towards the nominal one
@@ -888,6 +1005,10 @@ namespace pfem
           if (m.conditions[c].is_constraint())
             out << "reaction on boundary condition " << c + 1 << ": "
                 << format_vector<dim>(summary.reactions[c]) << " N\n";
+        for (unsigned int b = 0; b < summary.contact_force.size(); ++b)
+          if (summary.contact_force[b].norm() > 0.)
+            out << "contact force on body " << b + 1 << ": "
+                << format_vector<dim>(summary.contact_force[b]) << " N\n";
         for (unsigned int k = 0; k < m.monitor_points.size(); ++k)
           out << "monitor " << k + 1 << " at "
               << format_vector<dim>(Tensor<1, dim>(m.monitor_points[k]))

@@ -92,7 +92,8 @@ namespace pfem
     displacement, ///< prescribed total displacement u(t), m
     velocity,     ///< prescribed velocity v(t), m/s
     traction,     ///< surface traction on free-surface facets, Pa
-    point_load    ///< total force split equally among the particles, N
+    point_load,   ///< total force split equally among the particles, N
+    rigid_motion  ///< imposed rotation about a moving centre plus translation
   };
 
   /**
@@ -114,6 +115,20 @@ namespace pfem
     double         ramp_time = 0.; ///< value ramps linearly from 0, s
     int            tag_bit   = -1; ///< bit in boundary_mask (boundary id)
 
+    /// Rigid motion: angular velocity about the axis after the ramp, rad/s
+    /// (the input is in rpm; positive is counter-clockwise seen from the tip
+    /// of the axis).
+    double angular_velocity = 0.;
+    /// Rigid motion: unit rotation axis. In 2D it is (0, 0, +-1): the plane
+    /// rotation, its sign the sense.
+    Tensor<1, 3> rotation_axis{{0., 0., 1.}};
+    /// Rigid motion: position of the rotation centre at t = 0, m.
+    Point<dim> rotation_center;
+    /// Rigid motion: translation velocity of the centre (before the ramp),
+    /// m/s: velocity_schedule[k].second from velocity_schedule[k].first
+    /// (s, strictly increasing) on; zero before the first time.
+    std::vector<std::pair<double, Tensor<1, dim>>> velocity_schedule;
+
     static void
     declare_parameters(ParameterHandler &prm);
     /// body_names resolves the Body entry; registers boundary ids.
@@ -127,17 +142,52 @@ namespace pfem
     Tensor<1, dim>
     value_at(const double t) const;
 
+    /// Ramp factor min(t / Ramp time, 1) (1 without a ramp, 0 for t < 0).
+    double
+    ramp_factor(const double t) const;
+
+    /// Rigid motion: angular velocity at time t (ramped), rad/s.
+    double
+    rigid_motion_angular_velocity(const double t) const;
+    /// Rigid motion: rotation angle theta(t) = integral of the angular
+    /// velocity from 0 to t, rad.
+    double
+    rigid_motion_angle(const double t) const;
+    /// Rigid motion: translation velocity of the centre at time t (ramped
+    /// schedule), m/s.
+    Tensor<1, dim>
+    rigid_motion_translation_velocity(const double t) const;
+    /// Rigid motion: the centre c(t) = c0 + integral of the translation
+    /// velocity from 0 to t: the point the rotation is about, m.
+    Point<dim>
+    rigid_motion_center(const double t) const;
+    /// Rigid motion: where a point that is at x at time t is at time t_new:
+    /// c(t_new) + R(theta(t_new) - theta(t)) (x - c(t)).
+    Point<dim>
+    rigid_motion_position(const Point<dim> &x,
+                          const double      t,
+                          const double      t_new) const;
+    /// Rigid motion: velocity at time t of the point at x, v(t) + omega(t)
+    /// axis x (x - c(t)), m/s.
+    Tensor<1, dim>
+    rigid_motion_velocity(const Point<dim> &x, const double t) const;
+    /// Rotates y by the angle phi about rotation_axis (Rodrigues' formula;
+    /// in 2D the plane rotation).
+    Tensor<1, dim>
+    rotate(const Tensor<1, dim> &y, const double phi) const;
+
     /// Whether particle i belongs to the set.
     bool
     selects(const ParticleCloud<dim> &cloud, const unsigned int i) const;
 
-    /// True for fixed / displacement / velocity.
+    /// True for fixed / displacement / velocity / rigid motion.
     bool
     is_constraint() const
     {
       return type == ConditionType::fixed ||
              type == ConditionType::displacement ||
-             type == ConditionType::velocity;
+             type == ConditionType::velocity ||
+             type == ConditionType::rigid_motion;
     }
   };
 } // namespace pfem

@@ -128,6 +128,23 @@ namespace pfem
     std::vector<Tensor<1, dim>> normal;     ///< outward unit normal (surface)
     std::vector<std::uint8_t>   flags;      ///< ParticleFlags bits
 
+    // ---- contact (§3; written by the contact room after each step) ----
+    /// Normal contact force on the particle, N (N/m in 2D).
+    std::vector<Tensor<1, dim>> contact_normal_force;
+    /// Tangential (friction) contact force on the particle, N (N/m in 2D).
+    std::vector<Tensor<1, dim>> contact_tangential_force;
+    /// Velocity of this particle relative to the surface it touches,
+    /// tangential part v_t, m/s (Eq. 27).
+    std::vector<Tensor<1, dim>> sliding_velocity;
+    /// Tangential traction the particle's contacts carried at the end of
+    /// the last step (the memory of the stick law), Pa, acting on this
+    /// particle's body.
+    std::vector<Tensor<1, dim>> contact_traction;
+    /// Accumulated sliding distance g_T (Eq. 9), m.
+    std::vector<double> sliding_distance;
+    /// ContactStatus of the last step: 0 open, 1 stick, 2 slip.
+    std::vector<std::uint8_t> contact_status;
+
     /// The id the next added particle gets. A checkpoint stores it so that
     /// particles inserted after a restart get the ids they would have got
     /// in the uninterrupted run.

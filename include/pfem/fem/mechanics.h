@@ -5,6 +5,7 @@
 #pragma once
 
 #include <pfem/bodies/body.h>
+#include <pfem/contact/contact.h>
 #include <pfem/core/particle_cloud.h>
 #include <pfem/core/progress.h>
 #include <pfem/fem/fe_space.h>
@@ -108,6 +109,16 @@ namespace pfem
     double external_power = 0.; ///< loads . velocity at t + dt, W
     /// Gravity potential -int rho g.x dV at t + dt, J.
     double gravity_energy = 0.;
+    /// Energy stored in the normal contact law (Eq. 11) at t + dt, J.
+    double contact_energy = 0.;
+    /// Contact elements whose state (open / stick / slip) changed in the
+    /// last Newton iteration (0 when the active set was stable).
+    unsigned int active_set_changes = 0;
+    /// Newton iterations in which the contact active set changed.
+    unsigned int active_set_iterations = 0;
+    /// True when the step was accepted on the residual with the active set
+    /// still changing (Contact/Active set iterations reached).
+    bool active_set_unstable = false;
     StepTimings timings;
   };
 
@@ -134,7 +145,9 @@ namespace pfem
                const FESpace<dim>                         &space,
                const std::vector<MaterialPointState<dim>> &old_states,
                const double                                time,
-               const double                                dt) const;
+               const double                                dt,
+               const std::vector<ContactElement<dim>>     &contact = {},
+               const unsigned int active_set_iterations    = 8) const;
 
     /// Acceleration at t = 0 from M a0 = f_ext - f_int - C v0 (prescribed
     /// components get zero), in result.acceleration; the energies of the
@@ -154,7 +167,9 @@ namespace pfem
              const std::vector<MaterialPointState<dim>> &old_states,
              const double                                time,
              const double                                dt,
-             const bool                                  initial) const;
+             const bool                                  initial,
+             const std::vector<ContactElement<dim>>     &contact,
+             const unsigned int active_set_iterations) const;
 
     MPI_Comm                                           comm;
     const std::vector<std::unique_ptr<Material<dim>>> &materials;

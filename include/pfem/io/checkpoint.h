@@ -68,7 +68,11 @@ namespace pfem
   };
 
   /// Version of the file layout below; bump it when a dataset changes.
-  constexpr int checkpoint_format_version = 1;
+  /// 2: the per-particle contact fields (cloud.contact_normal_force,
+  /// cloud.contact_tangential_force, cloud.sliding_velocity,
+  /// cloud.contact_traction, cloud.sliding_distance, cloud.contact_status),
+  /// and the HDF5 1.10 file format, whose metadata is checksummed.
+  constexpr int checkpoint_format_version = 2;
 
   /**
    * Write <directory>/checkpoint-<step>.h5 (rank 0 writes, collective

@@ -23,10 +23,16 @@ namespace pfem
     std::vector<std::array<unsigned int, dim + 1>> cells;
     /// Body of each element of `cells`.
     std::vector<unsigned int> cell_body;
-    /// Interface elements (Fig. 8): nodes in two or more bodies; they
-    /// passed the alpha test; positively oriented. Never part of the
-    /// mechanics of a body; the contact room uses them.
+    /// Interface elements (Fig. 8): Delaunay elements with nodes in two or
+    /// more bodies, whatever their shape (build) or those of the given
+    /// cells (from_cells); positively oriented. Never part of the
+    /// mechanics of a body; the contact room selects its elements from
+    /// them by the gap across them.
     std::vector<std::array<unsigned int, dim + 1>> interface_cells;
+    /// Delaunay elements of one body that are not body elements (dropped
+    /// by the alpha test, Box 2 or as slivers); positively oriented. The
+    /// candidates of self-contact (Box 3).
+    std::vector<std::array<unsigned int, dim + 1>> open_cells;
     /// Free-surface facets of the body elements (a facet of exactly one
     /// body element of its body), ordered so that their right-hand normal
     /// points out of the body.
@@ -96,6 +102,8 @@ namespace pfem
     /// tetrahedra); a Delaunay of nearly coplanar surface points gives
     /// 1e-16.
     double sliver_threshold = 0.01;
+    /// Radius of the contact search, times h (see declare_parameters).
+    double contact_band = 2.0;
   };
 
   /// Eq. (1): alpha size h_j = mean distance from particle j to the

@@ -45,6 +45,9 @@ namespace pfem
                                 initial_total_energy = 0.;
     std::vector<Tensor<1, dim>> monitor_displacement;
     std::vector<Tensor<1, dim>> reactions;
+    /// Resultant contact force on each body at the end, N (empty when
+    /// contact is off).
+    std::vector<Tensor<1, dim>> contact_force;
     unsigned int                total_newton_iterations = 0;
     /// The signal (SIGTERM, SIGINT) that stopped the run before its end
     /// after writing a checkpoint; 0 when it ran to the end.

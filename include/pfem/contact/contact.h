@@ -1,0 +1,191 @@
+// Contact between bodies with the PFEM (§3): detection from the mesh
+// (interface elements, Fig. 8; self-contact elements, Box 3), the normal
+// constraint of the continuum constraint method (Eqs. 7, 8, 11-14), Coulomb
+// friction with stick and slip (Eqs. 9, 15-17), the consistent tangent
+// (Eqs. 18-20) and the per-particle contact results.
+//
+// A contact element is a Delaunay simplex between two surfaces: its nodes
+// split into side A (the facet or edge it rests on) and side B (the rest).
+// Within one step its normal n (from A to B) and the P1 gradients of its
+// shape functions in the configuration at t are frozen (the rate-independent
+// n, t of Eq. 16). The normal-projected Jacobian (Eq. 12) is then linear in
+// the displacement increment:
+//   J^n = g / g^,  g = g0 + sum_I w_I (n . du_I),  w_I = g0 (n . grad N_I),
+// g0 the gap along n at t and g^ the prior gap (Eq. 7). The contact stress
+// of Eq. (11), sigma_c = (K / J^n) ln J^n, is the derivative of the
+// volumetric Hencky energy psi = K/2 (ln J^n)^2, so the element is
+// variational: its nodal forces f_I = a w_I sigma_c n are Eq. (14) with the
+// projected B^n, and its tangent a/g^ psi''(J^n) w_I w_J n (x) n is
+// P K^ P of Eq. (18), exactly, a = V0 / g0 being the contact area the
+// element carries.
+#pragma once
+
+#include <pfem/core/particle_cloud.h>
+#include <pfem/meshing/alpha_shape_mesher.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace pfem
+{
+  /// Values of ParticleCloud::contact_status.
+  namespace ContactStatus
+  {
+    constexpr std::uint8_t open  = 0;
+    constexpr std::uint8_t stick = 1;
+    constexpr std::uint8_t slip  = 2;
+  } // namespace ContactStatus
+
+  /// Entries of subsection "Contact".
+  struct ContactParameters
+  {
+    bool   enabled            = true;
+    bool   self_contact       = true;
+    double detection_distance = 1.0;  ///< times h_e
+    double prior_gap          = 0.5;  ///< times the finer body spacing
+    double penalty_factor     = 1.;   ///< times the smaller bulk modulus
+    double tangential_factor  = 1.;   ///< k_T = factor K_c / g^
+    double static_friction    = 0.;   ///< mu_s of every pair not listed
+    double dynamic_friction   = 0.;   ///< mu_d of every pair not listed
+    /// Body pairs (0-based, first <= second) with their own mu_s, mu_d.
+    std::vector<std::array<unsigned int, 2>> friction_pairs;
+    std::vector<std::array<double, 2>>       friction_values;
+    unsigned int active_set_iterations = 8;
+    /// Each side's mean particle normal must make at least this cosine with
+    /// the contact normal (towards the other side): cos 60 deg.
+    double minimum_facing = 0.5;
+
+    static void
+      declare_parameters(ParameterHandler &prm);
+    /// n_bodies checks the body numbers of Friction pairs.
+    void
+      parse_parameters(ParameterHandler &prm, const unsigned int n_bodies);
+
+    /// mu_s and mu_d of a body pair.
+    std::array<double, 2>
+      friction(const unsigned int body_a, const unsigned int body_b) const;
+  };
+
+  /**
+   * One contact element of the current step, with everything frozen at t.
+   */
+  template <int dim>
+  struct ContactElement
+  {
+    std::array<unsigned int, dim + 1> nodes; ///< particle indices
+    /// Gap shares w_I (see the file comment): positive on side B (sum 1),
+    /// negative on side A (sum -1).
+    std::array<double, dim + 1> share;
+    std::array<bool, dim + 1>   on_side_b;
+    Tensor<1, dim>              normal;   ///< n, unit, from A to B
+    double                      gap0 = 0; ///< g0, m (negative: penetrated)
+    double prior_gap      = 0; ///< g^ (Eq. 7), m
+    double area           = 0; ///< contact area carried, m^(dim-1)
+    double bulk_modulus   = 0; ///< K of Eq. (11) times the penalty factor
+    double tangential_stiffness = 0; ///< k_T, Pa/m
+    double static_friction      = 0;
+    double dynamic_friction     = 0;
+    unsigned int body_a = 0, body_b = 0;
+    bool         self   = false; ///< self-contact element (Box 3)
+    /// Tangential traction on side A at t (the stick memory), Pa.
+    Tensor<1, dim> traction_old;
+    bool           was_slipping = false;
+  };
+
+  /// The response of one contact element at a displacement increment.
+  template <int dim>
+  struct ContactResponse
+  {
+    /// Internal force of the element on each node (the residual part), N.
+    std::array<Tensor<1, dim>, dim + 1> force;
+    /// d force_I[a] / d du_J[b], row (I*dim + a), column (J*dim + b).
+    std::array<std::array<double, dim *(dim + 1)>, dim *(dim + 1)> tangent;
+    double         pressure = 0.; ///< -sigma_c >= 0, Pa
+    double         jacobian = 1.; ///< J^n
+    Tensor<1, dim> traction;      ///< tangential traction on side A, Pa
+    Tensor<1, dim> slip;          ///< tangential motion of B relative to A, m
+    std::uint8_t   status = ContactStatus::open;
+  };
+
+  /// Counts of one detection.
+  struct ContactStatistics
+  {
+    unsigned int elements      = 0; ///< contact elements formed
+    unsigned int self_contact  = 0; ///< of which self-contact (Box 3)
+    unsigned int multi_body    = 0; ///< candidates with 3+ bodies, skipped
+    unsigned int rejected      = 0; ///< candidates failing the gap tests
+  };
+
+  /// What the converged step's contact did, for output and the CSV.
+  template <int dim>
+  struct ContactSummary
+  {
+    unsigned int active = 0, stick = 0, slip = 0;
+    /// Per body: resultant contact force on it, N.
+    std::vector<Tensor<1, dim>> body_force;
+  };
+
+  /**
+   * Detection, law and results. Holds only parameters and per-body data
+   * fixed at setup (no mesh state).
+   */
+  template <int dim>
+  class Contact
+  {
+  public:
+    void
+      set_parameters(const ContactParameters &p)
+    {
+      parameters = p;
+    }
+    const ContactParameters &
+      get_parameters() const
+    {
+      return parameters;
+    }
+
+    /// Per-body data: the bulk modulus of each body's material and the
+    /// body's characteristic spacing (median alpha size of its particles,
+    /// from the cloud after compute_alpha_sizes).
+    void
+      setup_bodies(const ParticleCloud<dim>  &cloud,
+                   const std::vector<double> &bulk_moduli);
+
+    /// The prior gap g^ of a body pair, m.
+    double
+      prior_gap(const unsigned int body_a, const unsigned int body_b) const;
+
+    /// The contact elements of a new mesh: interface elements between
+    /// bodies and, with Self contact, the Box 3 elements between surfaces
+    /// of one body. Uses the cloud's surface flags and normals of this mesh
+    /// and the contact memory of the particles.
+    std::vector<ContactElement<dim>>
+      detect(const ParticleCloud<dim> &cloud,
+             const MeshTopology<dim>  &topology,
+             ContactStatistics        &statistics) const;
+
+    /// The element's forces, tangent and state at the nodal displacement
+    /// increments du (local node order).
+    static ContactResponse<dim>
+      evaluate(const ContactElement<dim>                 &element,
+               const std::array<Tensor<1, dim>, dim + 1> &du,
+               const bool                                 with_tangent);
+
+    /// After a converged step (du per particle, replicated): the contact
+    /// forces, sliding velocity, status and stick memory of every particle,
+    /// and the sliding distance accumulated over dt.
+    ContactSummary<dim>
+      update_particles(const std::vector<ContactElement<dim>> &elements,
+                       const std::vector<Tensor<1, dim>>      &delta_u,
+                       const double                            dt,
+                       ParticleCloud<dim>                     &cloud) const;
+
+  private:
+    ContactParameters   parameters;
+    std::vector<double> bulk_moduli;
+    std::vector<double> spacing;
+  };
+} // namespace pfem

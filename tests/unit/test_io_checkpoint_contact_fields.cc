@@ -1,0 +1,245 @@
+// The per-particle contact fields travel through a checkpoint: a cloud with
+// distinct non-zero contact normal and tangential forces, sliding
+// velocities, tractions, sliding distances and contact statuses is written
+// and read back bit for bit, in 2D and 3D. A checkpoint of the previous
+// format (version 1, without these fields) is refused as incompatible, and
+// one that lacks a contact dataset as unreadable; in both cases the cloud
+// read into is left unchanged.
+#include <pfem/io/checkpoint.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <gtest/gtest.h>
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <unistd.h>
+
+using namespace pfem;
+
+namespace
+{
+  /// write_checkpoint broadcasts over MPI; gtest_main does not initialise
+  /// it.
+  class MPIEnvironment : public ::testing::Environment
+  {
+  public:
+    void
+      SetUp() override
+    {
+      int initialized = 0;
+      MPI_Initialized(&initialized);
+      if (!initialized)
+        MPI_Init(nullptr, nullptr);
+    }
+    void
+      TearDown() override
+    {
+      MPI_Finalize();
+    }
+  };
+  ::testing::Environment *const mpi_environment =
+    ::testing::AddGlobalTestEnvironment(new MPIEnvironment);
+
+  /// Particles of the test cloud: a few, so that every field has rows that
+  /// differ from each other.
+  constexpr unsigned int n_particles = 5;
+
+  /// A fresh scratch directory per test, removed at the end.
+  class ScratchDirectory
+  {
+  public:
+    explicit ScratchDirectory(const std::string &name)
+        : path(std::filesystem::temp_directory_path() /
+               ("pfem_" + name + "_" + std::to_string(::getpid())))
+    {
+      std::filesystem::remove_all(path);
+      std::filesystem::create_directories(path);
+    }
+    ~ScratchDirectory()
+    {
+      std::error_code ignored;
+      std::filesystem::remove_all(path, ignored);
+    }
+    const std::filesystem::path path;
+  };
+
+  /// A vector with components that differ per particle, per field and per
+  /// direction, none of them zero and none exactly representable in
+  /// decimal, so that only a bitwise round trip compares equal.
+  template <int dim>
+  Tensor<1, dim>
+    distinct_vector(const unsigned int p, const unsigned int field)
+  {
+    Tensor<1, dim> v;
+    for (unsigned int d = 0; d < dim; ++d)
+      v[d] = (1. + p + 0.1 * field) / 3. * (d % 2 == 0 ? 1. : -1.) +
+             0.0137 * (d + 1);
+    return v;
+  }
+
+  template <int dim>
+  ParticleCloud<dim>
+    make_cloud()
+  {
+    ParticleCloud<dim> cloud;
+    for (unsigned int p = 0; p < n_particles; ++p)
+      {
+        Point<dim> x;
+        for (unsigned int d = 0; d < dim; ++d)
+          x[d] = 0.1 * p + 0.01 * d;
+        cloud.add_particle(x, 0, 0, 0.05);
+        cloud.contact_normal_force[p]     = distinct_vector<dim>(p, 1);
+        cloud.contact_tangential_force[p] = distinct_vector<dim>(p, 2);
+        cloud.sliding_velocity[p]         = distinct_vector<dim>(p, 3);
+        cloud.contact_traction[p]         = distinct_vector<dim>(p, 4);
+        cloud.sliding_distance[p]         = (2. + p) / 7.;
+        // open, stick and slip all occur
+        cloud.contact_status[p] = static_cast<std::uint8_t>(p % 3);
+      }
+    return cloud;
+  }
+
+  template <int dim>
+  CheckpointLayout
+    make_layout()
+  {
+    CheckpointLayout layout;
+    layout.body_names = {"block"};
+    return layout;
+  }
+
+  template <int dim>
+  RunState<dim>
+    make_state()
+  {
+    RunState<dim> state;
+    state.step = 3;
+    // the checkpoint stores one row per particle of the previous mesh
+    state.previous_topology.particle_in_mesh.assign(n_particles, true);
+    return state;
+  }
+
+  template <int dim>
+  void
+    expect_same_contact_fields(const ParticleCloud<dim> &a,
+                               const ParticleCloud<dim> &b)
+  {
+    ASSERT_EQ(a.size(), b.size());
+    for (unsigned int p = 0; p < a.size(); ++p)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            EXPECT_EQ(a.contact_normal_force[p][d],
+                      b.contact_normal_force[p][d]);
+            EXPECT_EQ(a.contact_tangential_force[p][d],
+                      b.contact_tangential_force[p][d]);
+            EXPECT_EQ(a.sliding_velocity[p][d], b.sliding_velocity[p][d]);
+            EXPECT_EQ(a.contact_traction[p][d], b.contact_traction[p][d]);
+          }
+        EXPECT_EQ(a.sliding_distance[p], b.sliding_distance[p]);
+        EXPECT_EQ(a.contact_status[p], b.contact_status[p]);
+        EXPECT_EQ(a.id[p], b.id[p]);
+      }
+  }
+
+  template <int dim>
+  void
+    check_round_trip()
+  {
+    const ScratchDirectory scratch("checkpoint_contact_" + std::to_string(dim) +
+                                   "d");
+    const auto             layout  = make_layout<dim>();
+    const ParticleCloud<dim> cloud = make_cloud<dim>();
+    const std::string        file  = write_checkpoint(
+      MPI_COMM_WORLD, scratch.path.string(), layout, cloud, make_state<dim>());
+
+    ParticleCloud<dim> read;
+    RunState<dim>      state;
+    read_checkpoint(file, layout, read, state);
+    EXPECT_TRUE(read.is_consistent());
+    EXPECT_EQ(state.step, 3u);
+    expect_same_contact_fields(cloud, read);
+  }
+
+  /// The cloud is untouched by a refused checkpoint.
+  template <int dim>
+  void
+    expect_refused(const std::string &file, const std::string &message)
+  {
+    // one particle more than in the file, so that a replaced cloud shows
+    ParticleCloud<dim> before = make_cloud<dim>();
+    before.add_particle(Point<dim>(), 0, 0, 0.05);
+    ParticleCloud<dim> cloud = before;
+    RunState<dim>      state;
+    try
+      {
+        read_checkpoint(file, make_layout<dim>(), cloud, state);
+        ADD_FAILURE() << "the checkpoint " << file << " was accepted";
+      }
+    catch (const std::runtime_error &e)
+      {
+        EXPECT_NE(std::string(e.what()).find(message), std::string::npos)
+          << "got: " << e.what();
+      }
+    expect_same_contact_fields(before, cloud);
+  }
+} // namespace
+
+TEST(CheckpointContactFields, RoundTrip2D)
+{
+  check_round_trip<2>();
+}
+
+TEST(CheckpointContactFields, RoundTrip3D)
+{
+  check_round_trip<3>();
+}
+
+TEST(CheckpointContactFields, FormatVersion1IsRefused)
+{
+  const ScratchDirectory scratch("checkpoint_contact_version");
+  const std::string      file = write_checkpoint(MPI_COMM_WORLD,
+                                            scratch.path.string(),
+                                            make_layout<2>(),
+                                            make_cloud<2>(),
+                                            make_state<2>());
+  {
+    // what the previous pfem wrote in its 'format' dataset
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t         set       = H5Dopen2(f, "format", H5P_DEFAULT);
+    const std::uint64_t format[3] = {1, 2, n_internal_variables};
+    EXPECT_GE(
+      H5Dwrite(set, H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, format),
+      0);
+    H5Dclose(set);
+    H5Fclose(f);
+  }
+  expect_refused<2>(file,
+                    "is incompatible: format version 1, this pfem reads "
+                    "version " +
+                      std::to_string(checkpoint_format_version));
+}
+
+TEST(CheckpointContactFields, MissingDatasetIsRefused)
+{
+  const ScratchDirectory scratch("checkpoint_contact_missing");
+  const std::string      file = write_checkpoint(MPI_COMM_WORLD,
+                                            scratch.path.string(),
+                                            make_layout<2>(),
+                                            make_cloud<2>(),
+                                            make_state<2>());
+  {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    EXPECT_GE(H5Ldelete(f, "cloud.contact_status", H5P_DEFAULT), 0);
+    H5Fclose(f);
+  }
+  expect_refused<2>(file,
+                    "is unreadable: dataset cloud.contact_status is missing");
+}
