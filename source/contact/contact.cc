@@ -8,8 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <iostream>
 #include <sstream>
 
 namespace pfem
@@ -401,9 +399,6 @@ namespace pfem
       // The two sides must face each other along n (a Delaunay element at
       // the corner of a contact zone can rest on a lateral facet, across
       // which there is no gap to close).
-      if (std::getenv("PFEM_DEBUG"))
-        std::cerr << "    cand " << x[0] << " | " << x[1] << " | " << x[2]
-                  << " n " << n << "\n";
       if (parameters.minimum_facing > -1. &&
           ((n_a > 0 && na.norm() > 0. &&
             n * na / na.norm() < parameters.minimum_facing) ||
@@ -472,14 +467,6 @@ namespace pfem
           t /= double(n_memory);
           e.traction_old = t - (t * n) * n;
           e.was_slipping = 2 * n_slip >= n_memory;
-        }
-      if (std::getenv("PFEM_DEBUG"))
-        {
-          std::cerr << "    elem g0 " << g0 << " area " << e.area << " nodes";
-          for (unsigned int k = 0; k <= dim; ++k)
-            std::cerr << " (" << x[k] << (side_b[k] ? " B" : " A") << " "
-                      << e.share[k] << ")";
-          std::cerr << "\n";
         }
       return true;
     };

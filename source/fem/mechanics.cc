@@ -20,8 +20,6 @@
 #include <Teuchos_ParameterList.hpp>
 
 #include <cmath>
-#include <cstdlib>
-#include <iostream>
 #include <limits>
 #include <stdexcept>
 
@@ -767,10 +765,6 @@ namespace pfem
           }
         if (it == 0)
           reference = std::max(residual, external_norm);
-        if (std::getenv("PFEM_DEBUG"))
-          std::cerr << "  it " << it << " residual " << residual
-                    << " contact " << contact.size() << " changes "
-                    << contact_changes << "\n";
         const double tol = newton.residual_tolerance * reference;
         if (contact_changes > 0 && it > 0)
           ++result.active_set_iterations;

@@ -12,8 +12,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <iostream>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -720,12 +718,6 @@ namespace pfem
           if (contact_on)
             contact_elements =
               m.contact.detect(cloud, topology, contact_statistics);
-          if (std::getenv("PFEM_DEBUG"))
-            std::cerr << "  detect: interface " << topology.interface_cells.size()
-                      << " open " << topology.open_cells.size() << " elements "
-                      << contact_statistics.elements << " rejected "
-                      << contact_statistics.rejected << " self "
-                      << contact_statistics.self_contact << "\n";
         }
         std::vector<MaterialPointState<dim>> states;
         {
