@@ -512,6 +512,16 @@ namespace pfem
       m.contact.setup_bodies(cloud, moduli);
     }
     const bool contact_on = m.contact_parameters.enabled;
+    // The tool axis of each body (§5.2): the first rigid-motion condition
+    // that moves particles of the body; its centre and axis are the moment
+    // point and axis of the body's contact torque.
+    std::vector<int> tool_condition(m.bodies.size(), -1);
+    for (unsigned int c = 0; c < m.conditions.size(); ++c)
+      if (m.conditions[c].type == ConditionType::rigid_motion)
+        for (unsigned int p = 0; p < cloud.size(); ++p)
+          if (m.conditions[c].selects(cloud, p) &&
+              tool_condition[cloud.body[p]] < 0)
+            tool_condition[cloud.body[p]] = c;
 
     std::vector<std::string> columns = {
       "step", "time", "dt", "newton_iterations", "step_cuts", "particles",
@@ -528,6 +538,12 @@ namespace pfem
           for (unsigned int d = 0; d < dim; ++d)
             columns.push_back("contact_force_" + std::to_string(b + 1) + "_" +
                               axes[d]);
+        for (unsigned int b = 0; b < m.bodies.size(); ++b)
+          if (tool_condition[b] >= 0)
+            {
+              columns.push_back("contact_torque_" + std::to_string(b + 1));
+              columns.push_back("contact_power_" + std::to_string(b + 1));
+            }
       }
     for (unsigned int c = 0; c < m.conditions.size(); ++c)
       for (unsigned int d = 0; d < dim; ++d)
@@ -892,6 +908,33 @@ namespace pfem
             for (const auto &f : contact_summary.body_force)
               for (unsigned int d = 0; d < dim; ++d)
                 row.push_back(f[d]);
+            // Torque of the contact forces about the tool axis (through the
+            // rigid motion's current centre), and its power with the
+            // imposed angular velocity: negative when the ground resists
+            // the rotation (the drive then supplies minus this power).
+            for (unsigned int b = 0; b < m.bodies.size(); ++b)
+              if (tool_condition[b] >= 0)
+                {
+                  const auto &bc = m.conditions[tool_condition[b]];
+                  const Point<dim> c = bc.rigid_motion_center(time);
+                  double           torque = 0.;
+                  for (unsigned int p = 0; p < cloud.size(); ++p)
+                    if (cloud.body[p] == b)
+                      {
+                        const Tensor<1, dim> r = cloud.position[p] - c;
+                        const Tensor<1, dim> f =
+                          cloud.contact_normal_force[p] +
+                          cloud.contact_tangential_force[p];
+                        if constexpr (dim == 2)
+                          torque += bc.rotation_axis[2] *
+                                    (r[0] * f[1] - r[1] * f[0]);
+                        else
+                          torque += cross_product_3d(r, f) * bc.rotation_axis;
+                      }
+                  row.push_back(torque);
+                  row.push_back(torque *
+                                bc.rigid_motion_angular_velocity(time));
+                }
           }
         for (const auto &r : result.reactions)
           for (unsigned int d = 0; d < dim; ++d)
