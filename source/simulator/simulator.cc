@@ -413,7 +413,7 @@ namespace pfem
                 std::ostringstream why;
                 why << "a particle of body " << cloud.body[a] + 1
                     << " and one of body " << cloud.body[b] + 1
-                    << " coincide at " << cloud.position[a]
+                    << " coincide at (" << cloud.position[a] << ")"
                     << "; bodies that touch must be placed apart by about "
                        "the contact prior gap (Contact/Prior gap times the "
                        "finer spacing)";
