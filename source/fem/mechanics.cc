@@ -259,12 +259,13 @@ namespace pfem
     const MeshTopology<dim>                    &topology,
     const FESpace<dim>                         &space,
     const std::vector<MaterialPointState<dim>> &states,
-    const double                                time) const
+    const double                                time,
+    const std::vector<ContactElement<dim>>     &contact) const
   {
-    // The initial acceleration ignores contact: the bodies start at the
-    // prior gap or apart, where the contact stress is zero.
+    // Bodies that start inside each other's prior gap are pushed apart
+    // from t = 0: the contact forces of the initial state enter f_int.
     StepResult<dim> r =
-      do_solve(cloud, topology, space, states, time, 1., true, {}, 1);
+      do_solve(cloud, topology, space, states, time, 1., true, contact, 1);
     if (!r.converged)
       throw std::runtime_error("the initial acceleration could not be "
                                "computed: " +
@@ -670,7 +671,7 @@ namespace pfem
       // increments are replicated) and adds the rows it owns
       contact_changes = 0;
       contact_energy  = 0.;
-      if (ok && !initial)
+      if (ok)
         for (unsigned int c = 0; c < contact.size(); ++c)
           {
             const ContactElement<dim>          &e = contact[c];
@@ -708,7 +709,8 @@ namespace pfem
                 const double R = r.force[i / dim][i % dim];
                 s.rhs[row] -= R;
                 full_residual[row] += R;
-                if (with_matrix)
+                // (the initial state solves with the mass matrix alone)
+                if (with_matrix && !initial)
                   for (unsigned int j = 0; j < dim * (dim + 1); ++j)
                     if (!s.prescribed[dofs[j]] && r.tangent[i][j] != 0.)
                       s.matrix.add(row, dofs[j], r.tangent[i][j]);
@@ -853,6 +855,7 @@ namespace pfem
         result.strain_energy  = Utilities::MPI::sum(strain, comm);
         result.gravity_energy = Utilities::MPI::sum(pe, comm);
         result.mass           = Utilities::MPI::sum(mass, comm);
+        result.contact_energy = contact_energy;
         return result;
       }
     for (unsigned int p = 0; p < cloud.size(); ++p)

@@ -615,15 +615,19 @@ namespace pfem
         const auto states = particles_to_integration_points(cloud, space);
         if (!m.time_parameters.quasi_static)
           {
-            const StepResult<dim> initial =
-              solver.initial_state(cloud, topology, space, states, 0.);
+            ContactStatistics statistics;
+            const auto        contact_elements =
+              contact_on ? m.contact.detect(cloud, topology, statistics) :
+                           std::vector<ContactElement<dim>>();
+            const StepResult<dim> initial = solver.initial_state(
+              cloud, topology, space, states, 0., contact_elements);
             for (unsigned int p = 0; p < cloud.size(); ++p)
               cloud.acceleration[p] = topology.particle_in_mesh[p] ?
                                         initial.acceleration[p] :
                                         m.gravity;
-            summary.initial_total_energy = initial.kinetic_energy +
-                                           initial.strain_energy +
-                                           initial.gravity_energy;
+            summary.initial_total_energy =
+              initial.kinetic_energy + initial.strain_energy +
+              initial.contact_energy + initial.gravity_energy;
           }
         if (m.root)
           {

@@ -157,7 +157,8 @@ namespace pfem
                          const MeshTopology<dim>                    &topology,
                          const FESpace<dim>                         &space,
                          const std::vector<MaterialPointState<dim>> &states,
-                         const double                                time) const;
+                         const double                                time,
+                         const std::vector<ContactElement<dim>> &contact = {}) const;
 
   private:
     StepResult<dim>
