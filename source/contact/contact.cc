@@ -422,15 +422,13 @@ namespace pfem
       e.normal    = n;
       e.gap0      = g0;
       e.area      = volume * std::abs(d);
+      // The shares are the barycentric coordinates of the foot of the
+      // normal, which may lie outside a side's facet or edge (a 2 + 2
+      // tetrahedron whose edges do not cross as seen along n): such an
+      // element still belongs to the tessellation of the gap, and leaving
+      // it out would break the exact tiling the patch test needs.
       for (unsigned int k = 0; k <= dim; ++k)
-        {
-          e.share[k] = g0 * (n * grad[k]);
-          // The foot of the normal must lie within half an element of the
-          // facet: barycentric coordinates in [-0.5, 1.5].
-          const double lambda = side_b[k] ? e.share[k] : -e.share[k];
-          if (lambda < -0.5 || lambda > 1.5)
-            return false;
-        }
+        e.share[k] = g0 * (n * grad[k]);
       unsigned int pa = cloud.body[cell[0]], pb = pa;
       for (unsigned int k = 0; k <= dim; ++k)
         (side_b[k] ? pb : pa) = cloud.body[cell[k]];

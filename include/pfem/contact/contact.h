@@ -55,8 +55,12 @@ namespace pfem
     std::vector<std::array<double, 2>>       friction_values;
     unsigned int active_set_iterations = 8;
     /// Each side's mean particle normal must make at least this cosine with
-    /// the contact normal (towards the other side): cos 60 deg.
-    double minimum_facing = 0.5;
+    /// the contact normal (towards the other side): cos 75 deg. Rejects an
+    /// element resting on a lateral facet at the end of a contact zone
+    /// (there the other side's normal points away: cosine about -0.7);
+    /// keeps the elements at the corners of a flat contact (mean normals of
+    /// corner particles, cosine 0.58 and above).
+    double minimum_facing = 0.25;
 
     static void
       declare_parameters(ParameterHandler &prm);

@@ -1,0 +1,272 @@
+// The contact element of the continuum constraint method on its own
+// (include/pfem/contact/contact.h): its forces against Eq. (11) and
+// Eq. (14) worked by hand, its tangent against central finite differences
+// of its forces (open, stick, slip; 2D and 3D), and the balance of its
+// forces (contact conserves momentum).
+#include <pfem/contact/contact.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace pfem;
+
+namespace
+{
+  /// A node over the middle of a facet: 2D the edge (0,0)-(1,0), 3D the
+  /// triangle (0,0,0)-(1,0,0)-(0,1,0); the node at height g0 above the
+  /// point with barycentric coordinates lambda. Side A = the facet.
+  template <int dim>
+  ContactElement<dim>
+    node_over_facet(const double                        g0,
+                    const std::array<double, dim + 1>  &lambda,
+                    const double                        prior_gap,
+                    const double                        mu_s,
+                    const double                        mu_d)
+  {
+    ContactElement<dim> e;
+    for (unsigned int k = 0; k <= dim; ++k)
+      e.nodes[k] = k;
+    // nodes 0..dim-1 on side A, node dim on side B
+    for (unsigned int k = 0; k < dim; ++k)
+      {
+        e.on_side_b[k] = false;
+        e.share[k]     = -lambda[k];
+      }
+    e.on_side_b[dim] = true;
+    e.share[dim]     = 1.;
+    e.normal         = Tensor<1, dim>();
+    e.normal[dim - 1] = 1.;
+    e.gap0            = g0;
+    e.prior_gap       = prior_gap;
+    e.area            = (dim == 2) ? 0.5 : 0.5 / 3.; // facet measure / dim
+    e.bulk_modulus    = 2e9;
+    e.tangential_stiffness = e.bulk_modulus / prior_gap;
+    e.static_friction      = mu_s;
+    e.dynamic_friction     = mu_d;
+    return e;
+  }
+
+  /// Largest |tangent - FD tangent| relative to the largest tangent entry.
+  template <int dim>
+  double
+    tangent_error(const ContactElement<dim>                 &e,
+                  const std::array<Tensor<1, dim>, dim + 1> &du)
+  {
+    const ContactResponse<dim> r = Contact<dim>::evaluate(e, du, true);
+    const double               eps = 1e-9;
+    double                     err = 0., scale = 0.;
+    for (unsigned int J = 0; J <= dim; ++J)
+      for (unsigned int b = 0; b < dim; ++b)
+        {
+          auto plus = du, minus = du;
+          plus[J][b] += eps;
+          minus[J][b] -= eps;
+          const auto fp = Contact<dim>::evaluate(e, plus, false);
+          const auto fm = Contact<dim>::evaluate(e, minus, false);
+          for (unsigned int I = 0; I <= dim; ++I)
+            for (unsigned int a = 0; a < dim; ++a)
+              {
+                const double fd =
+                  (fp.force[I][a] - fm.force[I][a]) / (2. * eps);
+                const double k = r.tangent[I * dim + a][J * dim + b];
+                err            = std::max(err, std::abs(k - fd));
+                scale          = std::max(scale, std::abs(k));
+              }
+        }
+    return err / scale;
+  }
+} // namespace
+
+// Eq. (11) with J = gap / prior gap, and Eq. (14): the node over the
+// facet gets a sigma n, the facet nodes -lambda_k a sigma n.
+TEST(ContactLaw, NormalForceIsEq11TimesTheCarriedArea)
+{
+  const double g_hat = 0.01, g0 = 0.008;
+  auto         e     = node_over_facet<2>(g0, {{0.3, 0.7, 0.}}, g_hat, 0., 0.);
+  std::array<Tensor<1, 2>, 3> du{};
+  du[2][1] = -0.001; // the node comes 1 mm closer
+  const auto   r     = Contact<2>::evaluate(e, du, false);
+  const double J     = 0.007 / g_hat;
+  const double sigma = 2e9 * std::log(J) / J;
+  EXPECT_NEAR(r.jacobian, J, 1e-14);
+  EXPECT_NEAR(r.pressure, -sigma, 1e-6 * std::abs(sigma));
+  EXPECT_NEAR(r.force[2][1], 0.5 * sigma, 1e-6 * std::abs(sigma));
+  EXPECT_NEAR(r.force[0][1], -0.3 * 0.5 * sigma, 1e-6 * std::abs(sigma));
+  EXPECT_NEAR(r.force[1][1], -0.7 * 0.5 * sigma, 1e-6 * std::abs(sigma));
+  EXPECT_EQ(r.force[2][0], 0.); // frictionless: no tangential force
+}
+
+// Eq. (8): beyond the prior gap there is no contact stress at all.
+TEST(ContactLaw, OpenBeyondThePriorGap)
+{
+  auto e = node_over_facet<2>(0.012, {{0.5, 0.5, 0.}}, 0.01, 0.3, 0.2);
+  std::array<Tensor<1, 2>, 3> du{};
+  du[2][0] = 0.002;
+  const auto r = Contact<2>::evaluate(e, du, true);
+  EXPECT_EQ(r.status, ContactStatus::open);
+  EXPECT_EQ(r.pressure, 0.);
+  for (unsigned int k = 0; k < 3; ++k)
+    EXPECT_EQ(r.force[k].norm(), 0.);
+}
+
+// Coulomb: a small tangential motion sticks (traction k_T s), a large one
+// slips with |t| = mu_d p against the motion.
+TEST(ContactLaw, StickThenSlip)
+{
+  const double g_hat = 0.01;
+  auto e = node_over_facet<2>(0.009, {{0.5, 0.5, 0.}}, g_hat, 0.4, 0.3);
+  std::array<Tensor<1, 2>, 3> du{};
+  du[2][0]     = 1e-7;
+  const auto r = Contact<2>::evaluate(e, du, false);
+  EXPECT_EQ(r.status, ContactStatus::stick);
+  EXPECT_NEAR(r.traction[0], e.tangential_stiffness * 1e-7, 1e-6);
+
+  du[2][0]      = 1e-3;
+  const auto r2 = Contact<2>::evaluate(e, du, false);
+  EXPECT_EQ(r2.status, ContactStatus::slip);
+  EXPECT_NEAR(r2.traction[0], 0.3 * r2.pressure, 1e-9 * r2.pressure);
+  // the internal force on the moving node resists its motion (+x)
+  EXPECT_GT(r2.force[2][0], 0.);
+}
+
+// Newton needs the exact tangent: central differences (O(eps^2) error) of
+// the forces agree to 1e-6 of the largest entry in every state.
+TEST(ContactLaw, TangentMatchesFiniteDifferences2D)
+{
+  auto e = node_over_facet<2>(0.009, {{0.4, 0.6, 0.}}, 0.01, 0.4, 0.3);
+  std::array<Tensor<1, 2>, 3> du{};
+  du[2][1] = -0.0005;
+  du[0][0] = 2e-8; // stick
+  EXPECT_LT(tangent_error<2>(e, du), 1e-6);
+  du[2][0] = 2e-3; // slip: k_T s = 4e8 Pa > mu_s p = 1.5e8 Pa
+  EXPECT_EQ(Contact<2>::evaluate(e, du, false).status, ContactStatus::slip);
+  EXPECT_LT(tangent_error<2>(e, du), 1e-6);
+  e.was_slipping = true;
+  e.traction_old[0] = -1e5;
+  EXPECT_LT(tangent_error<2>(e, du), 1e-6);
+}
+
+TEST(ContactLaw, TangentMatchesFiniteDifferences3D)
+{
+  auto e = node_over_facet<3>(0.009, {{0.2, 0.3, 0.5, 0.}}, 0.01, 0.4, 0.3);
+  std::array<Tensor<1, 3>, 4> du{};
+  du[3][2] = -0.0004;
+  du[3][0] = 2e-3; // slip in an oblique direction
+  du[1][1] = -2e-4;
+  EXPECT_EQ(Contact<3>::evaluate(e, du, false).status, ContactStatus::slip);
+  EXPECT_LT(tangent_error<3>(e, du), 1e-6);
+  du[3][0] = 1e-9;
+  du[1][1] = 0.;
+  EXPECT_EQ(Contact<3>::evaluate(e, du, false).status, ContactStatus::stick);
+  EXPECT_LT(tangent_error<3>(e, du), 1e-6);
+}
+
+// The forces of an element sum to zero (the shares sum to zero on each
+// side with opposite signs): contact exchanges momentum, never creates it.
+TEST(ContactLaw, ForcesBalance)
+{
+  auto e = node_over_facet<3>(0.009, {{0.2, 0.3, 0.5, 0.}}, 0.01, 0.4, 0.3);
+  std::array<Tensor<1, 3>, 4> du{};
+  du[3] = Tensor<1, 3>({3e-4, -1e-4, -5e-4});
+  const auto     r = Contact<3>::evaluate(e, du, false);
+  Tensor<1, 3>   sum;
+  for (const auto &f : r.force)
+    sum += f;
+  EXPECT_GT(r.force[3].norm(), 1e3);
+  EXPECT_LT(sum.norm(), 1e-9 * r.force[3].norm());
+}
+
+// A crossed gap (J < 0) still pushes back, harder the deeper it is.
+TEST(ContactLaw, CrossedGapPushesBack)
+{
+  auto e = node_over_facet<2>(0.009, {{0.5, 0.5, 0.}}, 0.01, 0., 0.);
+  std::array<Tensor<1, 2>, 3> du{};
+  du[2][1]     = -0.0095;
+  const auto a = Contact<2>::evaluate(e, du, false);
+  du[2][1]     = -0.0100;
+  const auto b = Contact<2>::evaluate(e, du, false);
+  EXPECT_LT(a.jacobian, 0.);
+  EXPECT_GT(b.pressure, a.pressure);
+  EXPECT_GT(a.pressure, 0.);
+}
+
+// ---------------------------------------------------------------------
+// Detection: the contact elements between two flat blocks with
+// non-matching spacings tile the gap exactly. Each element carries the
+// area V0 / g0, so over a gap of uniform width g they must add up to the
+// interface area exactly (sum V0 = A g), every normal must be the block
+// normal and every gap g. This is what makes the patch test exact.
+#include <pfem/meshing/alpha_shape_mesher.h>
+
+namespace
+{
+  template <int dim>
+  void
+    add_block(ParticleCloud<dim> &cloud,
+              const unsigned int  body,
+              const double        y0,
+              const double        height,
+              const unsigned int  n_across,
+              const unsigned int  n_up)
+  {
+    const double h = 1. / n_across;
+    for (unsigned int k = 0; k <= (dim == 3 ? n_across : 0); ++k)
+      for (unsigned int j = 0; j <= n_up; ++j)
+        for (unsigned int i = 0; i <= n_across; ++i)
+          {
+            Point<dim> x;
+            x[0]       = i * h;
+            x[dim - 1] = y0 + j * height / n_up;
+            if (dim == 3)
+              x[1] = k * h;
+            // 1.16 h: the alpha size of such a lattice (Eq. 1, measured)
+            cloud.add_particle(x, body, body, 1.16 * h);
+          }
+  }
+
+  template <int dim>
+  void
+    check_gap_tiling(const unsigned int n_lower, const unsigned int n_upper)
+  {
+    ParticleCloud<dim> cloud;
+    const double       gap = 0.004;
+    add_block<dim>(cloud, 0, 0., 0.5, n_lower, n_lower / 2);
+    add_block<dim>(cloud, 1, 0.5 + gap, 0.5, n_upper, n_upper / 2);
+    AlphaShapeMesher<dim> mesher;
+    // twice: the second mesh has the surface flags and normals of the
+    // first (Box 2 and the contact band read them)
+    mesher.build(cloud);
+    const MeshTopology<dim> topology = mesher.build(cloud);
+
+    ContactParameters parameters;
+    parameters.self_contact = false;
+    Contact<dim> contact;
+    contact.set_parameters(parameters);
+    contact.setup_bodies(cloud, {1e9, 1e9});
+    ContactStatistics statistics;
+    const auto elements = contact.detect(cloud, topology, statistics);
+    ASSERT_GT(elements.size(), 0u);
+    double area = 0.;
+    for (const auto &e : elements)
+      {
+        area += e.area;
+        EXPECT_NEAR(std::abs(e.normal[dim - 1]), 1., 1e-12);
+        EXPECT_NEAR(e.gap0, gap, 1e-12);
+      }
+    EXPECT_NEAR(area, 1., 1e-9)
+      << elements.size() << " elements of " << topology.interface_cells.size()
+      << " candidates, " << statistics.rejected << " rejected";
+  }
+} // namespace
+
+TEST(ContactDetection, GapBetweenNonMatchingBlocksIsTiledExactly2D)
+{
+  check_gap_tiling<2>(20, 30);
+  check_gap_tiling<2>(16, 22);
+}
+
+TEST(ContactDetection, GapBetweenNonMatchingBlocksIsTiledExactly3D)
+{
+  check_gap_tiling<3>(6, 8);
+}
