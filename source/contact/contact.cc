@@ -249,6 +249,10 @@ namespace pfem
     /// with a finite, growing force for Newton to recover).
     constexpr double minimum_jacobian = 0.05;
 
+    /// How far the foot of the contact normal may lie outside a side's
+    /// facet or edge, in barycentric units (see Contact::detect).
+    constexpr double maximum_foot_offset = 2.;
+
     void
       contact_law(const double K,
                   const double J,
@@ -426,9 +430,20 @@ namespace pfem
       // normal, which may lie outside a side's facet or edge (a 2 + 2
       // tetrahedron whose edges do not cross as seen along n): such an
       // element still belongs to the tessellation of the gap, and leaving
-      // it out would break the exact tiling the patch test needs.
+      // it out would break the exact tiling the patch test needs (there the
+      // coordinates reach -1.5). Far outside (beyond -2 or 3) the element
+      // joins edges that do not face each other: a spurious element of two
+      // edge lines that pass close to each other far from the edges
+      // (measured in 3D: coordinates -1.83 and -3.11, forces outside the
+      // contact zone).
       for (unsigned int k = 0; k <= dim; ++k)
-        e.share[k] = g0 * (n * grad[k]);
+        {
+          e.share[k]          = g0 * (n * grad[k]);
+          const double lambda = side_b[k] ? e.share[k] : -e.share[k];
+          if (lambda < -maximum_foot_offset ||
+              lambda > 1. + maximum_foot_offset)
+            return false;
+        }
       unsigned int pa = cloud.body[cell[0]], pb = pa;
       for (unsigned int k = 0; k <= dim; ++k)
         (side_b[k] ? pb : pa) = cloud.body[cell[k]];

@@ -510,6 +510,33 @@ namespace pfem
       for (const auto &body : m.bodies)
         moduli.push_back(body.material.bulk_modulus());
       m.contact.setup_bodies(cloud, moduli);
+      // On a graded mesh the prior gap (a multiple of a body's median
+      // spacing) can exceed the detection distance where the spacing is
+      // fine: there contact would start before it is detected.
+      if (m.contact_parameters.enabled && m.root && m.bodies.size() > 1)
+        {
+          std::vector<double> h_min(m.bodies.size(),
+                                    std::numeric_limits<double>::max());
+          for (unsigned int p = 0; p < cloud.size(); ++p)
+            if (cloud.alpha_size[p] > 0.)
+              h_min[cloud.body[p]] =
+                std::min(h_min[cloud.body[p]], cloud.alpha_size[p]);
+          for (unsigned int a = 0; a < m.bodies.size(); ++a)
+            for (unsigned int b = a + 1; b < m.bodies.size(); ++b)
+              {
+                const double h = std::min(h_min[a], h_min[b]);
+                if (m.contact.prior_gap(a, b) >=
+                    0.9 * m.contact_parameters.detection_distance * h)
+                  out << "warning: the contact prior gap of bodies " << a + 1
+                      << "-" << b + 1 << " (" << m.contact.prior_gap(a, b)
+                      << " m) is close to or above the detection distance "
+                      << "where their spacing is finest ("
+                      << m.contact_parameters.detection_distance * h
+                      << " m): lower Contact/Prior gap or raise "
+                         "Contact/Detection distance (and Meshing/Contact "
+                         "band)\n";
+              }
+        }
     }
     const bool contact_on = m.contact_parameters.enabled;
     // The tool axis of each body (§5.2): the first rigid-motion condition
@@ -959,6 +986,7 @@ namespace pfem
 
         summary.kinetic_energy = result.kinetic_energy;
         summary.strain_energy  = result.strain_energy;
+        summary.contact_energy = result.contact_energy;
         summary.gravity_energy = result.gravity_energy;
         summary.external_work  = external_work;
         summary.reactions      = result.reactions;
@@ -1030,11 +1058,15 @@ namespace pfem
             << summary.total_newton_iterations << " Newton iterations, "
             << summary.step_cuts << " time-step cuts\n";
         const double total = summary.kinetic_energy + summary.strain_energy +
-                             summary.gravity_energy - summary.external_work;
+                             summary.contact_energy + summary.gravity_energy -
+                             summary.external_work;
         out << "energy: kinetic " << summary.kinetic_energy << " J, strain "
-            << summary.strain_energy << " J, gravity potential "
-            << summary.gravity_energy << " J, work of loads "
-            << summary.external_work << " J, total " << total << " J\n";
+            << summary.strain_energy << " J, ";
+        if (summary.contact_energy != 0.)
+          out << "contact " << summary.contact_energy << " J, ";
+        out << "gravity potential " << summary.gravity_energy
+            << " J, work of loads " << summary.external_work << " J, total "
+            << total << " J\n";
         if (!m.time_parameters.quasi_static)
           out << "energy balance: total at t = 0 "
               << summary.initial_total_energy << " J, at the end " << total

@@ -41,7 +41,8 @@ namespace pfem
     unsigned int                step_cuts  = 0;
     double                      final_time = 0.;
     double                      kinetic_energy = 0., strain_energy = 0.,
-                                gravity_energy = 0., external_work = 0.,
+                                gravity_energy = 0., contact_energy = 0.,
+                                external_work = 0.,
                                 initial_total_energy = 0.;
     std::vector<Tensor<1, dim>> monitor_displacement;
     std::vector<Tensor<1, dim>> reactions;
