@@ -109,15 +109,15 @@ namespace pfem
                                         const unsigned int n_bodies)
   {
     prm.enter_subsection("Contact");
-    enabled               = prm.get_bool("Enabled");
-    self_contact          = prm.get_bool("Self contact");
-    detection_distance    = prm.get_double("Detection distance");
-    prior_gap             = prm.get_double("Prior gap");
-    penalty_factor        = prm.get_double("Penalty factor");
-    tangential_factor     = prm.get_double("Tangential penalty factor");
-    static_friction       = prm.get_double("Static friction coefficient");
-    dynamic_friction      = prm.get_double("Dynamic friction coefficient");
-    active_set_iterations = prm.get_integer("Active set iterations");
+    enabled                 = prm.get_bool("Enabled");
+    self_contact            = prm.get_bool("Self contact");
+    detection_distance      = prm.get_double("Detection distance");
+    prior_gap               = prm.get_double("Prior gap");
+    penalty_factor          = prm.get_double("Penalty factor");
+    tangential_factor       = prm.get_double("Tangential penalty factor");
+    static_friction         = prm.get_double("Static friction coefficient");
+    dynamic_friction        = prm.get_double("Dynamic friction coefficient");
+    active_set_iterations   = prm.get_integer("Active set iterations");
     const std::string pairs = prm.get("Friction pairs");
     prm.leave_subsection();
 
@@ -162,10 +162,10 @@ namespace pfem
                              std::to_string(n_bodies));
         if (ms < 0. || md < 0. || md > ms)
           throw InputError("Contact/Friction pairs",
-                           "'" + item +
-                             "': need 0 <= mu_d <= mu_s");
-        friction_pairs.push_back({{static_cast<unsigned int>(std::min(a, b) - 1),
-                                   static_cast<unsigned int>(std::max(a, b) - 1)}});
+                           "'" + item + "': need 0 <= mu_d <= mu_s");
+        friction_pairs.push_back(
+          {{static_cast<unsigned int>(std::min(a, b) - 1),
+            static_cast<unsigned int>(std::max(a, b) - 1)}});
         friction_values.push_back({{ms, md}});
       }
   }
@@ -190,9 +190,9 @@ namespace pfem
     /// P1 shape-function gradients of a simplex; false when degenerate.
     template <int dim>
     bool
-      shape_gradients(const std::array<Point<dim>, dim + 1>   &x,
-                      std::array<Tensor<1, dim>, dim + 1>     &grad,
-                      double                                  &volume)
+      shape_gradients(const std::array<Point<dim>, dim + 1> &x,
+                      std::array<Tensor<1, dim>, dim + 1>   &grad,
+                      double                                &volume)
     {
       Tensor<2, dim> jac; // columns x_k - x_0
       for (unsigned int k = 1; k <= dim; ++k)
@@ -200,7 +200,7 @@ namespace pfem
           jac[d][k - 1] = x[k][d] - x[0][d];
       const double det = determinant(jac);
       volume           = std::abs(det) / (dim == 2 ? 2. : 6.);
-      double scale = 0.;
+      double scale     = 0.;
       for (unsigned int k = 1; k <= dim; ++k)
         scale = std::max(scale, x[k].distance(x[0]));
       if (!(std::abs(det) > 1e-12 * std::pow(scale, dim)))
@@ -254,18 +254,15 @@ namespace pfem
     constexpr double maximum_foot_offset = 2.;
 
     void
-      contact_law(const double K,
-                  const double J,
-                  double      &sigma,
-                  double      &dsigma)
+      contact_law(const double K, const double J, double &sigma, double &dsigma)
     {
       if (J >= 1.)
         {
           sigma = dsigma = 0.;
           return;
         }
-      const double j = std::max(J, minimum_jacobian);
-      const double s = K * std::log(j) / j;           // Cauchy, Eq. (11)
+      const double j  = std::max(J, minimum_jacobian);
+      const double s  = K * std::log(j) / j;              // Cauchy, Eq. (11)
       const double ds = K * (1. - std::log(j)) / (j * j); // d sigma / d J
       sigma           = (J < minimum_jacobian) ? s + ds * (J - j) : s;
       dsigma          = ds;
@@ -356,7 +353,7 @@ namespace pfem
       std::array<Point<dim>, dim + 1> x;
       std::vector<Point<dim>>         xa, xb;
       Tensor<1, dim>                  na, nb;
-      double                          h = 0.;
+      double                          h   = 0.;
       unsigned int                    n_a = 0, n_b = 0;
       for (unsigned int k = 0; k <= dim; ++k)
         {
@@ -469,8 +466,8 @@ namespace pfem
           const unsigned int p = cell[k];
           if (cloud.contact_status[p] == ContactStatus::open)
             continue;
-          t += side_b[k] ? -cloud.contact_traction[p] :
-                           cloud.contact_traction[p];
+          t +=
+            side_b[k] ? -cloud.contact_traction[p] : cloud.contact_traction[p];
           ++n_memory;
           if (cloud.contact_status[p] == ContactStatus::slip)
             ++n_slip;
@@ -602,7 +599,7 @@ namespace pfem
                            const std::array<Tensor<1, dim>, dim + 1> &du,
                            const bool with_tangent)
   {
-    ContactResponse<dim> r;
+    ContactResponse<dim>   r;
     constexpr unsigned int n = dim * (dim + 1);
     if (with_tangent)
       for (auto &row : r.tangent)
@@ -641,8 +638,8 @@ namespace pfem
     const double trial_norm = trial.norm();
     // traction t acts on side B as -t; internal force on node I: a w_I t
     Tensor<1, dim> t;
-    Tensor<2, dim> dt_drel;   // d t / d rel (rel = sum w_J du_J)
-    Tensor<1, dim> dt_dgap;   // d t / d gap
+    Tensor<2, dim> dt_drel; // d t / d rel (rel = sum w_J du_J)
+    Tensor<1, dim> dt_dgap; // d t / d gap
     if (trial_norm <= limit || e.tangential_stiffness == 0.)
       {
         t        = (e.tangential_stiffness == 0.) ? Tensor<1, dim>() : trial;
@@ -656,14 +653,14 @@ namespace pfem
         t                        = (mu * r.pressure) * dir;
         r.status                 = ContactStatus::slip;
         // d(mu p dir): p = -sigma(J), J = gap / g^
-        dt_dgap = (-mu * dsigma / e.prior_gap) * dir;
+        dt_dgap          = (-mu * dsigma / e.prior_gap) * dir;
         Tensor<2, dim> P = unit_symmetric_tensor<dim>();
         P -= outer_product(dir, dir);
-        dt_drel = (mu * r.pressure / trial_norm * e.tangential_stiffness) *
-                  (P * Q);
+        dt_drel =
+          (mu * r.pressure / trial_norm * e.tangential_stiffness) * (P * Q);
       }
-    if (e.tangential_stiffness == 0. || (e.static_friction == 0. &&
-                                         e.dynamic_friction == 0.))
+    if (e.tangential_stiffness == 0. ||
+        (e.static_friction == 0. && e.dynamic_friction == 0.))
       {
         // frictionless: no tangential force at all
         t        = Tensor<1, dim>();
@@ -704,7 +701,7 @@ namespace pfem
   {
     ContactSummary<dim> summary;
     summary.body_force.assign(bulk_moduli.size(), Tensor<1, dim>());
-    const unsigned int n = cloud.size();
+    const unsigned int          n = cloud.size();
     std::vector<double>         weight(n, 0.);
     std::vector<Tensor<1, dim>> traction(n), velocity(n);
     std::vector<std::uint8_t>   status(n, ContactStatus::open);
@@ -736,8 +733,7 @@ namespace pfem
             const double w = e.area * std::abs(e.share[k]);
             weight[p] += w;
             traction[p] += w * (e.on_side_b[k] ? -r.traction : r.traction);
-            velocity[p] +=
-              w * (e.on_side_b[k] ? r.slip / dt : -r.slip / dt);
+            velocity[p] += w * (e.on_side_b[k] ? r.slip / dt : -r.slip / dt);
             status[p] = std::max(status[p], r.status);
           }
       }

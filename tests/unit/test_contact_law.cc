@@ -18,11 +18,11 @@ namespace
   /// point with barycentric coordinates lambda. Side A = the facet.
   template <int dim>
   ContactElement<dim>
-    node_over_facet(const double                        g0,
-                    const std::array<double, dim + 1>  &lambda,
-                    const double                        prior_gap,
-                    const double                        mu_s,
-                    const double                        mu_d)
+    node_over_facet(const double                       g0,
+                    const std::array<double, dim + 1> &lambda,
+                    const double                       prior_gap,
+                    const double                       mu_s,
+                    const double                       mu_d)
   {
     ContactElement<dim> e;
     for (unsigned int k = 0; k <= dim; ++k)
@@ -33,14 +33,14 @@ namespace
         e.on_side_b[k] = false;
         e.share[k]     = -lambda[k];
       }
-    e.on_side_b[dim] = true;
-    e.share[dim]     = 1.;
-    e.normal         = Tensor<1, dim>();
-    e.normal[dim - 1] = 1.;
-    e.gap0            = g0;
-    e.prior_gap       = prior_gap;
-    e.area            = (dim == 2) ? 0.5 : 0.5 / 3.; // facet measure / dim
-    e.bulk_modulus    = 2e9;
+    e.on_side_b[dim]       = true;
+    e.share[dim]           = 1.;
+    e.normal               = Tensor<1, dim>();
+    e.normal[dim - 1]      = 1.;
+    e.gap0                 = g0;
+    e.prior_gap            = prior_gap;
+    e.area                 = (dim == 2) ? 0.5 : 0.5 / 3.; // facet measure / dim
+    e.bulk_modulus         = 2e9;
     e.tangential_stiffness = e.bulk_modulus / prior_gap;
     e.static_friction      = mu_s;
     e.dynamic_friction     = mu_d;
@@ -53,7 +53,7 @@ namespace
     tangent_error(const ContactElement<dim>                 &e,
                   const std::array<Tensor<1, dim>, dim + 1> &du)
   {
-    const ContactResponse<dim> r = Contact<dim>::evaluate(e, du, true);
+    const ContactResponse<dim> r   = Contact<dim>::evaluate(e, du, true);
     const double               eps = 1e-9;
     double                     err = 0., scale = 0.;
     for (unsigned int J = 0; J <= dim; ++J)
@@ -83,9 +83,9 @@ namespace
 TEST(ContactLaw, NormalForceIsEq11TimesTheCarriedArea)
 {
   const double g_hat = 0.01, g0 = 0.008;
-  auto         e     = node_over_facet<2>(g0, {{0.3, 0.7, 0.}}, g_hat, 0., 0.);
+  auto         e = node_over_facet<2>(g0, {{0.3, 0.7, 0.}}, g_hat, 0., 0.);
   std::array<Tensor<1, 2>, 3> du{};
-  du[2][1] = -0.001; // the node comes 1 mm closer
+  du[2][1]           = -0.001; // the node comes 1 mm closer
   const auto   r     = Contact<2>::evaluate(e, du, false);
   const double J     = 0.007 / g_hat;
   const double sigma = 2e9 * std::log(J) / J;
@@ -102,7 +102,7 @@ TEST(ContactLaw, OpenBeyondThePriorGap)
 {
   auto e = node_over_facet<2>(0.012, {{0.5, 0.5, 0.}}, 0.01, 0.3, 0.2);
   std::array<Tensor<1, 2>, 3> du{};
-  du[2][0] = 0.002;
+  du[2][0]     = 0.002;
   const auto r = Contact<2>::evaluate(e, du, true);
   EXPECT_EQ(r.status, ContactStatus::open);
   EXPECT_EQ(r.pressure, 0.);
@@ -115,7 +115,7 @@ TEST(ContactLaw, OpenBeyondThePriorGap)
 TEST(ContactLaw, StickThenSlip)
 {
   const double g_hat = 0.01;
-  auto e = node_over_facet<2>(0.009, {{0.5, 0.5, 0.}}, g_hat, 0.4, 0.3);
+  auto         e = node_over_facet<2>(0.009, {{0.5, 0.5, 0.}}, g_hat, 0.4, 0.3);
   std::array<Tensor<1, 2>, 3> du{};
   du[2][0]     = 1e-7;
   const auto r = Contact<2>::evaluate(e, du, false);
@@ -142,7 +142,7 @@ TEST(ContactLaw, TangentMatchesFiniteDifferences2D)
   du[2][0] = 2e-3; // slip: k_T s = 4e8 Pa > mu_s p = 1.5e8 Pa
   EXPECT_EQ(Contact<2>::evaluate(e, du, false).status, ContactStatus::slip);
   EXPECT_LT(tangent_error<2>(e, du), 1e-6);
-  e.was_slipping = true;
+  e.was_slipping    = true;
   e.traction_old[0] = -1e5;
   EXPECT_LT(tangent_error<2>(e, du), 1e-6);
 }
@@ -168,9 +168,9 @@ TEST(ContactLaw, ForcesBalance)
 {
   auto e = node_over_facet<3>(0.009, {{0.2, 0.3, 0.5, 0.}}, 0.01, 0.4, 0.3);
   std::array<Tensor<1, 3>, 4> du{};
-  du[3] = Tensor<1, 3>({3e-4, -1e-4, -5e-4});
-  const auto     r = Contact<3>::evaluate(e, du, false);
-  Tensor<1, 3>   sum;
+  du[3]          = Tensor<1, 3>({3e-4, -1e-4, -5e-4});
+  const auto   r = Contact<3>::evaluate(e, du, false);
+  Tensor<1, 3> sum;
   for (const auto &f : r.force)
     sum += f;
   EXPECT_GT(r.force[3].norm(), 1e3);
@@ -245,7 +245,7 @@ namespace
     contact.set_parameters(parameters);
     contact.setup_bodies(cloud, {1e9, 1e9});
     ContactStatistics statistics;
-    const auto elements = contact.detect(cloud, topology, statistics);
+    const auto        elements = contact.detect(cloud, topology, statistics);
     ASSERT_GT(elements.size(), 0u);
     double area = 0.;
     for (const auto &e : elements)

@@ -44,16 +44,16 @@ namespace pfem
   {
     bool   enabled            = true;
     bool   self_contact       = true;
-    double detection_distance = 1.0;  ///< times h_e
-    double prior_gap          = 0.5;  ///< times the finer body spacing
-    double penalty_factor     = 1.;   ///< times the smaller bulk modulus
-    double tangential_factor  = 1.;   ///< k_T = factor K_c / g^
-    double static_friction    = 0.;   ///< mu_s of every pair not listed
-    double dynamic_friction   = 0.;   ///< mu_d of every pair not listed
+    double detection_distance = 1.0; ///< times h_e
+    double prior_gap          = 0.5; ///< times the finer body spacing
+    double penalty_factor     = 1.;  ///< times the smaller bulk modulus
+    double tangential_factor  = 1.;  ///< k_T = factor K_c / g^
+    double static_friction    = 0.;  ///< mu_s of every pair not listed
+    double dynamic_friction   = 0.;  ///< mu_d of every pair not listed
     /// Body pairs (0-based, first <= second) with their own mu_s, mu_d.
     std::vector<std::array<unsigned int, 2>> friction_pairs;
     std::vector<std::array<double, 2>>       friction_values;
-    unsigned int active_set_iterations = 8;
+    unsigned int                             active_set_iterations = 8;
     /// Each side's mean particle normal must make at least this cosine with
     /// the contact normal (towards the other side): cos 75 deg. Rejects an
     /// element resting on a lateral facet at the end of a contact zone
@@ -84,16 +84,16 @@ namespace pfem
     /// negative on side A (sum -1).
     std::array<double, dim + 1> share;
     std::array<bool, dim + 1>   on_side_b;
-    Tensor<1, dim>              normal;   ///< n, unit, from A to B
-    double                      gap0 = 0; ///< g0, m (negative: penetrated)
-    double prior_gap      = 0; ///< g^ (Eq. 7), m
-    double area           = 0; ///< contact area carried, m^(dim-1)
-    double bulk_modulus   = 0; ///< K of Eq. (11) times the penalty factor
-    double tangential_stiffness = 0; ///< k_T, Pa/m
-    double static_friction      = 0;
-    double dynamic_friction     = 0;
+    Tensor<1, dim>              normal;        ///< n, unit, from A to B
+    double                      gap0      = 0; ///< g0, m (negative: penetrated)
+    double                      prior_gap = 0; ///< g^ (Eq. 7), m
+    double                      area = 0; ///< contact area carried, m^(dim-1)
+    double       bulk_modulus = 0; ///< K of Eq. (11) times the penalty factor
+    double       tangential_stiffness = 0; ///< k_T, Pa/m
+    double       static_friction      = 0;
+    double       dynamic_friction     = 0;
     unsigned int body_a = 0, body_b = 0;
-    bool         self   = false; ///< self-contact element (Box 3)
+    bool         self = false; ///< self-contact element (Box 3)
     /// Tangential traction on side A at t (the stick memory), Pa.
     Tensor<1, dim> traction_old;
     bool           was_slipping = false;
@@ -117,10 +117,10 @@ namespace pfem
   /// Counts of one detection.
   struct ContactStatistics
   {
-    unsigned int elements      = 0; ///< contact elements formed
-    unsigned int self_contact  = 0; ///< of which self-contact (Box 3)
-    unsigned int multi_body    = 0; ///< candidates with 3+ bodies, skipped
-    unsigned int rejected      = 0; ///< candidates failing the gap tests
+    unsigned int elements     = 0; ///< contact elements formed
+    unsigned int self_contact = 0; ///< of which self-contact (Box 3)
+    unsigned int multi_body   = 0; ///< candidates with 3+ bodies, skipped
+    unsigned int rejected     = 0; ///< candidates failing the gap tests
   };
 
   /// What the converged step's contact did, for output and the CSV.
