@@ -87,6 +87,19 @@ namespace pfem
       "pairs: a slipping contact carries mu_d times the contact pressure "
       "against its sliding direction (Eqs. 15-17).");
     prm.declare_entry(
+      "Friction decay velocity",
+      Patterns::Tools::to_string(d.friction_decay_velocity),
+      Patterns::Double(0.),
+      "Sliding speed v_c of the static-to-dynamic transition, m/s: while a "
+      "contact slips its friction coefficient is mu_d + (mu_s - mu_d) "
+      "exp(-|v_t| / v_c), so it drops to mu_d only at speeds well above v_c. "
+      "0: Coulomb's jump from mu_s to mu_d as soon as a contact slips. A "
+      "small v_c (say 1e-3 m/s against the sliding speeds of interest) keeps "
+      "a creeping corner of an elastic body near mu_s, so that a body on a "
+      "slope between mu_d and mu_s sticks; with the jump, one corner element "
+      "reaching mu_s drops to mu_d and the slip can run across the whole "
+      "contact within a step.");
+    prm.declare_entry(
       "Friction pairs",
       "",
       Patterns::Anything(),
@@ -117,6 +130,7 @@ namespace pfem
     tangential_factor       = prm.get_double("Tangential penalty factor");
     static_friction         = prm.get_double("Static friction coefficient");
     dynamic_friction        = prm.get_double("Dynamic friction coefficient");
+    friction_decay_velocity = prm.get_double("Friction decay velocity");
     active_set_iterations   = prm.get_integer("Active set iterations");
     const std::string pairs = prm.get("Friction pairs");
     prm.leave_subsection();
@@ -452,9 +466,10 @@ namespace pfem
         parameters.penalty_factor * std::min(bulk_moduli[pa], bulk_moduli[pb]);
       e.tangential_stiffness =
         parameters.tangential_factor * e.bulk_modulus / e.prior_gap;
-      const auto mu      = parameters.friction(pa, pb);
-      e.static_friction  = mu[0];
-      e.dynamic_friction = mu[1];
+      const auto mu             = parameters.friction(pa, pb);
+      e.static_friction         = mu[0];
+      e.dynamic_friction        = mu[1];
+      e.friction_decay_velocity = parameters.friction_decay_velocity;
 
       // The stick memory: the tangential traction the nodes carried at the
       // end of the last step (stored as acting on each node's own body;
@@ -597,7 +612,8 @@ namespace pfem
   ContactResponse<dim>
     Contact<dim>::evaluate(const ContactElement<dim>                 &e,
                            const std::array<Tensor<1, dim>, dim + 1> &du,
-                           const bool with_tangent)
+                           const bool   with_tangent,
+                           const double dt)
   {
     ContactResponse<dim>   r;
     constexpr unsigned int n = dim * (dim + 1);
@@ -633,8 +649,20 @@ namespace pfem
     Q -= outer_product(nn, nn);
     const Tensor<1, dim> trial =
       e.traction_old + e.tangential_stiffness * r.slip;
+    // The slip coefficient: mu_d, or with a decay velocity v_c the
+    // transition mu_d + (mu_s - mu_d) exp(-|s| / (v_c dt)) (|s| / dt the
+    // sliding speed of the step).
+    const double slip_norm = r.slip.norm();
+    double       mu_slip = e.dynamic_friction, dmu_dslip = 0.;
+    if (e.friction_decay_velocity > 0. && dt > 0.)
+      {
+        const double scale = e.friction_decay_velocity * dt;
+        const double decay = std::exp(-slip_norm / scale);
+        mu_slip += (e.static_friction - e.dynamic_friction) * decay;
+        dmu_dslip = -(e.static_friction - e.dynamic_friction) * decay / scale;
+      }
     const double limit =
-      (e.was_slipping ? e.dynamic_friction : e.static_friction) * r.pressure;
+      (e.was_slipping ? mu_slip : e.static_friction) * r.pressure;
     const double trial_norm = trial.norm();
     // traction t acts on side B as -t; internal force on node I: a w_I t
     Tensor<1, dim> t;
@@ -649,7 +677,7 @@ namespace pfem
     else
       {
         const Tensor<1, dim> dir = trial / trial_norm;
-        const double         mu  = e.dynamic_friction;
+        const double         mu  = mu_slip;
         t                        = (mu * r.pressure) * dir;
         r.status                 = ContactStatus::slip;
         // d(mu p dir): p = -sigma(J), J = gap / g^
@@ -658,6 +686,10 @@ namespace pfem
         P -= outer_product(dir, dir);
         dt_drel =
           (mu * r.pressure / trial_norm * e.tangential_stiffness) * (P * Q);
+        // d mu / d rel = dmu/d|s| s^T Q / |s| (s = Q rel)
+        if (dmu_dslip != 0. && slip_norm > 0.)
+          dt_drel +=
+            outer_product((r.pressure * dmu_dslip) * dir, r.slip / slip_norm);
       }
     if (e.tangential_stiffness == 0. ||
         (e.static_friction == 0. && e.dynamic_friction == 0.))
@@ -715,7 +747,7 @@ namespace pfem
         std::array<Tensor<1, dim>, dim + 1> du;
         for (unsigned int k = 0; k <= dim; ++k)
           du[k] = delta_u[e.nodes[k]];
-        const ContactResponse<dim> r = evaluate(e, du, false);
+        const ContactResponse<dim> r = evaluate(e, du, false, dt);
         if (r.pressure <= 0.)
           continue;
         ++summary.active;

@@ -684,7 +684,7 @@ namespace pfem
                   u[k][a]           = du[dofs[k * dim + a]];
                 }
             const ContactResponse<dim> r =
-              Contact<dim>::evaluate(e, u, with_matrix);
+              Contact<dim>::evaluate(e, u, with_matrix, initial ? 0. : dt);
             const std::uint8_t state =
               r.pressure > 0. ? r.status : ContactStatus::open;
             if (state != contact_state[c])

@@ -147,6 +147,48 @@ TEST(ContactLaw, TangentMatchesFiniteDifferences2D)
   EXPECT_LT(tangent_error<2>(e, du), 1e-6);
 }
 
+// With a decay velocity the slip coefficient depends on the slip of the
+// step: mu_d + (mu_s - mu_d) exp(-|s| / (v_c dt)); its derivative is in
+// the tangent too.
+TEST(ContactLaw, DecayVelocityTransition)
+{
+  auto e = node_over_facet<2>(0.009, {{0.4, 0.6, 0.}}, 0.01, 0.4, 0.3);
+  e.friction_decay_velocity = 0.1;
+  std::array<Tensor<1, 2>, 3> du{};
+  du[2][1]            = -0.0005;
+  du[2][0]            = 2e-3; // slip 2e-3 m in dt = 0.01 s: v = 0.2 m/s
+  const double dt     = 0.01;
+  const auto   r      = Contact<2>::evaluate(e, du, false, dt);
+  const double mu_ref = 0.3 + 0.1 * std::exp(-2e-3 / (0.1 * dt));
+  ASSERT_EQ(r.status, ContactStatus::slip);
+  EXPECT_NEAR(r.traction.norm() / r.pressure, mu_ref, 1e-6);
+  // the tangent, including d mu / d s, against central differences
+  const ContactResponse<2> k   = Contact<2>::evaluate(e, du, true, dt);
+  const double             eps = 1e-9;
+  double                   err = 0., scale = 0.;
+  for (unsigned int J = 0; J < 3; ++J)
+    for (unsigned int b = 0; b < 2; ++b)
+      {
+        auto plus = du, minus = du;
+        plus[J][b] += eps;
+        minus[J][b] -= eps;
+        const auto fp = Contact<2>::evaluate(e, plus, false, dt);
+        const auto fm = Contact<2>::evaluate(e, minus, false, dt);
+        for (unsigned int I = 0; I < 3; ++I)
+          for (unsigned int a = 0; a < 2; ++a)
+            {
+              const double fd = (fp.force[I][a] - fm.force[I][a]) / (2. * eps);
+              err =
+                std::max(err, std::abs(k.tangent[I * 2 + a][J * 2 + b] - fd));
+              scale = std::max(scale, std::abs(fd));
+            }
+      }
+  EXPECT_LT(err / scale, 1e-6);
+  // without dt (or v_c = 0) Coulomb's jump: mu_d
+  const auto jump = Contact<2>::evaluate(e, du, false);
+  EXPECT_NEAR(jump.traction.norm() / jump.pressure, 0.3, 1e-9);
+}
+
 TEST(ContactLaw, TangentMatchesFiniteDifferences3D)
 {
   auto e = node_over_facet<3>(0.009, {{0.2, 0.3, 0.5, 0.}}, 0.01, 0.4, 0.3);

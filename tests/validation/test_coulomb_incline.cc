@@ -69,14 +69,15 @@
 // (stick / slip) at the end, and no element may slip in the last step
 // (stick case) or stick (sliding cases). Run time: about 3 s in all.
 //
-// Not asserted, because it is not robust: a stick case between mu_d and
-// mu_s (tan theta = 0.8 mu_s = 0.32 > mu_d). It sticks with dt = 0.005 s
-// and Bossak -0.3 but slips with dt = 0.002 s or Bossak -0.1: the stick
-// tractions of an elastic block peak at its downhill corner (particle
-// ratios t / p up to 0.39 at the settled state), one element there that
-// reaches mu_s drops to mu_d, and since mu_d < tan theta the slip spreads
-// over the whole interface within the step (a rupture that a rigid block
-// would not have).
+// Between mu_d and mu_s (tan theta = 0.8 mu_s = 0.32 > mu_d), Coulomb's
+// jump from mu_s to mu_d (the default) is fragile: the block sticks with
+// dt = 0.005 s but slides with dt = 0.002 s: the stick tractions of an
+// elastic block peak at its downhill corner (particle ratios t / p up to
+// 0.39 at the settled state), one element there that reaches mu_s drops
+// to mu_d, and since mu_d < tan theta the slip spreads over the whole
+// interface within the step (a rupture that a rigid block would not
+// have). The test of that range therefore uses Contact/Friction decay
+// velocity (see SticksBetweenDynamicAndStaticFriction below).
 #include <pfem/core/input.h>
 #include <pfem/core/particle_cloud.h>
 #include <pfem/simulator/simulator.h>
@@ -235,7 +236,10 @@ namespace
   };
 
   Incline
-    run_incline(const double tan_theta, const std::string &name)
+    run_incline(const double       tan_theta,
+                const std::string &name,
+                const std::string &overrides = "",
+                const double       time_step = dt)
   {
     const auto        start     = std::chrono::steady_clock::now();
     const double      theta     = std::atan(tan_theta);
@@ -249,10 +253,11 @@ namespace
       prm.set("Gravity",
               pair_string(g * std::sin(theta), -g * std::cos(theta)));
       set_entry(prm, "Output/Directory", directory);
+      set_entry(prm, "Time/Time step", std::to_string(time_step));
     };
 
     Incline m;
-    m.release = dt;
+    m.release = time_step;
 
     // The prior gap as Contact::setup_bodies measures it: the factor times
     // the smaller of the bodies' median alpha sizes at setup.
@@ -319,13 +324,18 @@ namespace
       // INCLINE_SET='Entry/path=value|...' overrides entries of this phase
       // (to see the test fail, e.g. 'Contact/Static friction coefficient=0|
       // Contact/Dynamic friction coefficient=0')
-      if (const char *extra = std::getenv("INCLINE_SET"))
+      const char *env = std::getenv("INCLINE_SET");
+      const std::string extra =
+        overrides + ((env != nullptr) ? "|" + std::string(env) : "");
+      if (!extra.empty())
         {
           std::stringstream s(extra);
           std::string       item;
           while (std::getline(s, item, '|'))
             {
               const auto eq = item.find('=');
+              if (eq == std::string::npos)
+                continue;
               set_entry(prm, item.substr(0, eq), item.substr(eq + 1));
             }
         }
@@ -334,7 +344,7 @@ namespace
       simulator.setup();
       simulator.resume_from_newest_checkpoint();
       const RunSummary<2> summary = simulator.run();
-      EXPECT_EQ(summary.steps, 1u + std::lround(duration / dt));
+      EXPECT_EQ(summary.steps, 1u + std::lround(duration / time_step));
       m.contact_force = summary.contact_force.at(0);
       prm.enter_subsection("Output");
       csv_file = directory + "/" + prm.get("Base name") + ".csv";
@@ -409,10 +419,14 @@ namespace
 
   /// tan theta <= mu_s: the block must not move.
   void
-    check_stick(const double tan_theta, const std::string &name)
+    check_stick(const double       tan_theta,
+                const std::string &name,
+                const std::string &overrides = "",
+                const double       time_step = dt,
+                const bool         partial_slip = false)
   {
     ASSERT_LT(tan_theta, mu_s);
-    const Incline m = run_incline(tan_theta, name);
+    const Incline m = run_incline(tan_theta, name, overrides, time_step);
     EXPECT_NEAR(m.printed_gap, m.prior_gap, 1e-6 * m.prior_gap);
     double largest = 0.;
     for (const double s : m.s)
@@ -423,9 +437,16 @@ namespace
               << " m)\n";
     EXPECT_LT(largest, 1e-3 * spacing);
     EXPECT_GT(m.active, 0u);
-    EXPECT_EQ(m.stick, m.active);
     EXPECT_GT(m.final_active, 0u);
-    EXPECT_EQ(m.final_slip, 0u);
+    // Partial slip: elements at the downhill corner of the elastic block may
+    // creep at the static limit while the block as a whole sticks.
+    if (!partial_slip)
+      {
+        EXPECT_EQ(m.stick, m.active);
+        EXPECT_EQ(m.final_slip, 0u);
+      }
+    else
+      EXPECT_LT(m.final_slip, m.final_active / 2);
   }
 
   /// tan theta > mu_s: the block must slide at g (sin - mu_d cos) theta.
@@ -471,6 +492,29 @@ namespace
 TEST(ValidationCoulombIncline, SticksBelowStaticFriction)
 {
   check_stick(0.6 * mu_s, "stick");
+}
+
+// Between mu_d and mu_s the block must stick too. With Coulomb's jump
+// from mu_s to mu_d this is fragile (see the header); with the
+// static-to-dynamic transition of Contact/Friction decay velocity
+// (v_c = 1e-3 m/s) a creeping corner keeps mu_s, and the block sticks at
+// both time steps, 5 ms and 2 ms. With the jump (INCLINE_SET='Contact/
+// Friction decay velocity=0') the 2 ms case slides: all 42 elements slip
+// from the second step on and the block moves 1.0 mm in 0.1 s, 0.134 m
+// frictionless; with v_c a few elements at the downhill corner creep at the
+// static limit (partial slip, allowed in fewer than half of the active
+// elements at the end) and the block moves 3.6e-6 m in 0.3 s (bound
+// 1e-3 h = 1e-5 m; with the jump 8.8e-3 m).
+TEST(ValidationCoulombIncline, SticksBetweenDynamicAndStaticFriction)
+{
+  check_stick(0.8 * mu_s,
+              "stick_0.8",
+              "Contact/Friction decay velocity=1e-3");
+  check_stick(0.8 * mu_s,
+              "stick_0.8_dt2",
+              "Contact/Friction decay velocity=1e-3",
+              0.002,
+              /*partial_slip=*/true);
 }
 
 TEST(ValidationCoulombIncline, SlidesJustAboveStaticFriction)

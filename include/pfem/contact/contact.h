@@ -50,6 +50,8 @@ namespace pfem
     double tangential_factor  = 1.;  ///< k_T = factor K_c / g^
     double static_friction    = 0.;  ///< mu_s of every pair not listed
     double dynamic_friction   = 0.;  ///< mu_d of every pair not listed
+    /// v_c of the static-to-dynamic transition, m/s (0: Coulomb's jump)
+    double friction_decay_velocity = 0.;
     /// Body pairs (0-based, first <= second) with their own mu_s, mu_d.
     std::vector<std::array<unsigned int, 2>> friction_pairs;
     std::vector<std::array<double, 2>>       friction_values;
@@ -89,9 +91,10 @@ namespace pfem
     double                      prior_gap = 0; ///< g^ (Eq. 7), m
     double                      area = 0; ///< contact area carried, m^(dim-1)
     double       bulk_modulus = 0; ///< K of Eq. (11) times the penalty factor
-    double       tangential_stiffness = 0; ///< k_T, Pa/m
-    double       static_friction      = 0;
-    double       dynamic_friction     = 0;
+    double       tangential_stiffness    = 0; ///< k_T, Pa/m
+    double       static_friction         = 0;
+    double       dynamic_friction        = 0;
+    double       friction_decay_velocity = 0; ///< v_c, m/s
     unsigned int body_a = 0, body_b = 0;
     bool         self = false; ///< self-contact element (Box 3)
     /// Tangential traction on side A at t (the stick memory), Pa.
@@ -172,11 +175,13 @@ namespace pfem
              ContactStatistics        &statistics) const;
 
     /// The element's forces, tangent and state at the nodal displacement
-    /// increments du (local node order).
+    /// increments du (local node order) of a step of length dt (dt is only
+    /// used by the static-to-dynamic transition; 0: Coulomb's jump).
     static ContactResponse<dim>
       evaluate(const ContactElement<dim>                 &element,
                const std::array<Tensor<1, dim>, dim + 1> &du,
-               const bool                                 with_tangent);
+               const bool                                 with_tangent,
+               const double                               dt = 0.);
 
     /// After a converged step (du per particle, replicated): the contact
     /// forces, sliding velocity, status and stick memory of every particle,
