@@ -465,16 +465,17 @@ namespace pfem
     // a body close to another loses the elements of its surface layer (the
     // other body's particles fall into their circumcircles). The contact
     // domain between bodies is tessellated afterwards from the surfaces.
-    unsigned int n_bodies = 0;
+    std::vector<std::vector<unsigned int>> particles_of_body;
     for (unsigned int p = 0; p < cloud.size(); ++p)
-      n_bodies = std::max(n_bodies, cloud.body[p] + 1);
-    std::vector<std::array<unsigned int, dim + 1>> delaunay;
-    for (unsigned int b = 0; b < n_bodies; ++b)
       {
-        std::vector<unsigned int> index;
-        for (unsigned int p = 0; p < cloud.size(); ++p)
-          if (cloud.body[p] == b)
-            index.push_back(p);
+        if (cloud.body[p] >= particles_of_body.size())
+          particles_of_body.resize(cloud.body[p] + 1);
+        particles_of_body[cloud.body[p]].push_back(p);
+      }
+    const unsigned int n_bodies = particles_of_body.size();
+    std::vector<std::array<unsigned int, dim + 1>> delaunay;
+    for (const auto &index : particles_of_body)
+      {
         if (index.size() <= dim)
           continue;
         std::vector<Point<dim>> x(index.size());

@@ -73,6 +73,8 @@
 #include <pfem/core/input.h>
 #include <pfem/simulator/simulator.h>
 
+#include "validation_common.h"
+
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
@@ -89,6 +91,7 @@
 #include <vector>
 
 using namespace pfem;
+using namespace pfem_test;
 
 namespace
 {
@@ -122,40 +125,6 @@ namespace
   {
     double half_width, peak_pressure;
   };
-
-  /// Sets "Subsection/.../Entry" of prm to value.
-  void
-    set_entry(ParameterHandler  &prm,
-              const std::string &path,
-              const std::string &value)
-  {
-    std::vector<std::string> parts;
-    std::stringstream        s(path);
-    std::string              part;
-    while (std::getline(s, part, '/'))
-      parts.push_back(part);
-    for (unsigned int k = 0; k + 1 < parts.size(); ++k)
-      prm.enter_subsection(parts[k]);
-    prm.set(parts.back(), value);
-    for (unsigned int k = 0; k + 1 < parts.size(); ++k)
-      prm.leave_subsection();
-  }
-
-  double
-    get_double(ParameterHandler &prm, const std::string &path)
-  {
-    std::vector<std::string> parts;
-    std::stringstream        s(path);
-    std::string              part;
-    while (std::getline(s, part, '/'))
-      parts.push_back(part);
-    for (unsigned int k = 0; k + 1 < parts.size(); ++k)
-      prm.enter_subsection(parts[k]);
-    const double v = prm.get_double(parts.back());
-    for (unsigned int k = 0; k + 1 < parts.size(); ++k)
-      prm.leave_subsection();
-    return v;
-  }
 
   /// Clips the convex polygon to the half-plane {y : y . n <= c}.
   void
@@ -263,8 +232,8 @@ namespace
       for (const char *body : {"Body 1", "Body 2"})
         {
           const std::string path = std::string(body) + "/Material/";
-          const double      E    = get_double(prm, path + "Young's modulus");
-          const double      nu   = get_double(prm, path + "Poisson's ratio");
+          const double      E    = std::stod(get_entry(prm, path + "Young's modulus"));
+          const double      nu   = std::stod(get_entry(prm, path + "Poisson's ratio"));
           compliance += (1. - nu * nu) / E;
         }
       m.star_modulus = 1. / compliance;

@@ -74,6 +74,8 @@
 #include <pfem/meshing/alpha_shape_mesher.h>
 #include <pfem/simulator/simulator.h>
 
+#include "validation_common.h"
+
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
@@ -92,83 +94,11 @@
 #include <vector>
 
 using namespace pfem;
+using namespace pfem_test;
 
 namespace
 {
   constexpr double approach_speed = 1.; // of body 1, m/s, along x
-
-  /// Sets "Subsection/.../Entry" to value.
-  void
-    set_entry(ParameterHandler  &prm,
-              const std::string &path,
-              const std::string &value)
-  {
-    std::vector<std::string> parts;
-    std::stringstream        s(path);
-    std::string              part;
-    while (std::getline(s, part, '/'))
-      parts.push_back(part);
-    for (unsigned int k = 0; k + 1 < parts.size(); ++k)
-      prm.enter_subsection(parts[k]);
-    prm.set(parts.back(), value);
-    for (unsigned int k = 0; k + 1 < parts.size(); ++k)
-      prm.leave_subsection();
-  }
-
-  std::string
-    get_entry(ParameterHandler &prm, const std::string &path)
-  {
-    std::vector<std::string> parts;
-    std::stringstream        s(path);
-    std::string              part;
-    while (std::getline(s, part, '/'))
-      parts.push_back(part);
-    for (unsigned int k = 0; k + 1 < parts.size(); ++k)
-      prm.enter_subsection(parts[k]);
-    const std::string value = prm.get(parts.back());
-    for (unsigned int k = 0; k + 1 < parts.size(); ++k)
-      prm.leave_subsection();
-    return value;
-  }
-
-  /// The columns of the run's CSV.
-  struct Csv
-  {
-    std::vector<std::string>         header;
-    std::vector<std::vector<double>> rows;
-
-    unsigned int
-      column(const std::string &name) const
-    {
-      const auto it = std::find(header.begin(), header.end(), name);
-      if (it == header.end())
-        throw std::runtime_error("no CSV column " + name);
-      return it - header.begin();
-    }
-  };
-
-  Csv
-    read_csv(const std::string &file)
-  {
-    std::ifstream in(file);
-    if (!in)
-      throw std::runtime_error("cannot read " + file);
-    Csv         csv;
-    std::string line, item;
-    std::getline(in, line);
-    std::stringstream h(line);
-    while (std::getline(h, item, ','))
-      csv.header.push_back(item);
-    while (std::getline(in, line))
-      {
-        std::vector<double> row;
-        std::stringstream   r(line);
-        while (std::getline(r, item, ','))
-          row.push_back(std::stod(item));
-        csv.rows.push_back(row);
-      }
-    return csv;
-  }
 
   /// What the test reads off the particles at one time.
   template <int dim>
