@@ -77,7 +77,17 @@ pfem_add_room(contact core meshing)
 pfem_add_room(fem core meshing materials bodies contact)
 pfem_add_room(transfer core fem)
 pfem_add_room(io core meshing fem)
-pfem_add_room(simulator core geometry meshing materials bodies contact fem transfer io)
+pfem_add_room(excavation core meshing materials bodies fem)
+pfem_add_room(postprocess core bodies contact fem)
+pfem_add_room(simulator core geometry meshing materials bodies contact fem
+  transfer io excavation postprocess)
+# The step modules register themselves when their room's library is loaded
+# (PFEM_REGISTER_STEP_MODULE): the libraries of the module rooms must be
+# loaded by everything that runs the loop, though nothing names a symbol of
+# theirs.
+if(TARGET pfem_simulator)
+  target_link_options(pfem_simulator PUBLIC "LINKER:--no-as-needed")
+endif()
 
 if(TARGET pfem_simulator)
   add_executable(pfem ${CMAKE_SOURCE_DIR}/source/main.cc)

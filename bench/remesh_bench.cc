@@ -32,7 +32,7 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 namespace
 {
   double
-  seconds_since(const std::chrono::steady_clock::time_point &start)
+    seconds_since(const std::chrono::steady_clock::time_point &start)
   {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() -
                                          start)
@@ -40,14 +40,14 @@ namespace
   }
 
   double
-  median(std::vector<double> v)
+    median(std::vector<double> v)
   {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
   }
 
   double
-  bare_delaunay(const std::vector<Point<2>> &x)
+    bare_delaunay(const std::vector<Point<2>> &x)
   {
     using Vb  = CGAL::Triangulation_vertex_base_with_info_2<unsigned, Kernel>;
     using Tds = CGAL::Triangulation_data_structure_2<Vb>;
@@ -57,14 +57,14 @@ namespace
       p.emplace_back(Kernel::Point_2(x[i][0], x[i][1]), i);
     const auto start = std::chrono::steady_clock::now();
     CGAL::Delaunay_triangulation_2<Kernel, Tds> t(p.begin(), p.end());
-    const double s = seconds_since(start);
+    const double                                s = seconds_since(start);
     if (t.number_of_faces() == 0)
       std::printf("empty\n");
     return s;
   }
 
   double
-  bare_delaunay(const std::vector<Point<3>> &x)
+    bare_delaunay(const std::vector<Point<3>> &x)
   {
     using Vb  = CGAL::Triangulation_vertex_base_with_info_3<unsigned, Kernel>;
     using Cb  = CGAL::Delaunay_triangulation_cell_base_3<Kernel>;
@@ -75,33 +75,33 @@ namespace
       p.emplace_back(Kernel::Point_3(x[i][0], x[i][1], x[i][2]), i);
     const auto start = std::chrono::steady_clock::now();
     CGAL::Delaunay_triangulation_3<Kernel, Tds> t(p.begin(), p.end());
-    const double s = seconds_since(start);
+    const double                                s = seconds_since(start);
     if (t.number_of_cells() == 0)
       std::printf("empty\n");
     return s;
   }
 
   InitialMesh<2>
-  make_mesh(const double h, const Point<2> &L)
+    make_mesh(const double h, const Point<2> &L)
   {
     return generators::rectangle(Point<2>(), L, h);
   }
   InitialMesh<3>
-  make_mesh(const double h, const Point<3> &L)
+    make_mesh(const double h, const Point<3> &L)
   {
     return generators::box(Point<3>(), L, h);
   }
 
   template <int dim>
   void
-  run(const double h, const unsigned repeats, const Point<dim> &L)
+    run(const double h, const unsigned repeats, const Point<dim> &L)
   {
     const InitialMesh<dim> mesh = make_mesh(h, L);
     ParticleCloud<dim>     cloud;
     for (const auto &v : mesh.vertices)
       cloud.add_particle(v, 0, 0, h);
     std::vector<std::array<unsigned int, dim + 1>> cells = mesh.cells;
-    AlphaShapeMesher<dim> mesher;
+    AlphaShapeMesher<dim>                          mesher;
     compute_alpha_sizes(mesher.from_cells(cloud, cells), cloud);
     // a small deterministic jitter, as after a step of motion
     std::mt19937                           rng(42);
@@ -110,8 +110,8 @@ namespace
       for (unsigned d = 0; d < dim; ++d)
         x[d] += jitter(rng);
 
-    std::vector<double> t_bare, t_mesher, t_fe, t_transfer;
-    types::global_dof_index n_dofs = 0;
+    std::vector<double>     t_bare, t_mesher, t_fe, t_transfer;
+    types::global_dof_index n_dofs  = 0;
     std::size_t             n_cells = 0;
     for (unsigned r = 0; r < repeats; ++r)
       {
@@ -123,17 +123,20 @@ namespace
         FESpace<dim> space(MPI_COMM_WORLD);
         space.reinit(cloud, topology);
         t_fe.push_back(seconds_since(start));
-        start = std::chrono::steady_clock::now();
+        start             = std::chrono::steady_clock::now();
         const auto states = particles_to_integration_points(cloud, space);
         t_transfer.push_back(seconds_since(start));
         n_dofs  = space.n_dofs();
         n_cells = topology.cells.size() + states.size() * 0;
       }
-    const double bare = median(t_bare), m = median(t_mesher),
-                 fe = median(t_fe), tr = median(t_transfer);
+    const double bare = median(t_bare), m = median(t_mesher), fe = median(t_fe),
+                 tr = median(t_transfer);
     std::printf("remesh %dD: %u particles, %zu elements, %u DoFs, median of "
                 "%u\n",
-                dim, cloud.size(), n_cells, static_cast<unsigned>(n_dofs),
+                dim,
+                cloud.size(),
+                n_cells,
+                static_cast<unsigned>(n_dofs),
                 repeats);
     std::printf("  bare CGAL Delaunay          %8.3f s\n", bare);
     std::printf("  pfem mesher (Delaunay+alpha+Box2+classify) %8.3f s\n", m);
@@ -144,10 +147,10 @@ namespace
 } // namespace
 
 int
-main(int argc, char **argv)
+  main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const int dim = argc > 1 ? std::stoi(argv[1]) : 0;
+  const int                        dim = argc > 1 ? std::stoi(argv[1]) : 0;
   if ((dim != 2 && dim != 3) || argc < 4 + dim)
     {
       std::fprintf(stderr,
@@ -161,6 +164,8 @@ main(int argc, char **argv)
   else
     run<3>(h,
            repeats,
-           Point<3>(std::stod(argv[4]), std::stod(argv[5]), std::stod(argv[6])));
+           Point<3>(std::stod(argv[4]),
+                    std::stod(argv[5]),
+                    std::stod(argv[6])));
   return 0;
 }

@@ -43,7 +43,7 @@ namespace
 
   /// deal.II's exception text carries a banner; keep the useful lines.
   std::string
-  clean_message(const std::string &what)
+    clean_message(const std::string &what)
   {
     std::istringstream in(what);
     std::string        line, result;
@@ -92,12 +92,12 @@ namespace
 } // namespace
 
 int
-main(int argc, char **argv)
+  main(int argc, char **argv)
 {
   using namespace dealii;
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const MPI_Comm comm = MPI_COMM_WORLD;
-  const bool     root = Utilities::MPI::this_mpi_process(comm) == 0;
+  const MPI_Comm                   comm = MPI_COMM_WORLD;
+  const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
 
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty())
@@ -200,8 +200,8 @@ main(int argc, char **argv)
           const std::regex  located("^Line <([0-9]+)> of file <[^>]*>: (.*)$");
           std::smatch       match;
           if (std::regex_match(message, match, located))
-            std::cerr << "pfem: error in " << filename << ", line "
-                      << match[1] << ": " << match[2] << "\n";
+            std::cerr << "pfem: error in " << filename << ", line " << match[1]
+                      << ": " << match[2] << "\n";
           else
             std::cerr << "pfem: error in " << filename << ": " << message
                       << "\n";
@@ -224,8 +224,8 @@ main(int argc, char **argv)
           if (line > 0)
             std::cerr << ", line " << line;
           std::cerr << ": entry '" << e.entry << "'"
-                    << (line == 0 ? " (default value)" : "") << ": "
-                    << e.what() << "\n";
+                    << (line == 0 ? " (default value)" : "") << ": " << e.what()
+                    << "\n";
         }
       return 2;
     }

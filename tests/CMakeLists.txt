@@ -3,6 +3,22 @@ add_subdirectory(unit)
 
 # deal.II-harness tests: whole pfem runs (name.prm + name.output) and
 # deal.II-level programs (name.cc + name.output), compared with numdiff.
+# numdiff with pfem's tolerances (tests/numdiff.in): every printed number is
+# compared to 1e-8 relative; the absolute tolerance only forgives numbers
+# that round-off makes nonzero below 1e-12.
+find_program(PFEM_NUMDIFF_REAL NAMES numdiff
+  PATHS /usr/bin /usr/local/bin NO_DEFAULT_PATH)
+if(NOT PFEM_NUMDIFF_REAL)
+  find_program(PFEM_NUMDIFF_REAL NAMES numdiff)
+endif()
+set(PFEM_NUMDIFF_ABSOLUTE 1e-12)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/numdiff.in
+  ${CMAKE_BINARY_DIR}/numdiff-pfem @ONLY
+  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ
+  GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+# the harness reads the cache entry (find_program in deal_ii_pickup_tests)
+set(NUMDIFF_EXECUTABLE ${CMAKE_BINARY_DIR}/numdiff-pfem CACHE FILEPATH
+  "numdiff with pfem's tolerances (tests/numdiff.in)" FORCE)
 set(TEST_TARGET pfem)
 set(TEST_LIBRARIES pfem_simulator)
 if(NOT TARGET pfem)

@@ -13,7 +13,7 @@ namespace pfem
   {
     template <int dim>
     std::string
-    zero_vector()
+      zero_vector()
     {
       return dim == 2 ? "0, 0" : "0, 0, 0";
     }
@@ -21,7 +21,7 @@ namespace pfem
     /// Integral from 0 to t of the ramp min(s / ramp, 1) (1 when ramp = 0),
     /// s: the ramp is linear then constant, so this is the closed form.
     double
-    ramp_integral(const double ramp, const double t)
+      ramp_integral(const double ramp, const double t)
     {
       if (t <= 0.)
         return 0.;
@@ -35,7 +35,7 @@ namespace pfem
     /// "x, y, z" to a unit axis; in 2D it must be along z.
     template <int dim>
     Tensor<1, 3>
-    parse_rotation_axis(const std::string &text, const std::string &entry)
+      parse_rotation_axis(const std::string &text, const std::string &entry)
     {
       Tensor<1, 3> axis = parse_vector<3>(text, entry);
       const double norm = axis.norm();
@@ -52,22 +52,21 @@ namespace pfem
     /// "t0: vx, vy[, vz]; t1: ..." to (time, velocity) pairs.
     template <int dim>
     std::vector<std::pair<double, Tensor<1, dim>>>
-    parse_velocity_schedule(const std::string &text, const std::string &entry)
+      parse_velocity_schedule(const std::string &text, const std::string &entry)
     {
       std::vector<std::pair<double, Tensor<1, dim>>> schedule;
       for (const std::string &item : Utilities::split_string_list(text, ';'))
         {
-          const std::string where =
-            "item " + std::to_string(schedule.size() + 1) + " ('" + item +
-            "'): ";
+          const std::string where = "item " +
+                                    std::to_string(schedule.size() + 1) +
+                                    " ('" + item + "'): ";
           const auto colon = item.find(':');
           if (colon == std::string::npos)
             throw InputError(entry,
                              where + "write each item as 'time: vx, vy" +
                                std::string(dim == 3 ? ", vz" : "") + "'");
-          const std::string time_text =
-            Utilities::trim(item.substr(0, colon));
-          double time = 0.;
+          const std::string time_text = Utilities::trim(item.substr(0, colon));
+          double            time      = 0.;
           try
             {
               std::size_t pos = 0;
@@ -78,8 +77,7 @@ namespace pfem
           catch (const std::exception &)
             {
               throw InputError(entry,
-                               where + "\"" + time_text +
-                                 "\" is not a time");
+                               where + "\"" + time_text + "\" is not a time");
             }
           if (!std::isfinite(time) || time < 0.)
             throw InputError(entry, where + "the times must be >= 0");
@@ -103,7 +101,7 @@ namespace pfem
 
   template <int dim>
   std::string
-  BodyDescription<dim>::source_names()
+    BodyDescription<dim>::source_names()
   {
     return dim == 2 ? "rectangle|disk|annulus|gmsh" :
                       "box|cylinder|sphere|gmsh";
@@ -111,9 +109,11 @@ namespace pfem
 
   template <int dim>
   void
-  BodyDescription<dim>::declare_parameters(ParameterHandler &prm)
+    BodyDescription<dim>::declare_parameters(ParameterHandler &prm)
   {
-    prm.declare_entry("Name", "", Patterns::Anything(),
+    prm.declare_entry("Name",
+                      "",
+                      Patterns::Anything(),
                       "Name of the body, used in messages and output. "
                       "Empty: 'body N'.");
     prm.declare_entry(
@@ -127,38 +127,58 @@ namespace pfem
       "3 y=y0, 4 y=y1; box also 5 z=z0, 6 z=z1; disk/sphere 1; annulus "
       "1 inner, 2 outer; cylinder 1 lateral, 2 bottom, 3 top. Gmsh: the "
       "physical group tags of the boundary facets.");
-    prm.declare_entry("Mesh file", "", Patterns::Anything(),
+    prm.declare_entry("Mesh file",
+                      "",
+                      Patterns::Anything(),
                       "Gmsh mesh (ASCII format 2.2 or 4.1), relative to "
                       "the input file's directory. Used when Geometry = "
                       "gmsh.");
-    prm.declare_entry("Translation", zero_vector<dim>(), Patterns::Anything(),
+    prm.declare_entry("Translation",
+                      zero_vector<dim>(),
+                      Patterns::Anything(),
                       "Shift applied to the Gmsh mesh's nodes, m.");
-    prm.declare_entry("Corner 1", zero_vector<dim>(), Patterns::Anything(),
+    prm.declare_entry("Corner 1",
+                      zero_vector<dim>(),
+                      Patterns::Anything(),
                       "Lower corner of the rectangle / box, m.");
-    prm.declare_entry("Corner 2", dim == 2 ? "1, 1" : "1, 1, 1",
+    prm.declare_entry("Corner 2",
+                      dim == 2 ? "1, 1" : "1, 1, 1",
                       Patterns::Anything(),
                       "Upper corner of the rectangle / box, m.");
-    prm.declare_entry("Center", zero_vector<dim>(), Patterns::Anything(),
+    prm.declare_entry("Center",
+                      zero_vector<dim>(),
+                      Patterns::Anything(),
                       "Center of the disk, annulus or sphere; center of "
                       "the bottom face of the cylinder, m.");
-    prm.declare_entry("Radius", "0.5", Patterns::Double(0.),
+    prm.declare_entry("Radius",
+                      "0.5",
+                      Patterns::Double(0.),
                       "Radius of the disk, sphere or cylinder; outer "
                       "radius of the annulus, m.");
-    prm.declare_entry("Inner radius", "0.25", Patterns::Double(0.),
+    prm.declare_entry("Inner radius",
+                      "0.25",
+                      Patterns::Double(0.),
                       "Inner radius of the annulus, m.");
-    prm.declare_entry("Height", "1", Patterns::Double(0.),
+    prm.declare_entry("Height",
+                      "1",
+                      Patterns::Double(0.),
                       "Height of the cylinder (along z), m.");
-    prm.declare_entry("Spacing", "0.1", Patterns::Double(0.),
+    prm.declare_entry("Spacing",
+                      "0.1",
+                      Patterns::Double(0.),
                       "Particle spacing h of the generators, m. It sets the "
                       "resolution; the alpha size of Eq. (1) is measured "
                       "from the resulting mesh.");
-    prm.declare_entry("Initial velocity", zero_vector<dim>(),
+    prm.declare_entry("Initial velocity",
+                      zero_vector<dim>(),
                       Patterns::Anything(),
                       "Velocity of every particle at t = 0, m/s.");
     prm.enter_subsection("Material");
     MaterialProperties::declare_parameters(prm);
     prm.leave_subsection();
-    prm.declare_entry("Material region", "", Patterns::Anything(),
+    prm.declare_entry("Material region",
+                      "",
+                      Patterns::Anything(),
                       "Region (box(...), ball(...), half-space(...); see "
                       "the boundary conditions' Region) whose particles, "
                       "at t = 0, take the law of subsection 'Region "
@@ -174,19 +194,19 @@ namespace pfem
 
   template <int dim>
   void
-  BodyDescription<dim>::parse_parameters(ParameterHandler  &prm,
-                                         const std::string &path,
-                                         const std::string &input_directory)
+    BodyDescription<dim>::parse_parameters(ParameterHandler  &prm,
+                                           const std::string &path,
+                                           const std::string &input_directory)
   {
     name   = prm.get("Name");
     source = prm.get("Geometry");
     if (name.empty())
       name = path;
-    corner_1         = parse_point<dim>(prm.get("Corner 1"), path + "/Corner 1");
-    corner_2         = parse_point<dim>(prm.get("Corner 2"), path + "/Corner 2");
-    center           = parse_point<dim>(prm.get("Center"), path + "/Center");
-    translation      = parse_vector<dim>(prm.get("Translation"),
-                                    path + "/Translation");
+    corner_1 = parse_point<dim>(prm.get("Corner 1"), path + "/Corner 1");
+    corner_2 = parse_point<dim>(prm.get("Corner 2"), path + "/Corner 2");
+    center   = parse_point<dim>(prm.get("Center"), path + "/Center");
+    translation =
+      parse_vector<dim>(prm.get("Translation"), path + "/Translation");
     initial_velocity = parse_vector<dim>(prm.get("Initial velocity"),
                                          path + "/Initial velocity");
     radius           = prm.get_double("Radius");
@@ -230,7 +250,7 @@ namespace pfem
 
     // The material room writes "Material: entry 'NAME' = VALUE reason";
     // the error names the entry with its full path.
-    auto parse_material = [&](const std::string &subsection,
+    auto parse_material = [&](const std::string  &subsection,
                               MaterialProperties &properties) {
       prm.enter_subsection(subsection);
       try
@@ -250,10 +270,9 @@ namespace pfem
           const auto        close = open == std::string::npos ?
                                       std::string::npos :
                                       what.find("' =", open + 7);
-          const std::string entry =
-            close == std::string::npos ?
-              "Model" :
-              what.substr(open + 7, close - open - 7);
+          const std::string entry = close == std::string::npos ?
+                                      "Model" :
+                                      what.substr(open + 7, close - open - 7);
           const auto        colon = what.find(':');
           const std::string reason =
             close != std::string::npos ?
@@ -286,7 +305,7 @@ namespace pfem
 
   template <>
   InitialMesh<2>
-  BodyDescription<2>::make_initial_mesh() const
+    BodyDescription<2>::make_initial_mesh() const
   {
     if (source == "rectangle")
       return generators::rectangle(corner_1, corner_2, spacing);
@@ -302,7 +321,7 @@ namespace pfem
 
   template <>
   InitialMesh<3>
-  BodyDescription<3>::make_initial_mesh() const
+    BodyDescription<3>::make_initial_mesh() const
   {
     if (source == "box")
       return generators::box(corner_1, corner_2, spacing);
@@ -317,7 +336,7 @@ namespace pfem
   }
 
   unsigned int
-  BoundaryTagRegistry::bit(const unsigned int body, const int tag)
+    BoundaryTagRegistry::bit(const unsigned int body, const int tag)
   {
     const auto key = std::make_pair(body, tag);
     const auto it  = bits.find(key);
@@ -333,7 +352,7 @@ namespace pfem
   }
 
   int
-  BoundaryTagRegistry::find(const unsigned int body, const int tag) const
+    BoundaryTagRegistry::find(const unsigned int body, const int tag) const
   {
     const auto it = bits.find(std::make_pair(body, tag));
     return it == bits.end() ? -1 : static_cast<int>(it->second);
@@ -341,11 +360,11 @@ namespace pfem
 
   template <int dim>
   std::vector<std::array<unsigned int, dim + 1>>
-  add_body_particles(ParticleCloud<dim>         &cloud,
-                     const unsigned int          body_index,
-                     const BodyDescription<dim> &body,
-                     const InitialMesh<dim>     &mesh,
-                     const BoundaryTagRegistry  &registry)
+    add_body_particles(ParticleCloud<dim>         &cloud,
+                       const unsigned int          body_index,
+                       const BodyDescription<dim> &body,
+                       const InitialMesh<dim>     &mesh,
+                       const BoundaryTagRegistry  &registry)
   {
     const unsigned int first = cloud.size();
     cloud.reserve(first + mesh.vertices.size());
@@ -353,7 +372,7 @@ namespace pfem
       {
         const unsigned int i = cloud.add_particle(
           v, body_index, body.material_index(body_index, v), body.spacing);
-        cloud.velocity[i]    = body.initial_velocity;
+        cloud.velocity[i] = body.initial_velocity;
       }
     for (unsigned int f = 0; f < mesh.boundary_faces.size(); ++f)
       {
@@ -373,10 +392,11 @@ namespace pfem
   // ------------------------------------------------------------------
   template <int dim>
   void
-  BoundaryCondition<dim>::declare_parameters(ParameterHandler &prm)
+    BoundaryCondition<dim>::declare_parameters(ParameterHandler &prm)
   {
     prm.declare_entry(
-      "Type", "fixed",
+      "Type",
+      "fixed",
       Patterns::Selection(
         "fixed|displacement|velocity|traction|point load|rigid motion"),
       "fixed: the selected Components do not move; "
@@ -391,49 +411,65 @@ namespace pfem
       "starts at Rotation center and translates with Velocity "
       "schedule (all components are prescribed; the rest of the "
       "body stays free and elastic).");
-    prm.declare_entry("Body", "", Patterns::Anything(),
+    prm.declare_entry("Body",
+                      "",
+                      Patterns::Anything(),
                       "Name or number (1, 2, ...) of the body whose "
                       "particles are selected; empty: all bodies.");
     prm.declare_entry(
-      "Region", "everywhere", Patterns::Anything(),
+      "Region",
+      "everywhere",
+      Patterns::Anything(),
       "Which particles: 'box(x0, y0[, z0]; x1, y1[, z1])', "
       "'ball(cx, cy[, cz]; r)', 'half-space(px, py[, pz]; nx, ny[, nz])' "
       "(points with (x - p).n >= 0), 'everywhere', or 'boundary id(N)': "
       "the particles on the boundary facets with tag N of the body's "
       "initial mesh (needs Body). Geometric regions are tested on the "
       "initial positions, so the set is fixed during the run.");
-    prm.declare_entry("Components", dim == 2 ? "x, y" : "x, y, z",
+    prm.declare_entry("Components",
+                      dim == 2 ? "x, y" : "x, y, z",
                       Patterns::Anything(),
                       "For fixed / displacement / velocity: the prescribed "
                       "components, a list of x, y, z. Rigid motion always "
                       "prescribes all components and ignores this entry.");
-    prm.declare_entry("Value", zero_vector<dim>(), Patterns::Anything(),
+    prm.declare_entry("Value",
+                      zero_vector<dim>(),
+                      Patterns::Anything(),
                       "Vector value: m (displacement), m/s (velocity), Pa "
                       "(traction) or N (point load). Ignored for fixed.");
-    prm.declare_entry("Ramp time", "0", Patterns::Double(0.),
+    prm.declare_entry("Ramp time",
+                      "0",
+                      Patterns::Double(0.),
                       "The value grows linearly from 0 at t = 0 to Value "
                       "at t = Ramp time and stays there; 0: applied at "
                       "once, s. For rigid motion both the angular velocity "
                       "and the translation velocity are multiplied by "
                       "min(t / Ramp time, 1), so the tool starts smoothly.");
-    prm.declare_entry("Angular velocity", "0", Patterns::Double(),
+    prm.declare_entry("Angular velocity",
+                      "0",
+                      Patterns::Double(),
                       "Rigid motion: rotation rate about Rotation axis, "
                       "rpm (revolutions per minute); positive is "
                       "counter-clockwise seen from the tip of the axis "
                       "(right-hand rule).");
-    prm.declare_entry("Rotation axis", "0, 0, 1", Patterns::Anything(),
+    prm.declare_entry("Rotation axis",
+                      "0, 0, 1",
+                      Patterns::Anything(),
                       "Rigid motion: direction of the rotation axis, three "
                       "components in 2D and 3D; it need not be of unit "
                       "length but must not be zero. In 2D the rotation is "
                       "in the plane, about z: the axis must be (0, 0, 1) or "
                       "(0, 0, -1), the sign giving the sense.");
-    prm.declare_entry("Rotation center", zero_vector<dim>(),
+    prm.declare_entry("Rotation center",
+                      zero_vector<dim>(),
                       Patterns::Anything(),
                       "Rigid motion: a point of the rotation axis at t = 0 "
                       "(the centre, which then moves with Velocity "
                       "schedule), m.");
     prm.declare_entry(
-      "Velocity schedule", "", Patterns::Anything(),
+      "Velocity schedule",
+      "",
+      Patterns::Anything(),
       "Rigid motion: translation velocity of the rotation centre, "
       "'t0: vx, vy[, vz]; t1: vx, vy[, vz]; ...': from time tk (s; "
       "strictly increasing, t0 >= 0) on the velocity is (vx, vy[, vz]) "
@@ -444,34 +480,33 @@ namespace pfem
 
   template <int dim>
   void
-  BoundaryCondition<dim>::parse_parameters(
-    ParameterHandler               &prm,
-    const std::string              &path,
-    const std::vector<std::string> &body_names,
-    BoundaryTagRegistry            &registry)
+    BoundaryCondition<dim>::parse_parameters(
+      ParameterHandler               &prm,
+      const std::string              &path,
+      const std::vector<std::string> &body_names,
+      BoundaryTagRegistry            &registry)
   {
-    name                   = path;
-    const std::string kind = prm.get("Type");
-    type = kind == "fixed"        ? ConditionType::fixed :
-           kind == "displacement" ? ConditionType::displacement :
-           kind == "velocity"     ? ConditionType::velocity :
-           kind == "traction"     ? ConditionType::traction :
-           kind == "point load"   ? ConditionType::point_load :
-                                    ConditionType::rigid_motion;
+    name                        = path;
+    const std::string kind      = prm.get("Type");
+    type                        = kind == "fixed" ? ConditionType::fixed :
+                                  kind == "displacement" ? ConditionType::displacement :
+                                  kind == "velocity" ? ConditionType::velocity :
+                                  kind == "traction" ? ConditionType::traction :
+                                  kind == "point load" ? ConditionType::point_load :
+                                                         ConditionType::rigid_motion;
     const std::string body_text = Utilities::trim(prm.get("Body"));
     body                        = numbers::invalid_unsigned_int;
     if (!body_text.empty())
       {
         for (unsigned int b = 0; b < body_names.size(); ++b)
-          if (body_names[b] == body_text ||
-              std::to_string(b + 1) == body_text)
+          if (body_names[b] == body_text || std::to_string(b + 1) == body_text)
             body = b;
         if (body == numbers::invalid_unsigned_int)
           throw InputError(path + "/Body",
                            "no body is called '" + body_text + "'");
       }
     const std::string region_text = Utilities::trim(prm.get("Region"));
-    by_boundary_id = region_text.rfind("boundary id", 0) == 0;
+    by_boundary_id                = region_text.rfind("boundary id", 0) == 0;
     if (by_boundary_id)
       {
         const auto open  = region_text.find('(');
@@ -519,10 +554,9 @@ namespace pfem
     // A rigid motion moves the whole set: a partial one would not be rigid.
     if (type == ConditionType::rigid_motion)
       components.fill(true);
-    if (is_constraint() &&
-        std::none_of(components.begin(), components.end(), [](bool b) {
-          return b;
-        }))
+    if (is_constraint() && std::none_of(components.begin(),
+                                        components.end(),
+                                        [](bool b) { return b; }))
       throw InputError(path + "/Components", "no component is selected");
     value     = parse_vector<dim>(prm.get("Value"), path + "/Value");
     ramp_time = prm.get_double("Ramp time");
@@ -537,7 +571,7 @@ namespace pfem
       {
         angular_velocity =
           prm.get_double("Angular velocity") * 2. * numbers::PI / 60.;
-        rotation_axis = parse_rotation_axis<dim>(prm.get("Rotation axis"),
+        rotation_axis   = parse_rotation_axis<dim>(prm.get("Rotation axis"),
                                                  path + "/Rotation axis");
         rotation_center = parse_point<dim>(prm.get("Rotation center"),
                                            path + "/Rotation center");
@@ -549,7 +583,7 @@ namespace pfem
 
   template <int dim>
   Tensor<1, dim>
-  BoundaryCondition<dim>::value_at(const double t) const
+    BoundaryCondition<dim>::value_at(const double t) const
   {
     if (ramp_time > 0. && t < ramp_time)
       return (t / ramp_time) * value;
@@ -558,7 +592,7 @@ namespace pfem
 
   template <int dim>
   double
-  BoundaryCondition<dim>::ramp_factor(const double t) const
+    BoundaryCondition<dim>::ramp_factor(const double t) const
   {
     if (t <= 0.)
       return ramp_time > 0. ? 0. : 1.;
@@ -569,22 +603,22 @@ namespace pfem
 
   template <int dim>
   double
-  BoundaryCondition<dim>::rigid_motion_angular_velocity(const double t) const
+    BoundaryCondition<dim>::rigid_motion_angular_velocity(const double t) const
   {
     return angular_velocity * ramp_factor(t);
   }
 
   template <int dim>
   double
-  BoundaryCondition<dim>::rigid_motion_angle(const double t) const
+    BoundaryCondition<dim>::rigid_motion_angle(const double t) const
   {
     return angular_velocity * ramp_integral(ramp_time, t);
   }
 
   template <int dim>
   Tensor<1, dim>
-  BoundaryCondition<dim>::rigid_motion_translation_velocity(
-    const double t) const
+    BoundaryCondition<dim>::rigid_motion_translation_velocity(
+      const double t) const
   {
     // The last entry that has started; none: at rest.
     Tensor<1, dim> v;
@@ -596,7 +630,7 @@ namespace pfem
 
   template <int dim>
   Point<dim>
-  BoundaryCondition<dim>::rigid_motion_center(const double t) const
+    BoundaryCondition<dim>::rigid_motion_center(const double t) const
   {
     // Each entry is a constant velocity times the ramp on [t_k, t_k+1):
     // its contribution is v_k times the integral of the ramp over the part
@@ -611,8 +645,7 @@ namespace pfem
         const double end = k + 1 < velocity_schedule.size() ?
                              std::min(t, velocity_schedule[k + 1].first) :
                              t;
-        c += (ramp_integral(ramp_time, end) -
-              ramp_integral(ramp_time, start)) *
+        c += (ramp_integral(ramp_time, end) - ramp_integral(ramp_time, start)) *
              velocity_schedule[k].second;
       }
     return c;
@@ -620,8 +653,8 @@ namespace pfem
 
   template <int dim>
   Tensor<1, dim>
-  BoundaryCondition<dim>::rotate(const Tensor<1, dim> &y,
-                                 const double          phi) const
+    BoundaryCondition<dim>::rotate(const Tensor<1, dim> &y,
+                                   const double          phi) const
   {
     const double   c = std::cos(phi), s = std::sin(phi);
     Tensor<1, dim> r;
@@ -642,9 +675,9 @@ namespace pfem
 
   template <int dim>
   Point<dim>
-  BoundaryCondition<dim>::rigid_motion_position(const Point<dim> &x,
-                                                const double      t,
-                                                const double      t_new) const
+    BoundaryCondition<dim>::rigid_motion_position(const Point<dim> &x,
+                                                  const double      t,
+                                                  const double      t_new) const
   {
     // Through the centre and the angle, not by integrating velocities: the
     // positions of successive steps then compose exactly, and a point on
@@ -656,8 +689,8 @@ namespace pfem
 
   template <int dim>
   Tensor<1, dim>
-  BoundaryCondition<dim>::rigid_motion_velocity(const Point<dim> &x,
-                                                const double      t) const
+    BoundaryCondition<dim>::rigid_motion_velocity(const Point<dim> &x,
+                                                  const double      t) const
   {
     const Tensor<1, dim> r     = x - rigid_motion_center(t);
     const double         omega = rigid_motion_angular_velocity(t);
@@ -675,8 +708,8 @@ namespace pfem
 
   template <int dim>
   bool
-  BoundaryCondition<dim>::selects(const ParticleCloud<dim> &cloud,
-                                  const unsigned int        i) const
+    BoundaryCondition<dim>::selects(const ParticleCloud<dim> &cloud,
+                                    const unsigned int        i) const
   {
     if (body != numbers::invalid_unsigned_int && cloud.body[i] != body)
       return false;
@@ -690,11 +723,15 @@ namespace pfem
   template struct BoundaryCondition<2>;
   template struct BoundaryCondition<3>;
   template std::vector<std::array<unsigned int, 3>>
-  add_body_particles(ParticleCloud<2> &, const unsigned int,
-                     const BodyDescription<2> &, const InitialMesh<2> &,
-                     const BoundaryTagRegistry &);
+    add_body_particles(ParticleCloud<2> &,
+                       const unsigned int,
+                       const BodyDescription<2> &,
+                       const InitialMesh<2> &,
+                       const BoundaryTagRegistry &);
   template std::vector<std::array<unsigned int, 4>>
-  add_body_particles(ParticleCloud<3> &, const unsigned int,
-                     const BodyDescription<3> &, const InitialMesh<3> &,
-                     const BoundaryTagRegistry &);
+    add_body_particles(ParticleCloud<3> &,
+                       const unsigned int,
+                       const BodyDescription<3> &,
+                       const InitialMesh<3> &,
+                       const BoundaryTagRegistry &);
 } // namespace pfem

@@ -336,6 +336,16 @@ namespace pfem
     std::vector<ContactElement<dim>> result;
     if (!parameters.enabled)
       return result;
+    // the stick memory of the last step (none before the first update)
+    const std::vector<std::uint8_t>   *memory_status   = nullptr;
+    const std::vector<Tensor<1, dim>> *memory_traction = nullptr;
+    if (cloud.fields.has(ContactFields<dim>::status_name))
+      {
+        memory_status = &cloud.fields.template get<std::uint8_t>(
+          ContactFields<dim>::status_name);
+        memory_traction = &cloud.fields.template get<Tensor<1, dim>>(
+          ContactFields<dim>::traction_name);
+      }
 
     // Surface connectivity for Box 3 step 2: pairs of particles joined by
     // an edge of a free-surface facet of this mesh.
@@ -476,15 +486,14 @@ namespace pfem
       // side A's view here), and whether they were slipping.
       Tensor<1, dim> t;
       unsigned int   n_memory = 0, n_slip = 0;
-      for (unsigned int k = 0; k <= dim; ++k)
+      for (unsigned int k = 0; k <= dim && memory_status != nullptr; ++k)
         {
           const unsigned int p = cell[k];
-          if (cloud.contact_status[p] == ContactStatus::open)
+          if ((*memory_status)[p] == ContactStatus::open)
             continue;
-          t +=
-            side_b[k] ? -cloud.contact_traction[p] : cloud.contact_traction[p];
+          t += side_b[k] ? -(*memory_traction)[p] : (*memory_traction)[p];
           ++n_memory;
-          if (cloud.contact_status[p] == ContactStatus::slip)
+          if ((*memory_status)[p] == ContactStatus::slip)
             ++n_slip;
         }
       if (n_memory > 0)
@@ -637,6 +646,13 @@ namespace pfem
       return r; // Eq. (8): no penetration of the prior gap, no stress
 
     r.pressure = -sigma;
+    // Eq. (11): psi = K/2 (ln J)^2 on the volume a g^ of the element (within
+    // the range of the logarithm; beyond it the energy is not reported)
+    {
+      const double j = std::max(J, minimum_jacobian);
+      r.energy =
+        e.area * e.prior_gap * 0.5 * e.bulk_modulus * std::log(j) * std::log(j);
+    }
     // Eq. (14): f_I = a w_I sigma_c n; tangent a w_I w_J / g^ sigma' n n
     for (unsigned int k = 0; k <= dim; ++k)
       r.force[k] = (e.area * e.share[k] * sigma) * nn;
@@ -737,10 +753,11 @@ namespace pfem
     std::vector<double>         weight(n, 0.);
     std::vector<Tensor<1, dim>> traction(n), velocity(n);
     std::vector<std::uint8_t>   status(n, ContactStatus::open);
+    ContactFields<dim>          fields(cloud);
     for (unsigned int p = 0; p < n; ++p)
       {
-        cloud.contact_normal_force[p]     = Tensor<1, dim>();
-        cloud.contact_tangential_force[p] = Tensor<1, dim>();
+        fields.normal_force[p]     = Tensor<1, dim>();
+        fields.tangential_force[p] = Tensor<1, dim>();
       }
     for (const auto &e : elements)
       {
@@ -758,9 +775,8 @@ namespace pfem
             // the force acting on the particle is minus the internal force
             const Tensor<1, dim> normal_part =
               (-e.area * e.share[k] * -r.pressure) * e.normal;
-            cloud.contact_normal_force[p] += normal_part;
-            cloud.contact_tangential_force[p] -=
-              (e.area * e.share[k]) * r.traction;
+            fields.normal_force[p] += normal_part;
+            fields.tangential_force[p] -= (e.area * e.share[k]) * r.traction;
             summary.body_force[cloud.body[p]] -= r.force[k];
             const double w = e.area * std::abs(e.share[k]);
             weight[p] += w;
@@ -771,23 +787,82 @@ namespace pfem
       }
     for (unsigned int p = 0; p < n; ++p)
       {
-        cloud.contact_status[p] = status[p];
+        fields.status[p] = status[p];
         if (weight[p] > 0.)
           {
-            cloud.contact_traction[p] = traction[p] / weight[p];
-            cloud.sliding_velocity[p] = velocity[p] / weight[p];
+            fields.traction[p]         = traction[p] / weight[p];
+            fields.sliding_velocity[p] = velocity[p] / weight[p];
             // Eq. (9): the length of the relative tangential path
-            cloud.sliding_distance[p] += cloud.sliding_velocity[p].norm() * dt;
+            fields.sliding_distance[p] +=
+              fields.sliding_velocity[p].norm() * dt;
           }
         else
           {
-            cloud.contact_traction[p] = Tensor<1, dim>();
-            cloud.sliding_velocity[p] = Tensor<1, dim>();
+            fields.traction[p]         = Tensor<1, dim>();
+            fields.sliding_velocity[p] = Tensor<1, dim>();
           }
       }
     return summary;
   }
 
+  namespace
+  {
+    ParticleFieldDescription
+      contact_field(const char       *name,
+                    const OnInsertion on_insertion,
+                    const bool        output    = true,
+                    const bool        magnitude = false)
+    {
+      ParticleFieldDescription d;
+      d.name             = name;
+      d.owner            = "contact";
+      d.on_insertion     = on_insertion;
+      d.output           = output;
+      d.output_magnitude = magnitude;
+      return d;
+    }
+  } // namespace
+
+  // The declaration order is the order of the VTU arrays.
+  template <int dim>
+  ContactFields<dim>::ContactFields(ParticleCloud<dim> &cloud)
+      : normal_force(cloud.template declare_field<Tensor<1, dim>>(
+          contact_field(normal_force_name, OnInsertion::zero, true, true)))
+      , tangential_force(cloud.template declare_field<Tensor<1, dim>>(
+          contact_field(tangential_force_name, OnInsertion::zero)))
+      , sliding_velocity(cloud.template declare_field<Tensor<1, dim>>(
+          contact_field(sliding_velocity_name, OnInsertion::zero)))
+      // an inserted particle continues its parents' stick memory and path
+      , traction(cloud.template declare_field<Tensor<1, dim>>(
+          contact_field(traction_name, OnInsertion::interpolate, false)))
+      , sliding_distance(cloud.template declare_field<double>(
+          contact_field(sliding_distance_name, OnInsertion::interpolate)))
+      , status(cloud.template declare_field<std::uint8_t>(
+          contact_field(status_name, OnInsertion::zero)))
+  {
+  }
+
+  template <int dim>
+  ContactFieldsView<dim>::ContactFieldsView(const ParticleCloud<dim> &cloud)
+      : normal_force(cloud.fields.template get<Tensor<1, dim>>(
+          ContactFields<dim>::normal_force_name))
+      , tangential_force(cloud.fields.template get<Tensor<1, dim>>(
+          ContactFields<dim>::tangential_force_name))
+      , sliding_velocity(cloud.fields.template get<Tensor<1, dim>>(
+          ContactFields<dim>::sliding_velocity_name))
+      , traction(cloud.fields.template get<Tensor<1, dim>>(
+          ContactFields<dim>::traction_name))
+      , sliding_distance(cloud.fields.template get<double>(
+          ContactFields<dim>::sliding_distance_name))
+      , status(cloud.fields.template get<std::uint8_t>(
+          ContactFields<dim>::status_name))
+  {
+  }
+
+  template struct ContactFieldsView<2>;
+  template struct ContactFieldsView<3>;
+  template struct ContactFields<2>;
+  template struct ContactFields<3>;
   template class Contact<2>;
   template class Contact<3>;
   template struct ContactElement<2>;

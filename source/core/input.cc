@@ -11,13 +11,13 @@ namespace pfem
   namespace
   {
     std::string
-    trim(const std::string &s)
+      trim(const std::string &s)
     {
       return Utilities::trim(s);
     }
 
     std::vector<std::string>
-    split_path(const std::string &path)
+      split_path(const std::string &path)
     {
       std::vector<std::string> parts;
       std::string              part;
@@ -32,7 +32,7 @@ namespace pfem
     /// `match(current subsection path, line)` holds; 0 if none.
     template <typename Match>
     unsigned int
-    find_line(const std::string &filename, const Match &match)
+      find_line(const std::string &filename, const Match &match)
     {
       std::ifstream in(filename);
       if (!in)
@@ -59,28 +59,25 @@ namespace pfem
   } // namespace
 
   unsigned int
-  find_entry_line(const std::string &filename, const std::string &path)
+    find_entry_line(const std::string &filename, const std::string &path)
   {
     const std::vector<std::string> wanted = split_path(path);
     if (wanted.empty())
       return 0;
-    return find_line(filename,
-                     [&](const std::vector<std::string> &current,
-                         const std::string              &line) {
-                       if (line.rfind("set ", 0) != 0 ||
-                           current.size() + 1 != wanted.size() ||
-                           !std::equal(current.begin(),
-                                       current.end(),
-                                       wanted.begin()))
-                         return false;
-                       const auto eq = line.find('=');
-                       return eq != std::string::npos &&
-                              trim(line.substr(4, eq - 4)) == wanted.back();
-                     });
+    return find_line(
+      filename,
+      [&](const std::vector<std::string> &current, const std::string &line) {
+        if (line.rfind("set ", 0) != 0 || current.size() + 1 != wanted.size() ||
+            !std::equal(current.begin(), current.end(), wanted.begin()))
+          return false;
+        const auto eq = line.find('=');
+        return eq != std::string::npos &&
+               trim(line.substr(4, eq - 4)) == wanted.back();
+      });
   }
 
   unsigned int
-  find_subsection_line(const std::string &filename, const std::string &path)
+    find_subsection_line(const std::string &filename, const std::string &path)
   {
     const std::vector<std::string> wanted = split_path(path);
     return find_line(filename,
@@ -93,7 +90,7 @@ namespace pfem
 
   template <int dim>
   Tensor<1, dim>
-  parse_vector(const std::string &text, const std::string &entry)
+    parse_vector(const std::string &text, const std::string &entry)
   {
     const std::vector<std::string> parts =
       Utilities::split_string_list(text, ',');
@@ -113,16 +110,15 @@ namespace pfem
           }
         catch (const std::exception &)
           {
-            throw InputError(entry,
-                             "\"" + parts[d] + "\" is not a number");
+            throw InputError(entry, "\"" + parts[d] + "\" is not a number");
           }
       }
     return v;
   }
 
   std::string
-  entry_path(const std::vector<std::string> &subsections,
-             const std::string              &entry)
+    entry_path(const std::vector<std::string> &subsections,
+               const std::string              &entry)
   {
     std::string path;
     for (const auto &s : subsections)
@@ -131,7 +127,7 @@ namespace pfem
   }
 
   template Tensor<1, 2>
-  parse_vector<2>(const std::string &, const std::string &);
+    parse_vector<2>(const std::string &, const std::string &);
   template Tensor<1, 3>
-  parse_vector<3>(const std::string &, const std::string &);
+    parse_vector<3>(const std::string &, const std::string &);
 } // namespace pfem

@@ -6,10 +6,22 @@ namespace pfem
 {
   template <int dim>
   unsigned int
-  ParticleCloud<dim>::add_particle(const Point<dim> &x,
-                                   const unsigned int body_id,
-                                   const unsigned int material_id,
-                                   const double       h)
+    ParticleCloud<dim>::add_particle(const Point<dim>  &x,
+                                     const unsigned int body_id,
+                                     const unsigned int material_id,
+                                     const double       h)
+  {
+    const unsigned int i = add_core_particle(x, body_id, material_id, h);
+    fields.push_zero();
+    return i;
+  }
+
+  template <int dim>
+  unsigned int
+    ParticleCloud<dim>::add_core_particle(const Point<dim>  &x,
+                                          const unsigned int body_id,
+                                          const unsigned int material_id,
+                                          const double       h)
   {
     position.push_back(x);
     initial_position.push_back(x);
@@ -27,20 +39,14 @@ namespace pfem
     alpha_size.push_back(h);
     normal.emplace_back();
     flags.push_back(0u);
-    contact_normal_force.emplace_back();
-    contact_tangential_force.emplace_back();
-    sliding_velocity.emplace_back();
-    contact_traction.emplace_back();
-    sliding_distance.push_back(0.);
-    contact_status.push_back(0u);
     return size() - 1;
   }
 
   template <int dim>
   unsigned int
-  ParticleCloud<dim>::add_interpolated_particle(
-    const std::vector<unsigned int> &parents,
-    const std::vector<double>       &weights)
+    ParticleCloud<dim>::add_interpolated_particle(
+      const std::vector<unsigned int> &parents,
+      const std::vector<double>       &weights)
   {
     Assert(!parents.empty() && parents.size() == weights.size(),
            ExcMessage("interpolation needs one weight per parent"));
@@ -48,9 +54,10 @@ namespace pfem
     Point<dim>         x;
     for (unsigned int k = 0; k < parents.size(); ++k)
       x += weights[k] * position[parents[k]];
-    const unsigned int i = add_particle(x, body[p0], material[p0], 0.);
+    const unsigned int i = add_core_particle(x, body[p0], material[p0], 0.);
+    fields.push_combination(parents, weights);
     // push_back above may have reallocated: index only from here on.
-    initial_position[i] = Point<dim>();
+    initial_position[i]     = Point<dim>();
     deformation_gradient[i] = Tensor<2, dim>();
     for (unsigned int k = 0; k < parents.size(); ++k)
       {
@@ -66,8 +73,6 @@ namespace pfem
         for (unsigned int q = 0; q < n_internal_variables; ++q)
           internal[i][q] += w * internal[p][q];
         alpha_size[i] += w * alpha_size[p];
-        contact_traction[i] += w * contact_traction[p];
-        sliding_distance[i] += w * sliding_distance[p];
       }
     boundary_mask[i] = 0u;
     flags[i]         = ParticleFlags::inserted;
@@ -78,7 +83,7 @@ namespace pfem
   {
     template <typename T>
     void
-    compact(std::vector<T> &v, const std::vector<bool> &remove)
+      compact(std::vector<T> &v, const std::vector<bool> &remove)
     {
       std::size_t j = 0;
       for (std::size_t i = 0; i < v.size(); ++i)
@@ -94,7 +99,7 @@ namespace pfem
 
   template <int dim>
   void
-  ParticleCloud<dim>::remove_particles(const std::vector<bool> &remove)
+    ParticleCloud<dim>::remove_particles(const std::vector<bool> &remove)
   {
     AssertDimension(remove.size(), size());
     compact(position, remove);
@@ -113,17 +118,12 @@ namespace pfem
     compact(alpha_size, remove);
     compact(normal, remove);
     compact(flags, remove);
-    compact(contact_normal_force, remove);
-    compact(contact_tangential_force, remove);
-    compact(sliding_velocity, remove);
-    compact(contact_traction, remove);
-    compact(sliding_distance, remove);
-    compact(contact_status, remove);
+    fields.compact(remove);
   }
 
   template <int dim>
   void
-  ParticleCloud<dim>::reserve(const unsigned int n)
+    ParticleCloud<dim>::reserve(const unsigned int n)
   {
     position.reserve(n);
     initial_position.reserve(n);
@@ -141,24 +141,19 @@ namespace pfem
     alpha_size.reserve(n);
     normal.reserve(n);
     flags.reserve(n);
-    contact_normal_force.reserve(n);
-    contact_tangential_force.reserve(n);
-    sliding_velocity.reserve(n);
-    contact_traction.reserve(n);
-    sliding_distance.reserve(n);
-    contact_status.reserve(n);
+    fields.reserve(n);
   }
 
   template <int dim>
   void
-  ParticleCloud<dim>::clear()
+    ParticleCloud<dim>::clear()
   {
     *this = ParticleCloud<dim>();
   }
 
   template <int dim>
   bool
-  ParticleCloud<dim>::is_consistent() const
+    ParticleCloud<dim>::is_consistent() const
   {
     const std::size_t n = position.size();
     return initial_position.size() == n && displacement.size() == n &&
@@ -168,10 +163,7 @@ namespace pfem
            body.size() == n && material.size() == n &&
            boundary_mask.size() == n && id.size() == n &&
            alpha_size.size() == n && normal.size() == n && flags.size() == n &&
-           contact_normal_force.size() == n &&
-           contact_tangential_force.size() == n &&
-           sliding_velocity.size() == n && contact_traction.size() == n &&
-           sliding_distance.size() == n && contact_status.size() == n;
+           fields.all_of_size(n);
   }
 
   template class ParticleCloud<2>;

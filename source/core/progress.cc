@@ -7,13 +7,14 @@
 namespace pfem
 {
   Progress::Progress(const double start, const double end)
-    : start_time(start)
-    , end_time(end)
-    , wall_start(std::chrono::steady_clock::now())
-  {}
+      : start_time(start)
+      , end_time(end)
+      , wall_start(std::chrono::steady_clock::now())
+  {
+  }
 
   std::string
-  Progress::format_duration(const double seconds)
+    Progress::format_duration(const double seconds)
   {
     const long s = std::lround(std::max(0., seconds));
     char       buffer[32];
@@ -27,12 +28,12 @@ namespace pfem
   }
 
   std::string
-  Progress::line(const unsigned int step,
-                 const double       time,
-                 const double       dt,
-                 const unsigned int newton_iterations,
-                 const StepTimings &t,
-                 const bool         with_timings) const
+    Progress::line(const unsigned int step,
+                   const double       time,
+                   const double       dt,
+                   const unsigned int newton_iterations,
+                   const StepTimings &t,
+                   const bool         with_timings) const
   {
     const double span = end_time - start_time;
     const double done =

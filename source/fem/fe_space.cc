@@ -11,15 +11,16 @@ namespace pfem
 {
   template <int dim>
   FESpace<dim>::FESpace(const MPI_Comm comm)
-    : comm(comm)
-    , triangulation(comm,
-                    Triangulation<dim>::none,
-                    /*allow_artificial_cells=*/false,
-                    parallel::shared::Triangulation<dim>::partition_metis)
-    , fe(FE_SimplexP<dim>(1), dim)
-    , mapping(FE_SimplexP<dim>(1))
-    , quadrature(1)
-  {}
+      : comm(comm)
+      , triangulation(comm,
+                      Triangulation<dim>::none,
+                      /*allow_artificial_cells=*/false,
+                      parallel::shared::Triangulation<dim>::partition_metis)
+      , fe(FE_SimplexP<dim>(1), dim)
+      , mapping(FE_SimplexP<dim>(1))
+      , quadrature(1)
+  {
+  }
 
   template <int dim>
   FESpace<dim>::~FESpace()
@@ -29,8 +30,8 @@ namespace pfem
 
   template <int dim>
   void
-  FESpace<dim>::reinit(const ParticleCloud<dim> &cloud,
-                       const MeshTopology<dim>  &topology)
+    FESpace<dim>::reinit(const ParticleCloud<dim> &cloud,
+                         const MeshTopology<dim>  &topology)
   {
     if (topology.cells.empty())
       throw std::runtime_error("the mesh has no body element: every "
@@ -60,7 +61,7 @@ namespace pfem
     // assembly and the solvers cache friendly. The Delaunay elements come
     // in CGAL's storage order, which costs 1.5x in assembly and solve on
     // 400k DoFs (bench/run.sh).
-    const unsigned int n_cells = topology.cells.size();
+    const unsigned int        n_cells = topology.cells.size();
     std::vector<unsigned int> order(n_cells);
     {
       Point<dim> lo = vertices[0], hi = vertices[0];
@@ -71,7 +72,7 @@ namespace pfem
             hi[d] = std::max(hi[d], x[d]);
           }
       // 21 bits per axis fit three axes in 64 bits.
-      constexpr unsigned int bits = 21;
+      constexpr unsigned int     bits = 21;
       std::vector<std::uint64_t> key(n_cells);
       for (unsigned int c = 0; c < n_cells; ++c)
         {
@@ -94,7 +95,8 @@ namespace pfem
         }
       for (unsigned int c = 0; c < n_cells; ++c)
         order[c] = c;
-      std::stable_sort(order.begin(), order.end(),
+      std::stable_sort(order.begin(),
+                       order.end(),
                        [&](unsigned int a, unsigned int b) {
                          return key[a] < key[b];
                        });
@@ -118,7 +120,8 @@ namespace pfem
       {
         const unsigned int c = cell->active_cell_index();
         cell_to_topology[c]  = order[c];
-        std::array<unsigned int, dim + 1> mine, given = topology.cells[order[c]];
+        std::array<unsigned int, dim + 1> mine,
+          given = topology.cells[order[c]];
         for (unsigned int v = 0; v < dim + 1; ++v)
           mine[v] = vertex_to_particle[cell->vertex_index(v)];
         cell_particles[c] = mine;
@@ -145,8 +148,8 @@ namespace pfem
         const auto &particles = cell_particles[cell->active_cell_index()];
         for (unsigned int i = 0; i < dofs.size(); ++i)
           {
-            const auto ci = fe.system_to_component_index(i);
-            const unsigned int p = particles[ci.second];
+            const auto         ci      = fe.system_to_component_index(i);
+            const unsigned int p       = particles[ci.second];
             particle_dofs[p][ci.first] = dofs[i];
             dof_to_particle[dofs[i]]   = {p, ci.first};
           }

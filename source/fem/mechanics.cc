@@ -28,26 +28,34 @@
 namespace pfem
 {
   void
-  TimeIntegrationParameters::declare_parameters(ParameterHandler &prm)
+    TimeIntegrationParameters::declare_parameters(ParameterHandler &prm)
   {
-    prm.declare_entry("Quasi-static", "false", Patterns::Bool(),
+    prm.declare_entry("Quasi-static",
+                      "false",
+                      Patterns::Bool(),
                       "Drop inertia and damping: each step is a static "
                       "equilibrium under the loads at its end time "
                       "(use Ramp time on the loads).");
-    prm.declare_entry("Bossak alpha", "0", Patterns::Double(-1. / 3., 0.),
+    prm.declare_entry("Bossak alpha",
+                      "0",
+                      Patterns::Double(-1. / 3., 0.),
                       "Bossak-alpha parameter in [-1/3, 0]. When it is not "
                       "zero, Newmark beta and gamma are taken as "
                       "beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha "
                       "(numerical damping of high frequencies).");
-    prm.declare_entry("Newmark beta", "0.25", Patterns::Double(0., 0.5),
+    prm.declare_entry("Newmark beta",
+                      "0.25",
+                      Patterns::Double(0., 0.5),
                       "Newmark beta (0.25: trapezoidal rule, energy "
                       "conserving for linear problems).");
-    prm.declare_entry("Newmark gamma", "0.5", Patterns::Double(0., 1.),
+    prm.declare_entry("Newmark gamma",
+                      "0.5",
+                      Patterns::Double(0., 1.),
                       "Newmark gamma (0.5: no numerical damping).");
   }
 
   void
-  TimeIntegrationParameters::parse_parameters(ParameterHandler &prm)
+    TimeIntegrationParameters::parse_parameters(ParameterHandler &prm)
   {
     quasi_static = prm.get_bool("Quasi-static");
     bossak_alpha = prm.get_double("Bossak alpha");
@@ -63,35 +71,45 @@ namespace pfem
   }
 
   void
-  NewtonParameters::declare_parameters(ParameterHandler &prm)
+    NewtonParameters::declare_parameters(ParameterHandler &prm)
   {
-    prm.declare_entry("Maximum iterations", "25", Patterns::Integer(1),
+    prm.declare_entry("Maximum iterations",
+                      "25",
+                      Patterns::Integer(1),
                       "Newton iterations before the step is declared "
                       "failed and retried with half the time step.");
-    prm.declare_entry("Residual tolerance", "1e-8", Patterns::Double(0.),
+    prm.declare_entry("Residual tolerance",
+                      "1e-8",
+                      Patterns::Double(0.),
                       "Converged when |residual| <= this * reference, the "
                       "reference being the larger of the first residual of "
                       "the step and the norm of the external forces.");
-    prm.declare_entry("Displacement tolerance", "1e-8", Patterns::Double(0.),
+    prm.declare_entry("Displacement tolerance",
+                      "1e-8",
+                      Patterns::Double(0.),
                       "... and |correction| <= this * |displacement "
                       "increment of the step|. A residual 1000 times below "
                       "its tolerance is accepted without this test.");
-    prm.declare_entry("Linear solver", "direct",
+    prm.declare_entry("Linear solver",
+                      "direct",
                       Patterns::Selection("direct|cg-amg"),
                       "direct: sparse LU (Trilinos Amesos KLU), robust; "
                       "cg-amg: conjugate gradients preconditioned by "
                       "Trilinos ML algebraic multigrid with the rigid-body "
                       "modes as near-null space, for large 3D problems.");
-    prm.declare_entry("Linear tolerance", "1e-10", Patterns::Double(0.),
+    prm.declare_entry("Linear tolerance",
+                      "1e-10",
+                      Patterns::Double(0.),
                       "Relative residual reduction of the iterative "
                       "solver.");
-    prm.declare_entry("Linear maximum iterations", "2000",
+    prm.declare_entry("Linear maximum iterations",
+                      "2000",
                       Patterns::Integer(1),
                       "Iterations of the iterative solver.");
   }
 
   void
-  NewtonParameters::parse_parameters(ParameterHandler &prm)
+    NewtonParameters::parse_parameters(ParameterHandler &prm)
   {
     max_iterations         = prm.get_integer("Maximum iterations");
     residual_tolerance     = prm.get_double("Residual tolerance");
@@ -111,13 +129,14 @@ namespace pfem
     const TimeIntegrationParameters                   &time,
     const NewtonParameters                            &newton,
     const Tensor<1, dim>                              &gravity)
-    : comm(comm)
-    , materials(materials)
-    , conditions(conditions)
-    , time_parameters(time)
-    , newton(newton)
-    , gravity(gravity)
-  {}
+      : comm(comm)
+      , materials(materials)
+      , conditions(conditions)
+      , time_parameters(time)
+      , newton(newton)
+      , gravity(gravity)
+  {
+  }
 
   namespace
   {
@@ -138,18 +157,18 @@ namespace pfem
       std::vector<ElementGeometry<dim>> geometry; // per active cell
       std::vector<bool>                 owned;    // per active cell
       std::vector<std::vector<types::global_dof_index>> cell_dofs;
-      AffineConstraints<double>         constraints; // homogeneous
-      std::vector<double>               prescribed_value; // per DoF
-      std::vector<bool>                 prescribed;       // per DoF
-      Vector<double>                    loads;            // per DoF, N
-      TrilinosWrappers::SparseMatrix    matrix;
-      TrilinosWrappers::MPI::Vector     rhs, solution;
+      AffineConstraints<double>      constraints;      // homogeneous
+      std::vector<double>            prescribed_value; // per DoF
+      std::vector<bool>              prescribed;       // per DoF
+      Vector<double>                 loads;            // per DoF, N
+      TrilinosWrappers::SparseMatrix matrix;
+      TrilinosWrappers::MPI::Vector  rhs, solution;
     };
 
     /// Volume of a simplex from its vertices.
     template <int dim>
     double
-    face_measure(const std::array<Point<dim>, dim> &x)
+      face_measure(const std::array<Point<dim>, dim> &x)
     {
       if constexpr (dim == 2)
         return (x[1] - x[0]).norm();
@@ -160,22 +179,22 @@ namespace pfem
     /// Rigid-body modes of the DoFs owned by this rank, for ML.
     template <int dim>
     void
-    set_rigid_body_modes(const FESpace<dim>                    &space,
-                         const ParticleCloud<dim>              &cloud,
-                         const TrilinosWrappers::SparseMatrix  &matrix,
-                         Teuchos::ParameterList                &list,
-                         std::unique_ptr<Epetra_MultiVector>   &modes)
+      set_rigid_body_modes(const FESpace<dim>                   &space,
+                           const ParticleCloud<dim>             &cloud,
+                           const TrilinosWrappers::SparseMatrix &matrix,
+                           Teuchos::ParameterList               &list,
+                           std::unique_ptr<Epetra_MultiVector>  &modes)
     {
       const unsigned int n_modes = dim == 2 ? 3 : 6;
-      modes = std::make_unique<Epetra_MultiVector>(
+      modes                      = std::make_unique<Epetra_MultiVector>(
         matrix.trilinos_matrix().DomainMap(), n_modes);
       const IndexSet &owned = space.locally_owned_dofs;
       unsigned int    local = 0;
       for (const auto dof : owned)
         {
-          const auto       pc = space.dof_to_particle[dof];
-          const auto      &x  = cloud.position[pc.first];
-          const unsigned   c  = pc.second;
+          const auto     pc = space.dof_to_particle[dof];
+          const auto    &x  = cloud.position[pc.first];
+          const unsigned c  = pc.second;
           // translations
           for (unsigned int m = 0; m < dim; ++m)
             (*modes)[m][local] = (m == c) ? 1. : 0.;
@@ -201,19 +220,20 @@ namespace pfem
 
     template <int dim>
     void
-    solve_linear_system(const NewtonParameters               &newton,
-                        const FESpace<dim>                   &space,
-                        const ParticleCloud<dim>             &cloud,
-                        TrilinosWrappers::SparseMatrix       &matrix,
-                        TrilinosWrappers::MPI::Vector        &x,
-                        const TrilinosWrappers::MPI::Vector  &b)
+      solve_linear_system(const NewtonParameters              &newton,
+                          const FESpace<dim>                  &space,
+                          const ParticleCloud<dim>            &cloud,
+                          TrilinosWrappers::SparseMatrix      &matrix,
+                          TrilinosWrappers::MPI::Vector       &x,
+                          const TrilinosWrappers::MPI::Vector &b)
     {
       if (newton.linear_solver == "direct")
         {
-          SolverControl                 control(1, 0);
+          SolverControl                  control(1, 0);
           TrilinosWrappers::SolverDirect solver(
-            control, TrilinosWrappers::SolverDirect::AdditionalData(
-                       false, "Amesos_Klu"));
+            control,
+            TrilinosWrappers::SolverDirect::AdditionalData(false,
+                                                           "Amesos_Klu"));
           solver.solve(matrix, x, b);
         }
       else
@@ -240,29 +260,36 @@ namespace pfem
 
   template <int dim>
   StepResult<dim>
-  MechanicsSolver<dim>::solve_step(
-    const ParticleCloud<dim>                   &cloud,
-    const MeshTopology<dim>                    &topology,
-    const FESpace<dim>                         &space,
-    const std::vector<MaterialPointState<dim>> &old_states,
-    const double                                time,
-    const double                                dt,
-    const std::vector<ContactElement<dim>>     &contact,
-    const unsigned int                          active_set_iterations) const
+    MechanicsSolver<dim>::solve_step(
+      const ParticleCloud<dim>                   &cloud,
+      const MeshTopology<dim>                    &topology,
+      const FESpace<dim>                         &space,
+      const std::vector<MaterialPointState<dim>> &old_states,
+      const double                                time,
+      const double                                dt,
+      const std::vector<ContactElement<dim>>     &contact,
+      const unsigned int                          active_set_iterations) const
   {
-    return do_solve(cloud, topology, space, old_states, time, dt, false,
-                    contact, active_set_iterations);
+    return do_solve(cloud,
+                    topology,
+                    space,
+                    old_states,
+                    time,
+                    dt,
+                    false,
+                    contact,
+                    active_set_iterations);
   }
 
   template <int dim>
   StepResult<dim>
-  MechanicsSolver<dim>::initial_state(
-    const ParticleCloud<dim>                   &cloud,
-    const MeshTopology<dim>                    &topology,
-    const FESpace<dim>                         &space,
-    const std::vector<MaterialPointState<dim>> &states,
-    const double                                time,
-    const std::vector<ContactElement<dim>>     &contact) const
+    MechanicsSolver<dim>::initial_state(
+      const ParticleCloud<dim>                   &cloud,
+      const MeshTopology<dim>                    &topology,
+      const FESpace<dim>                         &space,
+      const std::vector<MaterialPointState<dim>> &states,
+      const double                                time,
+      const std::vector<ContactElement<dim>>     &contact) const
   {
     // Bodies that start inside each other's prior gap are pushed apart
     // from t = 0: the contact forces of the initial state enter f_int.
@@ -282,24 +309,24 @@ namespace pfem
    */
   template <int dim>
   StepResult<dim>
-  MechanicsSolver<dim>::do_solve(
-    const ParticleCloud<dim>                   &cloud,
-    const MeshTopology<dim>                    &topology,
-    const FESpace<dim>                         &space,
-    const std::vector<MaterialPointState<dim>> &old_states,
-    const double                                time,
-    const double                                dt,
-    const bool                                  initial,
-    const std::vector<ContactElement<dim>>     &contact,
-    const unsigned int                          active_set_iterations) const
+    MechanicsSolver<dim>::do_solve(
+      const ParticleCloud<dim>                   &cloud,
+      const MeshTopology<dim>                    &topology,
+      const FESpace<dim>                         &space,
+      const std::vector<MaterialPointState<dim>> &old_states,
+      const double                                time,
+      const double                                dt,
+      const bool                                  initial,
+      const std::vector<ContactElement<dim>>     &contact,
+      const unsigned int                          active_set_iterations) const
   {
-    StepResult<dim> result;
-    StepSetup<dim>  s;
-    const unsigned int n_cells = space.triangulation.n_active_cells();
+    StepResult<dim>    result;
+    StepSetup<dim>     s;
+    const unsigned int n_cells           = space.triangulation.n_active_cells();
     const types::global_dof_index n_dofs = space.n_dofs();
-    const unsigned int my_rank = Utilities::MPI::this_mpi_process(comm);
-    const bool quasi_static = time_parameters.quasi_static && !initial;
-    const double t_new     = time + (initial ? 0. : dt);
+    const unsigned int my_rank      = Utilities::MPI::this_mpi_process(comm);
+    const bool         quasi_static = time_parameters.quasi_static && !initial;
+    const double       t_new        = time + (initial ? 0. : dt);
     AssertDimension(old_states.size(), n_cells);
 
     // ---- geometry of the configuration at t (fixed during Newton) ----
@@ -342,6 +369,9 @@ namespace pfem
     s.prescribed.assign(n_dofs, false);
     s.prescribed_value.assign(n_dofs, 0.);
     s.loads.reinit(n_dofs);
+    // the loads at the start of the step, for the work of the loads of a
+    // quasi-static step (StepResult::external_work_increment)
+    Vector<double> loads_old(n_dofs);
     result.reactions.assign(conditions.size(), Tensor<1, dim>());
     // Which particles each condition selects, decided once per step and
     // shared by the constraints, the loads and the reactions.
@@ -365,11 +395,11 @@ namespace pfem
                 for (unsigned int d = 0; d < dim; ++d)
                   if (bc.components[d])
                     {
-                      const auto dof = space.particle_dofs[p][d];
+                      const auto dof    = space.particle_dofs[p][d];
                       double     target = 0.;
                       if (bc.type == ConditionType::displacement)
-                        target = bc.value_at(t_new)[d] -
-                                 cloud.displacement[p][d];
+                        target =
+                          bc.value_at(t_new)[d] - cloud.displacement[p][d];
                       else if (bc.type == ConditionType::velocity)
                         // trapezoidal: exact for the linear ramp
                         target = 0.5 * dt *
@@ -399,16 +429,22 @@ namespace pfem
               continue;
             const Tensor<1, dim> f =
               bc.value_at(t_new) / static_cast<double>(selected.size());
+            const Tensor<1, dim> f_old =
+              bc.value_at(time) / static_cast<double>(selected.size());
             for (const unsigned int p : selected)
               for (unsigned int d = 0; d < dim; ++d)
-                s.loads[space.particle_dofs[p][d]] += f[d];
+                {
+                  s.loads[space.particle_dofs[p][d]] += f[d];
+                  loads_old[space.particle_dofs[p][d]] += f_old[d];
+                }
           }
         else if (bc.type == ConditionType::traction)
           {
-            const Tensor<1, dim> t = bc.value_at(t_new);
+            const Tensor<1, dim> t     = bc.value_at(t_new);
+            const Tensor<1, dim> t_old = bc.value_at(time);
             for (const auto &face : topology.boundary_faces)
               {
-                bool                      all = true;
+                bool                        all = true;
                 std::array<Point<dim>, dim> x;
                 for (unsigned int k = 0; k < dim; ++k)
                   {
@@ -421,7 +457,11 @@ namespace pfem
                 const double share = face_measure<dim>(x) / dim;
                 for (unsigned int k = 0; k < dim; ++k)
                   for (unsigned int d = 0; d < dim; ++d)
-                    s.loads[space.particle_dofs[face[k]][d]] += share * t[d];
+                    {
+                      s.loads[space.particle_dofs[face[k]][d]] += share * t[d];
+                      loads_old[space.particle_dofs[face[k]][d]] +=
+                        share * t_old[d];
+                    }
               }
           }
       }
@@ -466,8 +506,8 @@ namespace pfem
 
     // ---- linear algebra ----
     {
-      ScopedPhase                phase(result.timings.build);
-      DynamicSparsityPattern     dsp(space.locally_relevant_dofs);
+      ScopedPhase                          phase(result.timings.build);
+      DynamicSparsityPattern               dsp(space.locally_relevant_dofs);
       std::vector<types::global_dof_index> dofs(space.fe.n_dofs_per_cell());
       for (const auto &cell : space.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -519,7 +559,7 @@ namespace pfem
     std::vector<SymmetricTensor<2, dim>> strain_increment(n_cells);
     Vector<double>                       full_residual(n_dofs);
     double                               kinetic = 0., strain = 0., pe = 0.;
-    double                               mass    = 0.;
+    double                               mass = 0.;
 
     // Small-strain elasticity of each body's material, for the damping
     // stress: built once per step, not per element and iteration.
@@ -570,7 +610,7 @@ namespace pfem
       ScopedPhase phase(result.timings.build);
       if (with_matrix)
         s.matrix = 0.;
-      s.rhs = 0.;
+      s.rhs         = 0.;
       full_residual = 0.;
       kinetic = strain = pe = mass = 0.;
       FullMatrix<double> cell_matrix(n_local, n_local);
@@ -581,17 +621,17 @@ namespace pfem
         {
           if (!s.owned[c])
             continue;
-          const ElementGeometry<dim> &g    = s.geometry[c];
-          const auto                 &dofs = s.cell_dofs[c];
-          const unsigned int          body = cell_material[c];
-          const Material<dim>      &material = *materials[body];
-          const MaterialProperties &props    = material.properties();
+          const ElementGeometry<dim> &g        = s.geometry[c];
+          const auto                 &dofs     = s.cell_dofs[c];
+          const unsigned int          body     = cell_material[c];
+          const Material<dim>        &material = *materials[body];
+          const MaterialProperties   &props    = material.properties();
 
           // nodal kinematics in local vertex order
           std::array<Tensor<1, dim>, n_nodes> u, v_old, a_old, v_new, a_new;
           for (unsigned int i = 0; i < n_local; ++i)
             {
-              const auto ci = space.fe.system_to_component_index(i);
+              const auto ci          = space.fe.system_to_component_index(i);
               u[ci.second][ci.first] = du[dofs[i]];
             }
           for (unsigned int k = 0; k < n_nodes; ++k)
@@ -650,8 +690,8 @@ namespace pfem
 
           const double rho =
             props.density / determinant(old_states[c].deformation_gradient);
-          const double V     = g.volume;
-          const double m_off = rho * V / ((dim + 1.) * (dim + 2.));
+          const double V      = g.volume;
+          const double m_off  = rho * V / ((dim + 1.) * (dim + 2.));
           const double m_diag = 2. * m_off; // exact P1 consistent mass
           const SymmetricTensor<4, dim> &C0 = elasticity[body];
           // Quasi-static: no inertia and no damping of either kind.
@@ -665,15 +705,14 @@ namespace pfem
             cell_matrix = 0.;
           // factors of d(a_eff)/d(du) and d(v)/d(du) in the tangent
           const double mass_factor =
-            initial ? 1. :
-                      (1. - alpha_b) * nm.da_ddu() + a1 * nm.dv_ddu();
+            initial ? 1. : (1. - alpha_b) * nm.da_ddu() + a1 * nm.dv_ddu();
           const double damp_factor = initial ? 0. : a2 * nm.dv_ddu();
 
           for (unsigned int i = 0; i < n_local; ++i)
             {
               const auto         ci = space.fe.system_to_component_index(i);
-              const unsigned int a  = ci.first, k = ci.second;
-              double             R  = 0.;
+              const unsigned int a = ci.first, k = ci.second;
+              double             R = 0.;
               // internal force: V P grad N_k (Eq. 6, first term)
               for (unsigned int J = 0; J < dim; ++J)
                 R += V * (P[a][J] + damping_stress[a][J]) * g.grad[k][J];
@@ -718,7 +757,8 @@ namespace pfem
               for (unsigned int l = 0; l < n_nodes; ++l)
                 kinetic +=
                   0.5 * ((l == k) ? m_diag : m_off) * (v_new[k] * v_new[l]);
-          strain += material.strain_energy_density(updated) * V * determinant(f);
+          strain +=
+            material.strain_energy_density(updated) * V * determinant(f);
           Point<dim> centroid_new = g.centroid;
           for (unsigned int k = 0; k < n_nodes; ++k)
             centroid_new += u[k] / static_cast<double>(n_nodes);
@@ -745,8 +785,8 @@ namespace pfem
       if (ok)
         for (unsigned int c = 0; c < contact.size(); ++c)
           {
-            const ContactElement<dim>          &e = contact[c];
-            std::array<Tensor<1, dim>, dim + 1> u;
+            const ContactElement<dim>                          &e = contact[c];
+            std::array<Tensor<1, dim>, dim + 1>                 u;
             std::array<types::global_dof_index, dim *(dim + 1)> dofs;
             for (unsigned int k = 0; k <= dim; ++k)
               for (unsigned int a = 0; a < dim; ++a)
@@ -761,16 +801,9 @@ namespace pfem
             if (state != contact_state[c])
               ++contact_changes;
             contact_state[c] = state;
-            if (r.pressure > 0.)
-              {
-                // psi = K/2 (ln J)^2 on the volume a g^ (within the range
-                // of the logarithm; beyond it the energy is not reported)
-                const double J = std::max(r.jacobian, 0.05);
-                contact_energy += e.area * e.prior_gap * 0.5 *
-                                  e.bulk_modulus * std::log(J) * std::log(J);
-              }
             if (r.pressure <= 0.)
               continue;
+            contact_energy += r.energy;
             for (unsigned int i = 0; i < dim * (dim + 1); ++i)
               {
                 const auto row = dofs[i];
@@ -800,8 +833,8 @@ namespace pfem
       const bool all_ok = Utilities::MPI::min(ok ? 1 : 0, comm) == 1;
       if (!all_ok)
         {
-          why = local_why.empty() ? "an element failed on another rank" :
-                                    local_why;
+          why =
+            local_why.empty() ? "an element failed on another rank" : local_why;
           return false;
         }
       if (with_matrix)
@@ -850,7 +883,7 @@ namespace pfem
           {
             result.active_set_changes  = (it == 0) ? 0 : contact_changes;
             result.active_set_unstable = (it > 0 && contact_changes > 0);
-            const double du_norm = du.l2_norm();
+            const double du_norm       = du.l2_norm();
             if (it == 0 || residual <= 1e-3 * tol ||
                 correction <= newton.displacement_tolerance * du_norm)
               {
@@ -863,8 +896,7 @@ namespace pfem
             why = "Newton did not converge in " +
                   std::to_string(newton.max_iterations) +
                   " iterations (relative residual " +
-                  std::to_string(residual / std::max(reference, 1e-300)) +
-                  ")";
+                  std::to_string(residual / std::max(reference, 1e-300)) + ")";
             break;
           }
         if (it > 0 && residual > 1e6 * reference)
@@ -879,8 +911,8 @@ namespace pfem
           std::string solver_failure;
           try
             {
-              solve_linear_system(newton, space, cloud, s.matrix, s.solution,
-                                  s.rhs);
+              solve_linear_system(
+                newton, space, cloud, s.matrix, s.solution, s.rhs);
             }
           catch (const std::exception &e)
             {
@@ -891,8 +923,9 @@ namespace pfem
               solver_failure =
                 info == std::string::npos ?
                   Utilities::trim(what.substr(0, what.find('\n'))) :
-                  Utilities::trim(what.substr(
-                    info + 23, what.find("\n\n", info) - info - 23));
+                  Utilities::trim(
+                    what.substr(info + 23,
+                                what.find("\n\n", info) - info - 23));
               for (char &c : solver_failure)
                 if (c == '\n')
                   c = ' ';
@@ -921,7 +954,7 @@ namespace pfem
           if (s.prescribed[i])
             delta[i] = use_lifting ? s.prescribed_value[i] : 0.;
         use_lifting = false;
-        correction = delta.l2_norm();
+        correction  = delta.l2_norm();
         du += delta;
         if (initial)
           {
@@ -984,12 +1017,18 @@ namespace pfem
             in_set[b][p])
           for (unsigned int d = 0; d < dim; ++d)
             result.reactions[b][d] += full_residual[space.particle_dofs[p][d]];
-    double power = 0.;
+    double power = 0., work = 0.;
     for (unsigned int p = 0; p < cloud.size(); ++p)
       if (space.particle_dofs[p][0] != numbers::invalid_dof_index)
         for (unsigned int d = 0; d < dim; ++d)
-          power += s.loads[space.particle_dofs[p][d]] * result.velocity[p][d];
-    result.external_power = power;
+          {
+            const auto dof = space.particle_dofs[p][d];
+            power += s.loads[dof] * result.velocity[p][d];
+            work +=
+              0.5 * (loads_old[dof] + s.loads[dof]) * result.delta_u[p][d];
+          }
+    result.external_power          = power;
+    result.external_work_increment = work;
 
     // Per-cell data for the transfer; gather to every rank.
     result.old_states       = old_states;

@@ -407,13 +407,7 @@ namespace pfem
     {
       d_time,
       d_dt,
-      d_external_work,
-      d_last_power,
       d_next_output_time,
-      d_initial_total_energy,
-      d_kinetic_energy,
-      d_strain_energy,
-      d_gravity_energy,
       n_run_doubles
     };
     enum RunInteger
@@ -463,15 +457,9 @@ namespace pfem
       put(f, "layout", to_bytes(describe<dim>(layout)), 1);
 
       std::vector<double> doubles(n_run_doubles);
-      doubles[d_time]                 = state.time;
-      doubles[d_dt]                   = state.dt;
-      doubles[d_external_work]        = state.external_work;
-      doubles[d_last_power]           = state.last_power;
-      doubles[d_next_output_time]     = state.next_output_time;
-      doubles[d_initial_total_energy] = state.initial_total_energy;
-      doubles[d_kinetic_energy]       = state.kinetic_energy;
-      doubles[d_strain_energy]        = state.strain_energy;
-      doubles[d_gravity_energy]       = state.gravity_energy;
+      doubles[d_time]             = state.time;
+      doubles[d_dt]               = state.dt;
+      doubles[d_next_output_time] = state.next_output_time;
       put(f, "run.doubles", doubles, n_run_doubles);
       std::vector<std::uint64_t> integers(n_run_integers);
       integers[i_step]                    = state.step;
@@ -480,13 +468,27 @@ namespace pfem
       integers[i_vtu_counter]             = state.vtu_counter;
       integers[i_next_particle_id]        = cloud.next_particle_id();
       put(f, "run.integers", integers, n_run_integers);
-      put_field(f, "run.reactions", state.reactions);
-      {
-        std::vector<double> released = state.released_volume;
-        released.resize(layout.body_names.size(), 0.);
-        put(f, "run.released_volume", released, 1);
-        put(f, "run.damage_memory", state.damage_memory, dim + 3);
-      }
+      put(f, "run.damage_memory", state.damage_memory, dim + 3);
+
+      // each step module's own group, and the list of them ("<module>
+      // <array> <columns>" per line; a module without state has a line of
+      // its name alone)
+      std::string module_list;
+      for (const auto &[module, group] : state.modules)
+        {
+          if (group.all().empty())
+            module_list += module + '\n';
+          for (const auto &[name, array] : group.all())
+            {
+              put(f,
+                  "module." + module + "." + name,
+                  array.values,
+                  array.columns);
+              module_list += module + ' ' + name + ' ' +
+                             std::to_string(array.columns) + '\n';
+            }
+        }
+      put(f, "modules", to_bytes(module_list), 1);
 
       std::vector<double> pvd_times;
       std::string         pvd_files;
@@ -522,14 +524,23 @@ namespace pfem
       put(f, "cloud.alpha_size", cloud.alpha_size, 1);
       put_field(f, "cloud.normal", cloud.normal);
       put(f, "cloud.flags", cloud.flags, 1);
-      put_field(f, "cloud.contact_normal_force", cloud.contact_normal_force);
-      put_field(f,
-                "cloud.contact_tangential_force",
-                cloud.contact_tangential_force);
-      put_field(f, "cloud.sliding_velocity", cloud.sliding_velocity);
-      put_field(f, "cloud.contact_traction", cloud.contact_traction);
-      put(f, "cloud.sliding_distance", cloud.sliding_distance, 1);
-      put(f, "cloud.contact_status", cloud.contact_status, 1);
+      // the declared fields (ParticleFields), as doubles (exact for the
+      // integer ones), and their list
+      std::string field_list;
+      for (unsigned int i = 0; i < cloud.fields.size(); ++i)
+        {
+          const ParticleFieldBase &field = cloud.fields[i];
+          if (!field.description.checkpoint)
+            continue;
+          const unsigned int  c = field.n_components();
+          std::vector<double> flat(field.size() * c);
+          for (std::size_t p = 0; p < field.size(); ++p)
+            for (unsigned int k = 0; k < c; ++k)
+              flat[p * c + k] = field.component(p, k);
+          put(f, "field." + field.description.name, flat, c);
+          field_list += field.description.name + '\n';
+        }
+      put(f, "fields", to_bytes(field_list), 1);
 
       // the previous mesh
       const MeshTopology<dim> &t = state.previous_topology;
@@ -672,28 +683,67 @@ namespace pfem
           get_rows<std::uint64_t>(f, "run.integers", n_run_integers, 1);
         state.time                    = doubles[d_time];
         state.dt                      = doubles[d_dt];
-        state.external_work           = doubles[d_external_work];
-        state.last_power              = doubles[d_last_power];
         state.next_output_time        = doubles[d_next_output_time];
-        state.initial_total_energy    = doubles[d_initial_total_energy];
-        state.kinetic_energy          = doubles[d_kinetic_energy];
-        state.strain_energy           = doubles[d_strain_energy];
-        state.gravity_energy          = doubles[d_gravity_energy];
         state.step                    = integers[i_step];
         state.step_cuts               = integers[i_step_cuts];
         state.total_newton_iterations = integers[i_total_newton_iterations];
         state.vtu_counter             = integers[i_vtu_counter];
-        state.reactions =
-          get_field<Tensor<1, dim>>(f, "run.reactions", layout.n_conditions);
-        state.released_volume = get<double>(f, "run.released_volume", 1);
-        state.damage_memory   = get<double>(f, "run.damage_memory", dim + 3);
-        if (state.released_volume.size() != layout.body_names.size())
-          throw std::runtime_error("run.released_volume has " +
-                                   std::to_string(
-                                     state.released_volume.size()) +
-                                   " entries for " +
-                                   std::to_string(layout.body_names.size()) +
-                                   " bodies");
+        state.damage_memory = get<double>(f, "run.damage_memory", dim + 3);
+
+        // the step modules: the same as this run's, in the same order
+        {
+          std::vector<std::string>               written_modules;
+          std::map<std::string, CheckpointGroup> groups;
+          std::istringstream                     lines(
+            from_bytes(get<std::uint8_t>(f, "modules", 1)));
+          std::string line;
+          while (std::getline(lines, line))
+            {
+              std::istringstream words(line);
+              std::string        module, name;
+              unsigned int       columns = 0;
+              words >> module;
+              if (module.empty())
+                throw std::runtime_error("the module list is corrupt");
+              if (written_modules.empty() || written_modules.back() != module)
+                written_modules.push_back(module);
+              groups[module];
+              if (!(words >> name))
+                continue;
+              if (!(words >> columns) || columns == 0)
+                throw std::runtime_error("the module list is corrupt");
+              groups[module].put(name,
+                                 get<double>(f,
+                                             "module." + module + "." + name,
+                                             columns),
+                                 columns);
+            }
+          std::vector<std::string> run_modules;
+          for (const auto &m : state_out.modules)
+            run_modules.push_back(m.first);
+          auto join = [](const std::vector<std::string> &v) {
+            std::string s;
+            for (const auto &x : v)
+              s += (s.empty() ? "" : ", ") + x;
+            return s.empty() ? std::string("none") : s;
+          };
+          for (const auto &m : written_modules)
+            if (std::find(run_modules.begin(), run_modules.end(), m) ==
+                run_modules.end())
+              throw std::invalid_argument(
+                "it was written by a run with the step module '" + m +
+                "', which this input does not enable (modules of the "
+                "checkpoint: " +
+                join(written_modules) + "; of this run: " + join(run_modules) +
+                ")");
+          if (written_modules != run_modules)
+            throw std::invalid_argument(
+              "it was written by a run with the step modules " +
+              join(written_modules) + "; this input enables " +
+              join(run_modules));
+          for (const auto &m : written_modules)
+            state.modules.emplace_back(m, groups[m]);
+        }
 
         const auto         pvd_times = get<double>(f, "output.pvd_times", 1);
         std::istringstream pvd_files(
@@ -741,18 +791,44 @@ namespace pfem
         cloud.alpha_size = get_rows<double>(f, "cloud.alpha_size", 1, n);
         cloud.normal     = get_field<Tensor<1, dim>>(f, "cloud.normal", n);
         cloud.flags      = get_rows<std::uint8_t>(f, "cloud.flags", 1, n);
-        cloud.contact_normal_force =
-          get_field<Tensor<1, dim>>(f, "cloud.contact_normal_force", n);
-        cloud.contact_tangential_force =
-          get_field<Tensor<1, dim>>(f, "cloud.contact_tangential_force", n);
-        cloud.sliding_velocity =
-          get_field<Tensor<1, dim>>(f, "cloud.sliding_velocity", n);
-        cloud.contact_traction =
-          get_field<Tensor<1, dim>>(f, "cloud.contact_traction", n);
-        cloud.sliding_distance =
-          get_rows<double>(f, "cloud.sliding_distance", 1, n);
-        cloud.contact_status =
-          get_rows<std::uint8_t>(f, "cloud.contact_status", 1, n);
+        // the fields this run declares; those that are checkpointed must
+        // be the file's
+        cloud.fields = cloud_out.fields.empty_copy();
+        {
+          std::istringstream lines(
+            from_bytes(get<std::uint8_t>(f, "fields", 1)));
+          std::vector<std::string> written;
+          for (std::string name; std::getline(lines, name);)
+            written.push_back(name);
+          for (const auto &name : written)
+            {
+              const ParticleFieldBase *declared = cloud.fields.find(name);
+              if (declared == nullptr || !declared->description.checkpoint)
+                throw std::invalid_argument(
+                  "it carries the particle field '" + name +
+                  "', which no room or step module of this input declares");
+            }
+          for (unsigned int i = 0; i < cloud.fields.size(); ++i)
+            {
+              ParticleFieldBase &field = cloud.fields[i];
+              const std::string &name  = field.description.name;
+              if (!field.description.checkpoint)
+                {
+                  field.assign(
+                    std::vector<double>(n * field.n_components(), 0.));
+                  continue;
+                }
+              if (std::find(written.begin(), written.end(), name) ==
+                  written.end())
+                throw std::invalid_argument(
+                  "it has no particle field '" + name + "' (declared by " +
+                  field.description.owner +
+                  "): it was written by a run without " +
+                  field.description.owner);
+              field.assign(
+                get_rows<double>(f, "field." + name, field.n_components(), n));
+            }
+        }
         const std::uint64_t next_id = integers[i_next_particle_id];
         for (const auto id : cloud.id)
           if (id >= next_id)
@@ -809,7 +885,7 @@ namespace pfem
                                  " is unreadable: " + e.what());
       }
     // only now, with everything read and checked, replace the state
-    cloud_out = std::move(cloud);
+    cloud_out = std::move(cloud); // with the fields declared before
     state_out = std::move(state);
   }
 

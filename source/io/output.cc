@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -16,7 +17,7 @@ namespace pfem
 {
   template <int dim>
   double
-  von_mises(const SymmetricTensor<2, dim> &s)
+    von_mises(const SymmetricTensor<2, dim> &s)
   {
     if constexpr (dim == 2)
       return std::sqrt(s[0][0] * s[0][0] - s[0][0] * s[1][1] +
@@ -29,17 +30,19 @@ namespace pfem
   }
 
   template <int dim>
-  VtuWriter<dim>::VtuWriter(const MPI_Comm comm, const std::string &directory,
+  VtuWriter<dim>::VtuWriter(const MPI_Comm     comm,
+                            const std::string &directory,
                             const std::string &base)
-    : comm(comm)
-    , directory(directory)
-    , base(base)
-  {}
+      : comm(comm)
+      , directory(directory)
+      , base(base)
+  {
+  }
 
   namespace
   {
     std::string
-    numbered(const std::string &base, const unsigned int n)
+      numbered(const std::string &base, const unsigned int n)
     {
       char buffer[16];
       std::snprintf(buffer, sizeof(buffer), "_%05u", n);
@@ -48,20 +51,133 @@ namespace pfem
 
     template <int dim>
     void
-    write_vector(std::ostream &out, const Tensor<1, dim> &v)
+      write_vector(std::ostream &out, const Tensor<1, dim> &v)
     {
       for (unsigned int d = 0; d < 3; ++d)
         out << (d < dim ? v[d] : 0.) << (d < 2 ? ' ' : '\n');
     }
 
+    /// One point-data array of the output: its name, VTK type, number of
+    /// components, and how to write one particle's value (one line).
+    struct PointArray
+    {
+      std::string                                       name, type;
+      unsigned int                                      n_components;
+      std::function<void(std::ostream &, unsigned int)> write;
+    };
+
+    /// Every point-data array, in file order: the kinematic core of the
+    /// cloud, then the declared fields (ParticleFields) that go to the
+    /// output. The pieces and the PVTU header both read this one list.
+    template <int dim>
+    std::vector<PointArray>
+      point_arrays(const ParticleCloud<dim> &cloud)
+    {
+      std::vector<PointArray> arrays;
+      auto                    vector = [&](const char                        *name,
+                        const std::vector<Tensor<1, dim>> &v) {
+        arrays.push_back(
+          {name, "Float64", 3, [&v](std::ostream &out, const unsigned int p) {
+             write_vector<dim>(out, v[p]);
+           }});
+      };
+      auto scalar = [&](const char *name, const char *type, auto value) {
+        arrays.push_back(
+          {name, type, 1, [value](std::ostream &out, const unsigned int p) {
+             out << value(p) << '\n';
+           }});
+      };
+      vector("displacement", cloud.displacement);
+      vector("velocity", cloud.velocity);
+      vector("acceleration", cloud.acceleration);
+      vector("normal", cloud.normal);
+      arrays.push_back(
+        {"stress",
+         "Float64",
+         9,
+         [&cloud](std::ostream &out, const unsigned int p) {
+           for (unsigned int i = 0; i < 3; ++i)
+             for (unsigned int j = 0; j < 3; ++j)
+               out << ((i < dim && j < dim) ? cloud.stress[p][i][j] : 0.)
+                   << ' ';
+           out << '\n';
+         }});
+      scalar("von_mises", "Float64", [&cloud](unsigned int p) {
+        return von_mises(cloud.stress[p]);
+      });
+      scalar("pressure", "Float64", [&cloud](unsigned int p) {
+        return -trace(cloud.stress[p]) / dim;
+      });
+      scalar("body", "Int32", [&cloud](unsigned int p) {
+        return cloud.body[p];
+      });
+      scalar("material", "Int32", [&cloud](unsigned int p) {
+        return cloud.material[p];
+      });
+      scalar("free_surface", "Int32", [&cloud](unsigned int p) {
+        return cloud.has_flag(p, ParticleFlags::free_surface) ? 1 : 0;
+      });
+      scalar("free_flying", "Int32", [&cloud](unsigned int p) {
+        return cloud.has_flag(p, ParticleFlags::free_flying) ? 1 : 0;
+      });
+      // damage laws (§2.4): zero for the elastic ones
+      scalar("damage", "Float64", [&cloud](unsigned int p) {
+        return cloud.internal[p][InternalVariable::damage];
+      });
+      scalar("equivalent_strain", "Float64", [&cloud](unsigned int p) {
+        return cloud.internal[p][InternalVariable::equivalent_strain];
+      });
+      scalar("damage_history", "Float64", [&cloud](unsigned int p) {
+        return cloud.internal[p][InternalVariable::damage_history];
+      });
+      scalar("alpha_size", "Float64", [&cloud](unsigned int p) {
+        return cloud.alpha_size[p];
+      });
+      scalar("id", "Int64", [&cloud](unsigned int p) { return cloud.id[p]; });
+      for (unsigned int i = 0; i < cloud.fields.size(); ++i)
+        {
+          const ParticleFieldBase &f = cloud.fields[i];
+          if (!f.description.output)
+            continue;
+          const unsigned int n = f.n_components();
+          // vectors are written with three components, as VTK expects
+          arrays.push_back(
+            {f.description.name,
+             f.integer() ? "Int32" : "Float64",
+             n == 1 ? 1u : 3u,
+             [&f, n](std::ostream &out, const unsigned int p) {
+               if (n == 1)
+                 {
+                   // an int, or the stream writes a character
+                   if (f.integer())
+                     out << static_cast<long long>(f.component(p, 0)) << '\n';
+                   else
+                     out << f.component(p, 0) << '\n';
+                   return;
+                 }
+               for (unsigned int c = 0; c < 3; ++c)
+                 out << (c < n ? f.component(p, c) : 0.)
+                     << (c < 2 ? ' ' : '\n');
+             }});
+          if (f.description.output_magnitude)
+            arrays.push_back({f.description.name + "_magnitude",
+                              "Float64",
+                              1,
+                              [&f](std::ostream &out, const unsigned int p) {
+                                out << f.magnitude(p) << '\n';
+                              }});
+        }
+      return arrays;
+    }
+
     template <int dim>
     void
-    write_piece(const std::string                                     &file,
-                const ParticleCloud<dim>                              &cloud,
-                const std::vector<unsigned int>                       &points,
-                const std::vector<std::vector<unsigned int>>          &cells,
-                const std::vector<unsigned int>                       &bodies,
-                const std::vector<std::uint8_t>                       &types)
+      write_piece(const std::string                            &file,
+                  const ParticleCloud<dim>                     &cloud,
+                  const std::vector<unsigned int>              &points,
+                  const std::vector<std::vector<unsigned int>> &cells,
+                  const std::vector<unsigned int>              &bodies,
+                  const std::vector<std::uint8_t>              &types)
     {
       std::ofstream out(file);
       if (!out)
@@ -102,99 +218,35 @@ namespace pfem
           << "<DataArray type=\"Int32\" Name=\"body\" format=\"ascii\">\n";
       for (const auto b : bodies)
         out << b << '\n';
-      out << "</DataArray>\n</CellData>\n<PointData Vectors=\"displacement\">\n";
-
-      auto vector_field = [&](const char                        *name,
-                              const std::vector<Tensor<1, dim>> &field) {
-        out << "<DataArray type=\"Float64\" Name=\"" << name
-            << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-        for (const unsigned int p : points)
-          write_vector<dim>(out, field[p]);
-        out << "</DataArray>\n";
-      };
-      auto scalar_field = [&](const char *name, const char *type,
-                              const auto &value) {
-        out << "<DataArray type=\"" << type << "\" Name=\"" << name
-            << "\" format=\"ascii\">\n";
-        for (const unsigned int p : points)
-          out << value(p) << '\n';
-        out << "</DataArray>\n";
-      };
-      vector_field("displacement", cloud.displacement);
-      vector_field("velocity", cloud.velocity);
-      vector_field("acceleration", cloud.acceleration);
-      vector_field("normal", cloud.normal);
-      out << "<DataArray type=\"Float64\" Name=\"stress\" "
-             "NumberOfComponents=\"9\" format=\"ascii\">\n";
-      for (const unsigned int p : points)
+      out
+        << "</DataArray>\n</CellData>\n<PointData Vectors=\"displacement\">\n";
+      for (const auto &array : point_arrays(cloud))
         {
-          for (unsigned int i = 0; i < 3; ++i)
-            for (unsigned int j = 0; j < 3; ++j)
-              out << ((i < dim && j < dim) ? cloud.stress[p][i][j] : 0.)
-                  << ' ';
-          out << '\n';
+          out << "<DataArray type=\"" << array.type << "\" Name=\""
+              << array.name << "\"";
+          if (array.n_components > 1)
+            out << " NumberOfComponents=\"" << array.n_components << "\"";
+          out << " format=\"ascii\">\n";
+          for (const unsigned int p : points)
+            array.write(out, p);
+          out << "</DataArray>\n";
         }
-      out << "</DataArray>\n";
-      scalar_field("von_mises", "Float64",
-                   [&](unsigned int p) { return von_mises(cloud.stress[p]); });
-      scalar_field("pressure", "Float64", [&](unsigned int p) {
-        return -trace(cloud.stress[p]) / dim;
-      });
-      scalar_field("body", "Int32",
-                   [&](unsigned int p) { return cloud.body[p]; });
-      scalar_field("material", "Int32",
-                   [&](unsigned int p) { return cloud.material[p]; });
-      scalar_field("free_surface", "Int32", [&](unsigned int p) {
-        return cloud.has_flag(p, ParticleFlags::free_surface) ? 1 : 0;
-      });
-      scalar_field("free_flying", "Int32", [&](unsigned int p) {
-        return cloud.has_flag(p, ParticleFlags::free_flying) ? 1 : 0;
-      });
-      // damage laws (§2.4): zero for the elastic ones
-      scalar_field("damage", "Float64", [&](unsigned int p) {
-        return cloud.internal[p][InternalVariable::damage];
-      });
-      scalar_field("equivalent_strain", "Float64", [&](unsigned int p) {
-        return cloud.internal[p][InternalVariable::equivalent_strain];
-      });
-      scalar_field("damage_history", "Float64", [&](unsigned int p) {
-        return cloud.internal[p][InternalVariable::damage_history];
-      });
-      scalar_field("alpha_size", "Float64",
-                   [&](unsigned int p) { return cloud.alpha_size[p]; });
-      scalar_field("id", "Int64", [&](unsigned int p) { return cloud.id[p]; });
-      // the contact results of the last step (contact room, DESIGN.md)
-      vector_field("contact_normal_force", cloud.contact_normal_force);
-      scalar_field("contact_normal_force_magnitude",
-                   "Float64",
-                   [&](unsigned int p) {
-                     return cloud.contact_normal_force[p].norm();
-                   });
-      vector_field("contact_tangential_force", cloud.contact_tangential_force);
-      vector_field("sliding_velocity", cloud.sliding_velocity);
-      scalar_field("sliding_distance", "Float64", [&](unsigned int p) {
-        return cloud.sliding_distance[p];
-      });
-      // 0 open, 1 stick, 2 slip; an int, or the stream writes a character
-      scalar_field("contact_status", "Int32", [&](unsigned int p) {
-        return static_cast<int>(cloud.contact_status[p]);
-      });
       out << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
     }
   } // namespace
 
   template <int dim>
   std::string
-  VtuWriter<dim>::write(
-    const double                                          time,
-    const ParticleCloud<dim>                             &cloud,
-    const std::vector<std::array<unsigned int, dim + 1>> &cells,
-    const std::vector<unsigned int>                      &cell_body,
-    const std::vector<unsigned int>                      &cell_owner)
+    VtuWriter<dim>::write(
+      const double                                          time,
+      const ParticleCloud<dim>                             &cloud,
+      const std::vector<std::array<unsigned int, dim + 1>> &cells,
+      const std::vector<unsigned int>                      &cell_body,
+      const std::vector<unsigned int>                      &cell_owner)
   {
-    const unsigned int rank    = Utilities::MPI::this_mpi_process(comm);
-    const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
-    const std::string  name    = numbered(base, counter++);
+    const unsigned int     rank    = Utilities::MPI::this_mpi_process(comm);
+    const unsigned int     n_ranks = Utilities::MPI::n_mpi_processes(comm);
+    const std::string      name    = numbered(base, counter++);
     constexpr std::uint8_t simplex_type = dim == 2 ? 5 : 10; // VTK ids
     constexpr std::uint8_t vertex_type  = 1;
 
@@ -234,53 +286,45 @@ namespace pfem
     std::string opened;
     if (n_ranks == 1)
       {
-        write_piece(directory + "/" + name + ".vtu", cloud, points, my_cells,
-                    my_bodies, my_types);
+        write_piece(directory + "/" + name + ".vtu",
+                    cloud,
+                    points,
+                    my_cells,
+                    my_bodies,
+                    my_types);
         opened = name + ".vtu";
       }
     else
       {
         const std::string piece =
           name + "." + Utilities::int_to_string(rank, 4) + ".vtu";
-        write_piece(directory + "/" + piece, cloud, points, my_cells,
-                    my_bodies, my_types);
+        write_piece(directory + "/" + piece,
+                    cloud,
+                    points,
+                    my_cells,
+                    my_bodies,
+                    my_types);
         opened = name + ".pvtu";
         if (rank == 0)
           {
             std::ofstream out(directory + "/" + opened);
-            out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" "
-                   "version=\"0.1\" byte_order=\"LittleEndian\">\n"
-                << "<PUnstructuredGrid GhostLevel=\"0\">\n"
-                << "<PPoints><PDataArray type=\"Float64\" "
-                   "NumberOfComponents=\"3\"/></PPoints>\n"
-                << "<PCellData Scalars=\"body\"><PDataArray type=\"Int32\" "
-                   "Name=\"body\"/></PCellData>\n<PPointData>\n";
-            for (const char *v :
-                 {"displacement", "velocity", "acceleration", "normal"})
-              out << "<PDataArray type=\"Float64\" Name=\"" << v
-                  << "\" NumberOfComponents=\"3\"/>\n";
-            out << "<PDataArray type=\"Float64\" Name=\"stress\" "
-                   "NumberOfComponents=\"9\"/>\n"
-                << "<PDataArray type=\"Float64\" Name=\"von_mises\"/>\n"
-                << "<PDataArray type=\"Float64\" Name=\"pressure\"/>\n"
-                << "<PDataArray type=\"Int32\" Name=\"body\"/>\n"
-                << "<PDataArray type=\"Int32\" Name=\"material\"/>\n"
-                << "<PDataArray type=\"Int32\" Name=\"free_surface\"/>\n"
-                << "<PDataArray type=\"Int32\" Name=\"free_flying\"/>\n"
-                << "<PDataArray type=\"Float64\" Name=\"alpha_size\"/>\n"
-                << "<PDataArray type=\"Int64\" Name=\"id\"/>\n"
-                << "<PDataArray type=\"Float64\" Name=\"contact_normal_force\" "
-                   "NumberOfComponents=\"3\"/>\n"
-                << "<PDataArray type=\"Float64\" "
-                   "Name=\"contact_normal_force_magnitude\"/>\n"
-                << "<PDataArray type=\"Float64\" "
-                   "Name=\"contact_tangential_force\" "
-                   "NumberOfComponents=\"3\"/>\n"
-                << "<PDataArray type=\"Float64\" Name=\"sliding_velocity\" "
-                   "NumberOfComponents=\"3\"/>\n"
-                << "<PDataArray type=\"Float64\" Name=\"sliding_distance\"/>\n"
-                << "<PDataArray type=\"Int32\" Name=\"contact_status\"/>\n"
-                << "</PPointData>\n";
+            out
+              << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" "
+                 "version=\"0.1\" byte_order=\"LittleEndian\">\n"
+              << "<PUnstructuredGrid GhostLevel=\"0\">\n"
+              << "<PPoints><PDataArray type=\"Float64\" "
+                 "NumberOfComponents=\"3\"/></PPoints>\n"
+              << "<PCellData Scalars=\"body\"><PDataArray type=\"Int32\" "
+                 "Name=\"body\"/></PCellData>\n<PPointData>\n";
+            for (const auto &array : point_arrays(cloud))
+              {
+                out << "<PDataArray type=\"" << array.type << "\" Name=\""
+                    << array.name << "\"";
+                if (array.n_components > 1)
+                  out << " NumberOfComponents=\"" << array.n_components << "\"";
+                out << "/>\n";
+              }
+            out << "</PPointData>\n";
             for (unsigned int r = 0; r < n_ranks; ++r)
               out << "<Piece Source=\"" << name << "."
                   << Utilities::int_to_string(r, 4) << ".vtu\"/>\n";
@@ -356,7 +400,7 @@ namespace pfem
   }
 
   void
-  CsvWriter::write_row(const std::vector<double> &values)
+    CsvWriter::write_row(const std::vector<double> &values)
   {
     if (!active)
       return;
@@ -370,7 +414,7 @@ namespace pfem
   template class VtuWriter<2>;
   template class VtuWriter<3>;
   template double
-  von_mises(const SymmetricTensor<2, 2> &);
+    von_mises(const SymmetricTensor<2, 2> &);
   template double
-  von_mises(const SymmetricTensor<2, 3> &);
+    von_mises(const SymmetricTensor<2, 3> &);
 } // namespace pfem

@@ -251,12 +251,12 @@ namespace pfem
     if (!(d_release > 0. && d_release <= 1.))
       throw_bad_entry("Release damage", d_release, "must lie in (0, 1]");
 
-    model          = new_model;
-    youngs_modulus = E;
-    poisson_ratio  = nu;
-    density        = rho;
-    rayleigh_a1    = a1;
-    rayleigh_a2    = a2;
+    model              = new_model;
+    youngs_modulus     = E;
+    poisson_ratio      = nu;
+    density            = rho;
+    rayleigh_a1        = a1;
+    rayleigh_a2        = a2;
     tensile_strength   = ft;
     fracture_energy    = Gf;
     cohesion           = c;

@@ -232,7 +232,8 @@ namespace pfem
           topology.open_cells.push_back(cell);
         }
       const unsigned int n_cells = topology.cells.size();
-      auto element = [&](const unsigned int e) -> const auto & {
+      auto               element = [&](const unsigned int e) -> const auto &
+      {
         return e < n_cells ? topology.cells[e] : fillers[e - n_cells];
       };
 
@@ -338,7 +339,7 @@ namespace pfem
         {
           if (in_band[p])
             continue;
-          const Key k = key_of(cloud.position[p]);
+          const Key k            = key_of(cloud.position[p]);
           const int n_neighbours = (dim == 2) ? 9 : 27;
           for (int m = 0; m < n_neighbours && !in_band[p]; ++m)
             {
@@ -346,15 +347,17 @@ namespace pfem
               int r = m;
               for (unsigned int d = 0; d < dim; ++d, r /= 3)
                 q[d] += (r % 3) - 1;
-              auto it = std::lower_bound(
-                grid.begin(), grid.end(), std::make_pair(q, 0u));
+              auto it = std::lower_bound(grid.begin(),
+                                         grid.end(),
+                                         std::make_pair(q, 0u));
               for (; it != grid.end() && it->first == q; ++it)
                 {
                   const unsigned int o = it->second;
                   if (cloud.body[o] == cloud.body[p])
                     continue;
-                  const Tensor<1, dim> d = cloud.position[o] - cloud.position[p];
-                  const double         l = d.norm();
+                  const Tensor<1, dim> d =
+                    cloud.position[o] - cloud.position[p];
+                  const double l = d.norm();
                   if (l > band * std::max(cloud.alpha_size[p],
                                           cloud.alpha_size[o]) ||
                       d * cloud.normal[p] <= 0.05 * l ||
@@ -489,32 +492,32 @@ namespace pfem
           }
       }
     {
-        topology.n_delaunay_cells = delaunay.size();
-        kept.reserve(delaunay.size());
-        for (const auto &cell : delaunay)
-          {
-            const auto x = vertices_of<dim>(cell, cloud);
-            double     h = 0;
-            for (const unsigned int i : cell)
-              h += cloud.alpha_size[i];
-            h /= (dim + 1);
-            // Eq. (2), read as R <= alpha * h_e (see declare_parameters).
-            if (!(simplex::circumradius<dim>(x) <= alpha * h))
-              {
-                ++topology.n_removed_alpha;
-                if (simplex::signed_volume<dim>(x) != 0.)
-                  rejected.push_back(cell);
-                continue;
-              }
-            if (simplex::quality<dim>(x) < sliver_threshold)
-              {
-                ++topology.n_slivers;
-                slivers.push_back(cell);
-                continue;
-              }
-            kept.push_back(cell);
-          }
-      }
+      topology.n_delaunay_cells = delaunay.size();
+      kept.reserve(delaunay.size());
+      for (const auto &cell : delaunay)
+        {
+          const auto x = vertices_of<dim>(cell, cloud);
+          double     h = 0;
+          for (const unsigned int i : cell)
+            h += cloud.alpha_size[i];
+          h /= (dim + 1);
+          // Eq. (2), read as R <= alpha * h_e (see declare_parameters).
+          if (!(simplex::circumradius<dim>(x) <= alpha * h))
+            {
+              ++topology.n_removed_alpha;
+              if (simplex::signed_volume<dim>(x) != 0.)
+                rejected.push_back(cell);
+              continue;
+            }
+          if (simplex::quality<dim>(x) < sliver_threshold)
+            {
+              ++topology.n_slivers;
+              slivers.push_back(cell);
+              continue;
+            }
+          kept.push_back(cell);
+        }
+    }
 
     classify_and_finish<dim>(kept,
                              slivers,
@@ -543,8 +546,8 @@ namespace pfem
                 for (auto &i : cell)
                   i = index[i];
                 if (single_body<dim>(cell, cloud) ||
-                    simplex::signed_volume<dim>(vertices_of<dim>(cell, cloud)) ==
-                      0.)
+                    simplex::signed_volume<dim>(
+                      vertices_of<dim>(cell, cloud)) == 0.)
                   continue;
                 orient_positively<dim>(cell, cloud);
                 topology.interface_cells.push_back(cell);

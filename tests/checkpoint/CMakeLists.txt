@@ -22,7 +22,7 @@ foreach(_case ${_cases})
     COMMAND ${CMAKE_COMMAND}
       -DPFEM=$<TARGET_FILE:pfem>
       -DMPIEXEC=${DEAL_II_MPIEXEC}
-      -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+      -DNUMDIFF=${PFEM_NUMDIFF_REAL}
       -DPRM=${CMAKE_CURRENT_SOURCE_DIR}/${_prm}
       -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${_case}
       -DCASE=${_case} ${_extra}

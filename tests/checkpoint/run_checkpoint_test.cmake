@@ -12,9 +12,12 @@
 #                      lists the records of both parts.
 #   ranks_2_1, ranks_1_2  the checkpoint is written on 2 (1) ranks and
 #                      resumed on 1 (2); compared with the uninterrupted
-#                      run on the resuming rank count by numdiff with the
-#                      app tests' tolerances (-a 1e-6 -r 1e-8: the 1- and
-#                      2-rank solves differ by round-off).
+#                      run on the resuming rank count by numdiff with
+#                      -a 1e-6 -r 1e-8 (the 1- and 2-rank solves differ
+#                      within the Newton tolerance, 1e-8 of the residual:
+#                      a reaction component of 0.65 N beside 23025 N
+#                      differs in its 8th digit; the app tests' expected
+#                      outputs are compared more strictly, tests/numdiff.in).
 #   truncated          a checkpoint cut to half its length is refused
 #                      ("is unreadable"), exit status 1, no step taken.
 #   corrupt            a checkpoint with overwritten bytes in its middle is

@@ -22,3 +22,13 @@ foreach(_file ${_unit_tests})
   gtest_discover_tests(${_target} DISCOVERY_TIMEOUT 120
     PROPERTIES LABELS unit)
 endforeach()
+
+# The toy step module also on 2 ranks, where the output is a PVTU with
+# pieces (the test compares their arrays).
+if(TARGET unit_simulator_toy_module)
+  add_test(NAME unit_simulator_toy_module_mpi2
+    COMMAND ${DEAL_II_MPIEXEC} -np 2 $<TARGET_FILE:unit_simulator_toy_module>)
+  set_tests_properties(unit_simulator_toy_module_mpi2 PROPERTIES
+    LABELS unit TIMEOUT 300
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endif()

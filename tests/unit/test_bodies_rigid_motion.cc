@@ -21,7 +21,7 @@ namespace
   /// A rigid-motion condition parsed from the given entries (Type is set).
   template <int dim>
   BoundaryCondition<dim>
-  parse(const std::map<std::string, std::string> &entries)
+    parse(const std::map<std::string, std::string> &entries)
   {
     ParameterHandler prm;
     prm.enter_subsection(path);
@@ -47,7 +47,7 @@ namespace
   /// Parsing must throw InputError naming `entry` of the condition.
   template <int dim>
   void
-  expect_rejected(const std::string &entry, const std::string &value)
+    expect_rejected(const std::string &entry, const std::string &value)
   {
     try
       {
@@ -65,9 +65,9 @@ namespace
   /// I + sin(phi) K + (1 - cos(phi)) K^2 with K y = n x y: written out
   /// independently of BoundaryCondition::rotate.
   Tensor<1, 3>
-  rotate_by_matrix(const Tensor<1, 3> &n,
-                   const double        phi,
-                   const Tensor<1, 3> &y)
+    rotate_by_matrix(const Tensor<1, 3> &n,
+                     const double        phi,
+                     const Tensor<1, 3> &y)
   {
     const double K[3][3] = {{0., -n[2], n[1]},
                             {n[2], 0., -n[0]},
@@ -88,9 +88,9 @@ namespace
 
   template <int dim>
   void
-  expect_near(const Tensor<1, dim> &a,
-              const Tensor<1, dim> &b,
-              const double          tol)
+    expect_near(const Tensor<1, dim> &a,
+                const Tensor<1, dim> &b,
+                const double          tol)
   {
     for (unsigned int d = 0; d < dim; ++d)
       EXPECT_NEAR(a[d], b[d], tol) << "component " << d;
@@ -107,40 +107,40 @@ TEST(RigidMotion, IsAConstraintOnAllComponents)
   EXPECT_TRUE(bc.components[1]);
   // rpm to rad/s at parse: 15 rpm = pi / 2 rad/s.
   EXPECT_NEAR(bc.angular_velocity, 0.5 * numbers::PI, 1e-15);
-  EXPECT_NEAR(bc.rigid_motion_angular_velocity(0.3), 0.5 * numbers::PI,
-              1e-15);
+  EXPECT_NEAR(bc.rigid_motion_angular_velocity(0.3), 0.5 * numbers::PI, 1e-15);
 }
 
 TEST(RigidMotion, QuarterTurn2D)
 {
-  const auto       bc = parse<2>({{"Angular velocity", "15"}});
-  const Point<2>   x  = bc.rigid_motion_position(Point<2>(1., 0.), 0., 1.);
+  const auto     bc = parse<2>({{"Angular velocity", "15"}});
+  const Point<2> x  = bc.rigid_motion_position(Point<2>(1., 0.), 0., 1.);
   expect_near<2>(x, Point<2>(0., 1.), 1e-12);
   // About another centre, and clockwise with the axis along -z.
   const auto cw = parse<2>({{"Angular velocity", "15"},
                             {"Rotation center", "1, 1"},
                             {"Rotation axis", "0, 0, -2"}});
   expect_near<2>(cw.rigid_motion_position(Point<2>(2., 1.), 0., 1.),
-                 Point<2>(1., 0.), 1e-12);
+                 Point<2>(1., 0.),
+                 1e-12);
 }
 
 TEST(RigidMotion, ObliqueAxis3D)
 {
-  const Point<3> c0(0.5, -1., 2.);
-  const auto     bc = parse<3>({{"Angular velocity", "7"},
-                                {"Rotation axis", "1, 2, 2"},
-                                {"Rotation center", "0.5, -1, 2"}});
+  const Point<3>     c0(0.5, -1., 2.);
+  const auto         bc = parse<3>({{"Angular velocity", "7"},
+                                    {"Rotation axis", "1, 2, 2"},
+                                    {"Rotation center", "0.5, -1, 2"}});
   const Tensor<1, 3> n({1. / 3., 2. / 3., 2. / 3.});
   expect_near<3>(bc.rotation_axis, n, 1e-15);
 
   const Point<3> x(1.3, 0.2, -0.7);
   const double   t0 = 0.4, t1 = 2.9;
-  const Point<3> y  = bc.rigid_motion_position(x, t0, t1);
+  const Point<3> y   = bc.rigid_motion_position(x, t0, t1);
   const double   phi = 7. * 2. * numbers::PI / 60. * (t1 - t0);
   expect_near<3>(y, c0 + rotate_by_matrix(n, phi, x - c0), 1e-12);
 
   // The axial coordinate and the distance to the axis do not change.
-  const auto axial = [&](const Point<3> &p) { return (p - c0) * n; };
+  const auto axial  = [&](const Point<3> &p) { return (p - c0) * n; };
   const auto radial = [&](const Point<3> &p) {
     return ((p - c0) - axial(p) * n).norm();
   };
@@ -153,12 +153,12 @@ TEST(RigidMotion, ObliqueAxis3D)
 TEST(RigidMotion, StepsCompose)
 {
   // With a ramp, a rotation and a schedule change inside the interval.
-  const auto bc = parse<3>({{"Angular velocity", "40"},
-                            {"Rotation axis", "0.3, -1, 0.5"},
-                            {"Rotation center", "1, 2, 3"},
-                            {"Ramp time", "0.5"},
-                            {"Velocity schedule",
-                             "0: 0, 0, -0.2; 0.6: 0.5, 0.1, 0"}});
+  const auto bc =
+    parse<3>({{"Angular velocity", "40"},
+              {"Rotation axis", "0.3, -1, 0.5"},
+              {"Rotation center", "1, 2, 3"},
+              {"Ramp time", "0.5"},
+              {"Velocity schedule", "0: 0, 0, -0.2; 0.6: 0.5, 0.1, 0"}});
   const Point<3> x(0.2, 2.5, 3.1);
   const Point<3> once    = bc.rigid_motion_position(x, 0., 1.);
   const Point<3> halfway = bc.rigid_motion_position(x, 0., 0.3);
@@ -171,32 +171,37 @@ TEST(RigidMotion, StepsCompose)
   expect_near<3>(stepped, once, 1e-11);
   // The centre moves by the translation alone.
   expect_near<3>(bc.rigid_motion_position(bc.rigid_motion_center(0.), 0., 1.),
-                 bc.rigid_motion_center(1.), 1e-12);
+                 bc.rigid_motion_center(1.),
+                 1e-12);
 }
 
 TEST(RigidMotion, VelocitySchedule)
 {
   // Penetrate, then move sideways (the roadheader).
-  const auto bc = parse<2>({{"Rotation center", "1, 1"},
-                            {"Velocity schedule", "0: 0, -1; 2: 2, 0"}});
+  const auto bc = parse<2>(
+    {{"Rotation center", "1, 1"}, {"Velocity schedule", "0: 0, -1; 2: 2, 0"}});
   ASSERT_EQ(bc.velocity_schedule.size(), 2u);
   expect_near<2>(bc.rigid_motion_center(3.), Point<2>(3., -1.), 1e-14);
   expect_near<2>(bc.rigid_motion_center(1.), Point<2>(1., 0.), 1e-14);
   expect_near<2>(bc.rigid_motion_translation_velocity(1.9),
-                 Tensor<1, 2>({0., -1.}), 0.);
+                 Tensor<1, 2>({0., -1.}),
+                 0.);
   expect_near<2>(bc.rigid_motion_translation_velocity(2.5),
-                 Tensor<1, 2>({2., 0.}), 0.);
+                 Tensor<1, 2>({2., 0.}),
+                 0.);
   // Without rotation every point translates with the centre.
   // (c(3) - c(1) = (2, -1)).
   expect_near<2>(bc.rigid_motion_position(Point<2>(0., 0.), 1., 3.),
-                 Point<2>(2., -1.), 1e-14);
+                 Point<2>(2., -1.),
+                 1e-14);
 
   // At rest before the first time.
   const auto late = parse<2>({{"Velocity schedule", "1: 1, 0"}});
   expect_near<2>(late.rigid_motion_center(0.5), Point<2>(), 0.);
   expect_near<2>(late.rigid_motion_center(1.5), Point<2>(0.5, 0.), 1e-15);
   expect_near<2>(late.rigid_motion_translation_velocity(0.5),
-                 Tensor<1, 2>(), 0.);
+                 Tensor<1, 2>(),
+                 0.);
 }
 
 TEST(RigidMotion, Ramp)
@@ -218,11 +223,11 @@ TEST(RigidMotion, Ramp)
 
 TEST(RigidMotion, VelocityIsTheRateOfThePosition)
 {
-  const auto bc = parse<3>({{"Angular velocity", "25"},
-                            {"Rotation axis", "1, 1, 0"},
-                            {"Rotation center", "0, 1, 0"},
-                            {"Ramp time", "0.2"},
-                            {"Velocity schedule", "0: 0.1, 0, -0.3"}});
+  const auto     bc = parse<3>({{"Angular velocity", "25"},
+                                {"Rotation axis", "1, 1, 0"},
+                                {"Rotation center", "0, 1, 0"},
+                                {"Ramp time", "0.2"},
+                                {"Velocity schedule", "0: 0.1, 0, -0.3"}});
   const Point<3> x(0.4, -0.3, 0.8);
   const double   t = 0.7, h = 1e-5;
   // The point at x at time t, a little before and after.

@@ -432,14 +432,14 @@ namespace
         if (std::abs(x0[z] - (b == 0 ? height : height + c.gap)) > 1e-9)
           continue;
         ++n_facing;
-        EXPECT_NE(cloud.contact_status[p], ContactStatus::open)
+        EXPECT_NE(contact_fields(cloud).status[p], ContactStatus::open)
           << "body " << b + 1 << " particle at " << x0;
-        EXPECT_LT(cloud.contact_tangential_force[p].norm(), 1e-9 * f2);
+        EXPECT_LT(contact_fields(cloud).tangential_force[p].norm(), 1e-9 * f2);
         const double share =
           consistent_share<dim>(x0, b == 0 ? c.h_lower : c.h_upper);
         if (share > 0.)
           {
-            EXPECT_NEAR(cloud.contact_normal_force[p][z],
+            EXPECT_NEAR(contact_fields(cloud).normal_force[p][z],
                         (b == 0 ? -1. : 1.) * f2 * share,
                         1e-9 * f2)
               << "body " << b + 1 << " particle at " << x0;

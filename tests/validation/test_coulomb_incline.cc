@@ -78,6 +78,7 @@
 // interface within the step (a rupture that a rigid block would not
 // have). The test of that range therefore uses Contact/Friction decay
 // velocity (see SticksBetweenDynamicAndStaticFriction below).
+#include <pfem/contact/contact.h>
 #include <pfem/core/input.h>
 #include <pfem/core/particle_cloud.h>
 #include <pfem/simulator/simulator.h>
@@ -270,7 +271,7 @@ namespace
       // INCLINE_SET='Entry/path=value|...' overrides entries of this phase
       // (to see the test fail, e.g. 'Contact/Static friction coefficient=0|
       // Contact/Dynamic friction coefficient=0')
-      const char *env = std::getenv("INCLINE_SET");
+      const char       *env = std::getenv("INCLINE_SET");
       const std::string extra =
         overrides + ((env != nullptr) ? "|" + std::string(env) : "");
       if (!extra.empty())
@@ -303,11 +304,13 @@ namespace
           {
             m.mean_velocity += cloud.velocity[p][0];
             ++n;
-            if (cloud.contact_normal_force[p].norm() > 0.)
+            if (contact_fields(cloud).normal_force[p].norm() > 0.)
               {
                 ++m.active;
-                m.stick += cloud.contact_status[p] == ContactStatus::stick;
-                m.slip += cloud.contact_status[p] == ContactStatus::slip;
+                m.stick +=
+                  contact_fields(cloud).status[p] == ContactStatus::stick;
+                m.slip +=
+                  contact_fields(cloud).status[p] == ContactStatus::slip;
               }
           }
       m.mean_velocity /= n;
@@ -367,8 +370,8 @@ namespace
   void
     check_stick(const double       tan_theta,
                 const std::string &name,
-                const std::string &overrides = "",
-                const double       time_step = dt,
+                const std::string &overrides    = "",
+                const double       time_step    = dt,
                 const bool         partial_slip = false)
   {
     ASSERT_LT(tan_theta, mu_s);
@@ -453,9 +456,7 @@ TEST(ValidationCoulombIncline, SticksBelowStaticFriction)
 // 1e-3 h = 1e-5 m; with the jump 8.8e-3 m).
 TEST(ValidationCoulombIncline, SticksBetweenDynamicAndStaticFriction)
 {
-  check_stick(0.8 * mu_s,
-              "stick_0.8",
-              "Contact/Friction decay velocity=1e-3");
+  check_stick(0.8 * mu_s, "stick_0.8", "Contact/Friction decay velocity=1e-3");
   check_stick(0.8 * mu_s,
               "stick_0.8_dt2",
               "Contact/Friction decay velocity=1e-3",

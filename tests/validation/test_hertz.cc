@@ -70,6 +70,7 @@
 // case fails (a +11.5 %).
 //
 // Run time about 2.5 s (2D) and 17 s (3D, CG-AMG) on 2 shared cores.
+#include <pfem/contact/contact.h>
 #include <pfem/core/input.h>
 #include <pfem/simulator/simulator.h>
 
@@ -232,8 +233,8 @@ namespace
       for (const char *body : {"Body 1", "Body 2"})
         {
           const std::string path = std::string(body) + "/Material/";
-          const double      E    = std::stod(get_entry(prm, path + "Young's modulus"));
-          const double      nu   = std::stod(get_entry(prm, path + "Poisson's ratio"));
+          const double E  = std::stod(get_entry(prm, path + "Young's modulus"));
+          const double nu = std::stod(get_entry(prm, path + "Poisson's ratio"));
           compliance += (1. - nu * nu) / E;
         }
       m.star_modulus = 1. / compliance;
@@ -270,8 +271,8 @@ namespace
           if (cloud.has_flag(p, ParticleFlags::free_surface) &&
               cloud.normal[p][z] > 0.5)
             top.push_back(cloud.position[p]);
-          const double f = -cloud.contact_normal_force[p][z];
-          if (cloud.contact_normal_force[p].norm() > 0.)
+          const double f = -contact_fields(cloud).normal_force[p][z];
+          if (contact_fields(cloud).normal_force[p].norm() > 0.)
             {
               loaded.push_back(cloud.position[p]);
               q.push_back(f);

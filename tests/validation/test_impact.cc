@@ -56,12 +56,13 @@
 // -14.8 %.
 //
 // Tolerances: momentum within the 1 %, at every step and at the
-// end. No interpenetration: the closest particles stay above half the
-// prior gap and no particle enters the other body; with Contact/Enabled =
-// false (IMPACT_SET='Contact/Enabled=false') the bodies pass through each
-// other and this fails (closest particles 0.0011 m = 0.22 g^ in 2D, 3.3e-5
-// m in 3D; 11 and 20 particles inside). Separation: no active contact
-// element and no particle with a contact force at the end, the relative
+// end. Energy: no gain above 0.5 %, a loss below 10 % (2D) and 25 % (3D),
+// about 1.5 times the measured loss. No interpenetration: the closest particles
+// stay above half the prior gap and no particle enters the other body; with
+// Contact/Enabled = false (IMPACT_SET='Contact/Enabled=false') the bodies pass
+// through each other and this fails (closest particles 0.0011 m = 0.22 g^ in
+// 2D, 3.3e-5 m in 3D; 11 and 20 particles inside). Separation: no active
+// contact element and no particle with a contact force at the end, the relative
 // velocity reversed with a restitution above 0.5 (an elastic impact
 // returns most of it; a contact that sticks or dissipates most of the
 // energy fails) and the bodies moving apart. That the impact happened at
@@ -172,7 +173,7 @@ namespace
         s.mass[b] += mass[p];
         if (b < uniform_mass.size())
           s.total_uniform += uniform_mass[b] * cloud.velocity[p];
-        if (cloud.contact_normal_force[p].norm() > 0.)
+        if (contact_fields(cloud).normal_force[p].norm() > 0.)
           ++s.in_contact;
       }
     s.total = s.momentum[0] + s.momentum[1];
@@ -370,7 +371,7 @@ namespace
 
   template <int dim>
   void
-    check_impact(const std::string &name)
+    check_impact(const std::string &name, const double max_energy_loss)
   {
     const std::string file =
       std::string(PFEM_SOURCE_DIR) + "/tests/validation/" + name + ".prm";
@@ -446,17 +447,25 @@ namespace
     EXPECT_EQ(s1.in_contact, 0u);
     EXPECT_GT(restitution, 0.5);
     EXPECT_GT(s1.min_distance, before_last.min_distance);
+    // energy: the trapezoidal rule conserves it and penalty contact can only
+    // dissipate, so the total must not grow (beyond 0.5 %, an instability
+    // would gain much more); the loss stays below max_energy_loss, about
+    // 1.5 times the measured one (6.67 % in 2D, 17.4 % in 3D), so that a
+    // contact that dissipates twice as much fails
+    const double change = r.final_energy / r.initial_energy - 1.;
+    EXPECT_LT(change, 0.005);
+    EXPECT_GT(change, -max_energy_loss);
   }
 } // namespace
 
 TEST(ValidationImpact, Disks2D)
 {
-  check_impact<2>("impact_2d");
+  check_impact<2>("impact_2d", 0.10);
 }
 
 TEST(ValidationImpact, Spheres3D)
 {
-  check_impact<3>("impact_3d");
+  check_impact<3>("impact_3d", 0.25);
 }
 
 int

@@ -274,7 +274,7 @@ namespace
           if (std::abs(cloud.position[p][0]) < 0.15)
             {
               ++o.n_window;
-              if (cloud.contact_status[p] == ContactStatus::open)
+              if (contact_fields(cloud).status[p] == ContactStatus::open)
                 ++o.n_window_open;
             }
         }

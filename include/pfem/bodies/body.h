@@ -27,7 +27,7 @@ namespace pfem
     std::string        source = "rectangle"; ///< generator name or "gmsh"
     std::string        mesh_file;            ///< Gmsh file (source = gmsh)
     Point<dim>         corner_1, corner_2;   ///< rectangle / box
-    Point<dim>         center;               ///< disk, annulus, sphere; cylinder base
+    Point<dim>         center; ///< disk, annulus, sphere; cylinder base
     double             radius       = 0.5;
     double             inner_radius = 0.25;
     double             height       = 1.;
@@ -45,7 +45,7 @@ namespace pfem
     /// simulator builds: 2 b for the body's Material, 2 b + 1 for its
     /// Region material.
     unsigned int
-    material_index(const unsigned int body_index, const Point<dim> &x) const
+      material_index(const unsigned int body_index, const Point<dim> &x) const
     {
       return 2 * body_index +
              ((has_material_region && material_region.contains(x)) ? 1 : 0);
@@ -53,21 +53,21 @@ namespace pfem
 
     /// Entries of one "Body N" subsection (the caller enters it).
     static void
-    declare_parameters(ParameterHandler &prm);
+      declare_parameters(ParameterHandler &prm);
     /// Reads and checks; `path` is "Body N" for error messages. Relative
     /// mesh file names are taken relative to input_directory.
     void
-    parse_parameters(ParameterHandler  &prm,
-                     const std::string &path,
-                     const std::string &input_directory);
+      parse_parameters(ParameterHandler  &prm,
+                       const std::string &path,
+                       const std::string &input_directory);
 
     /// The initial simplex mesh of the body (generator or Gmsh file).
     InitialMesh<dim>
-    make_initial_mesh() const;
+      make_initial_mesh() const;
 
     /// Names of the geometry sources the Geometry entry accepts.
     static std::string
-    source_names();
+      source_names();
   };
 
   /**
@@ -80,10 +80,10 @@ namespace pfem
     /// The bit of (body, tag), registering it; throws InputError when more
     /// than 32 pairs are used.
     unsigned int
-    bit(const unsigned int body, const int tag);
+      bit(const unsigned int body, const int tag);
     /// The bit of a registered pair, or -1.
     int
-    find(const unsigned int body, const int tag) const;
+      find(const unsigned int body, const int tag) const;
 
   private:
     std::map<std::pair<unsigned int, int>, unsigned int> bits;
@@ -94,11 +94,11 @@ namespace pfem
   /// tags). Returns the mesh's cells in cloud indices.
   template <int dim>
   std::vector<std::array<unsigned int, dim + 1>>
-  add_body_particles(ParticleCloud<dim>          &cloud,
-                     const unsigned int           body_index,
-                     const BodyDescription<dim>  &body,
-                     const InitialMesh<dim>      &mesh,
-                     const BoundaryTagRegistry   &registry);
+    add_body_particles(ParticleCloud<dim>         &cloud,
+                       const unsigned int          body_index,
+                       const BodyDescription<dim> &body,
+                       const InitialMesh<dim>     &mesh,
+                       const BoundaryTagRegistry  &registry);
 
   /// Kinds of boundary conditions.
   enum class ConditionType
@@ -119,16 +119,16 @@ namespace pfem
   template <int dim>
   struct BoundaryCondition
   {
-    std::string    name;
-    ConditionType  type = ConditionType::fixed;
-    unsigned int   body = numbers::invalid_unsigned_int; ///< all if invalid
-    bool           by_boundary_id = false;
-    int            boundary_id    = 0;
-    Region<dim>    region;
+    std::string   name;
+    ConditionType type = ConditionType::fixed;
+    unsigned int  body = numbers::invalid_unsigned_int; ///< all if invalid
+    bool          by_boundary_id = false;
+    int           boundary_id    = 0;
+    Region<dim>   region;
     std::array<bool, dim> components{};
-    Tensor<1, dim> value;
-    double         ramp_time = 0.; ///< value ramps linearly from 0, s
-    int            tag_bit   = -1; ///< bit in boundary_mask (boundary id)
+    Tensor<1, dim>        value;
+    double                ramp_time = 0.; ///< value ramps linearly from 0, s
+    int                   tag_bit = -1; ///< bit in boundary_mask (boundary id)
 
     /// Rigid motion: angular velocity about the axis after the ramp, rad/s
     /// (the input is in rpm; positive is counter-clockwise seen from the tip
@@ -145,59 +145,59 @@ namespace pfem
     std::vector<std::pair<double, Tensor<1, dim>>> velocity_schedule;
 
     static void
-    declare_parameters(ParameterHandler &prm);
+      declare_parameters(ParameterHandler &prm);
     /// body_names resolves the Body entry; registers boundary ids.
     void
-    parse_parameters(ParameterHandler               &prm,
-                     const std::string              &path,
-                     const std::vector<std::string> &body_names,
-                     BoundaryTagRegistry            &registry);
+      parse_parameters(ParameterHandler               &prm,
+                       const std::string              &path,
+                       const std::vector<std::string> &body_names,
+                       BoundaryTagRegistry            &registry);
 
     /// Value at time t (ramped).
     Tensor<1, dim>
-    value_at(const double t) const;
+      value_at(const double t) const;
 
     /// Ramp factor min(t / Ramp time, 1) (1 without a ramp, 0 for t < 0).
     double
-    ramp_factor(const double t) const;
+      ramp_factor(const double t) const;
 
     /// Rigid motion: angular velocity at time t (ramped), rad/s.
     double
-    rigid_motion_angular_velocity(const double t) const;
+      rigid_motion_angular_velocity(const double t) const;
     /// Rigid motion: rotation angle theta(t) = integral of the angular
     /// velocity from 0 to t, rad.
     double
-    rigid_motion_angle(const double t) const;
+      rigid_motion_angle(const double t) const;
     /// Rigid motion: translation velocity of the centre at time t (ramped
     /// schedule), m/s.
     Tensor<1, dim>
-    rigid_motion_translation_velocity(const double t) const;
+      rigid_motion_translation_velocity(const double t) const;
     /// Rigid motion: the centre c(t) = c0 + integral of the translation
     /// velocity from 0 to t: the point the rotation is about, m.
     Point<dim>
-    rigid_motion_center(const double t) const;
+      rigid_motion_center(const double t) const;
     /// Rigid motion: where a point that is at x at time t is at time t_new:
     /// c(t_new) + R(theta(t_new) - theta(t)) (x - c(t)).
     Point<dim>
-    rigid_motion_position(const Point<dim> &x,
-                          const double      t,
-                          const double      t_new) const;
+      rigid_motion_position(const Point<dim> &x,
+                            const double      t,
+                            const double      t_new) const;
     /// Rigid motion: velocity at time t of the point at x, v(t) + omega(t)
     /// axis x (x - c(t)), m/s.
     Tensor<1, dim>
-    rigid_motion_velocity(const Point<dim> &x, const double t) const;
+      rigid_motion_velocity(const Point<dim> &x, const double t) const;
     /// Rotates y by the angle phi about rotation_axis (Rodrigues' formula;
     /// in 2D the plane rotation).
     Tensor<1, dim>
-    rotate(const Tensor<1, dim> &y, const double phi) const;
+      rotate(const Tensor<1, dim> &y, const double phi) const;
 
     /// Whether particle i belongs to the set.
     bool
-    selects(const ParticleCloud<dim> &cloud, const unsigned int i) const;
+      selects(const ParticleCloud<dim> &cloud, const unsigned int i) const;
 
     /// True for fixed / displacement / velocity / rigid motion.
     bool
-    is_constraint() const
+      is_constraint() const
     {
       return type == ConditionType::fixed ||
              type == ConditionType::displacement ||

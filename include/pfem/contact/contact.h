@@ -39,6 +39,66 @@ namespace pfem
     constexpr std::uint8_t slip  = 2;
   } // namespace ContactStatus
 
+  /**
+   * The per-particle contact results of the last step (§3), fields of the
+   * cloud (ParticleFields) that the contact room declares: written by
+   * Contact::update_particles, read by the next detection (the stick
+   * memory), by the contact report, the tool torque and the wear laws.
+   * Constructing it declares the fields if they are not yet (all zero:
+   * open, no force).
+   */
+  template <int dim>
+  struct ContactFields
+  {
+    explicit ContactFields(ParticleCloud<dim> &cloud);
+
+    /// Normal contact force on the particle, N (N/m in 2D).
+    std::vector<Tensor<1, dim>> &normal_force;
+    /// Tangential (friction) contact force on the particle, N (N/m in 2D).
+    std::vector<Tensor<1, dim>> &tangential_force;
+    /// Velocity of this particle relative to the surface it touches,
+    /// tangential part v_t, m/s (Eq. 27).
+    std::vector<Tensor<1, dim>> &sliding_velocity;
+    /// Tangential traction the particle's contacts carried at the end of
+    /// the last step (the memory of the stick law), Pa, acting on this
+    /// particle's body.
+    std::vector<Tensor<1, dim>> &traction;
+    /// Accumulated sliding distance g_T (Eq. 9), m.
+    std::vector<double> &sliding_distance;
+    /// ContactStatus of the last step: 0 open, 1 stick, 2 slip.
+    std::vector<std::uint8_t> &status;
+
+    // the field names (VTU arrays, checkpoint datasets)
+    static constexpr const char *normal_force_name = "contact_normal_force";
+    static constexpr const char *tangential_force_name =
+      "contact_tangential_force";
+    static constexpr const char *sliding_velocity_name = "sliding_velocity";
+    static constexpr const char *traction_name         = "contact_traction";
+    static constexpr const char *sliding_distance_name = "sliding_distance";
+    static constexpr const char *status_name           = "contact_status";
+  };
+
+  /// Read-only view of the ContactFields of a cloud (throws
+  /// std::logic_error when contact never declared them).
+  template <int dim>
+  struct ContactFieldsView
+  {
+    explicit ContactFieldsView(const ParticleCloud<dim> &cloud);
+
+    const std::vector<Tensor<1, dim>> &normal_force, &tangential_force,
+      &sliding_velocity, &traction;
+    const std::vector<double>       &sliding_distance;
+    const std::vector<std::uint8_t> &status;
+  };
+
+  /// The view of a cloud's contact fields (deduces dim).
+  template <int dim>
+  ContactFieldsView<dim>
+    contact_fields(const ParticleCloud<dim> &cloud)
+  {
+    return ContactFieldsView<dim>(cloud);
+  }
+
   /// Entries of subsection "Contact".
   struct ContactParameters
   {
@@ -110,10 +170,13 @@ namespace pfem
     std::array<Tensor<1, dim>, dim + 1> force;
     /// d force_I[a] / d du_J[b], row (I*dim + a), column (J*dim + b).
     std::array<std::array<double, dim *(dim + 1)>, dim *(dim + 1)> tangent;
-    double         pressure = 0.; ///< -sigma_c >= 0, Pa
-    double         jacobian = 1.; ///< J^n
-    Tensor<1, dim> traction;      ///< tangential traction on side A, Pa
-    Tensor<1, dim> slip;          ///< tangential motion of B relative to A, m
+    double pressure = 0.; ///< -sigma_c >= 0, Pa
+    double jacobian = 1.; ///< J^n
+    /// Elastic energy of the penetrated prior gap, J (J/m in 2D); zero
+    /// when open.
+    double         energy = 0.;
+    Tensor<1, dim> traction; ///< tangential traction on side A, Pa
+    Tensor<1, dim> slip;     ///< tangential motion of B relative to A, m
     std::uint8_t   status = ContactStatus::open;
   };
 

@@ -22,9 +22,10 @@ namespace pfem
   {
   public:
     InputError(const std::string &entry_path, const std::string &reason)
-      : std::runtime_error(reason)
-      , entry(entry_path)
-    {}
+        : std::runtime_error(reason)
+        , entry(entry_path)
+    {
+    }
     std::string entry;
   };
 
@@ -32,22 +33,22 @@ namespace pfem
   /// entry_path ("A/B/Entry") in an input file; 0 if the entry is not set
   /// there (then its default was used).
   unsigned int
-  find_entry_line(const std::string &filename, const std::string &entry_path);
+    find_entry_line(const std::string &filename, const std::string &entry_path);
 
   /// The line (1-based) where the nested subsection path ("A/B") opens in
   /// an input file; 0 if it does not appear.
   unsigned int
-  find_subsection_line(const std::string &filename, const std::string &path);
+    find_subsection_line(const std::string &filename, const std::string &path);
 
   /// Parse "a, b[, c]" into a Tensor<1,dim>; throws InputError(entry, ...)
   /// when the count is not dim or a number is malformed.
   template <int dim>
   Tensor<1, dim>
-  parse_vector(const std::string &text, const std::string &entry);
+    parse_vector(const std::string &text, const std::string &entry);
 
   template <int dim>
   Point<dim>
-  parse_point(const std::string &text, const std::string &entry)
+    parse_point(const std::string &text, const std::string &entry)
   {
     return Point<dim>(parse_vector<dim>(text, entry));
   }
@@ -55,6 +56,6 @@ namespace pfem
   /// The path of the subsections the handler is in, joined with "/", plus
   /// the entry name: used to build InputError paths.
   std::string
-  entry_path(const std::vector<std::string> &subsections,
-             const std::string              &entry);
+    entry_path(const std::vector<std::string> &subsections,
+               const std::string              &entry);
 } // namespace pfem

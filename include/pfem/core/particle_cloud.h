@@ -4,6 +4,8 @@
 // from it every step.
 #pragma once
 
+#include <pfem/core/particle_fields.h>
+
 #include <deal.II/base/point.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
@@ -51,7 +53,7 @@ namespace pfem
 
     /// Number of particles.
     unsigned int
-    size() const
+      size() const
     {
       return static_cast<unsigned int>(position.size());
     }
@@ -59,10 +61,10 @@ namespace pfem
     /// Append one particle at x with all other fields zero (F = identity)
     /// and return its index.
     unsigned int
-    add_particle(const Point<dim> &x,
-                 const unsigned int body_id,
-                 const unsigned int material_id,
-                 const double       alpha_size);
+      add_particle(const Point<dim>  &x,
+                   const unsigned int body_id,
+                   const unsigned int material_id,
+                   const double       alpha_size);
 
     /// Append a particle whose state is the weighted combination
     /// sum_k w_k * state(parents[k]) (weights should sum to one). Position,
@@ -70,34 +72,34 @@ namespace pfem
     /// interpolated; body, material and boundary mask are those of
     /// parents[0]. Returns its index.
     unsigned int
-    add_interpolated_particle(const std::vector<unsigned int> &parents,
-                              const std::vector<double>       &weights);
+      add_interpolated_particle(const std::vector<unsigned int> &parents,
+                                const std::vector<double>       &weights);
 
     /// Remove the particles i with remove[i] == true, compacting every
     /// array and keeping the order of the others.
     void
-    remove_particles(const std::vector<bool> &remove);
+      remove_particles(const std::vector<bool> &remove);
 
     /// Reserve storage for n particles.
     void
-    reserve(const unsigned int n);
+      reserve(const unsigned int n);
 
     /// Clear everything.
     void
-    clear();
+      clear();
 
     /// True when all arrays have the same length (a cheap consistency check).
     bool
-    is_consistent() const;
+      is_consistent() const;
 
     bool
-    has_flag(const unsigned int i, const std::uint8_t flag) const
+      has_flag(const unsigned int i, const std::uint8_t flag) const
     {
       return (flags[i] & flag) != 0;
     }
 
     void
-    set_flag(const unsigned int i, const std::uint8_t flag, const bool on)
+      set_flag(const unsigned int i, const std::uint8_t flag, const bool on)
     {
       if (on)
         flags[i] |= flag;
@@ -106,10 +108,10 @@ namespace pfem
     }
 
     // ---- kinematics (current configuration) ----
-    std::vector<Point<dim>>     position;      ///< x, m
-    std::vector<Tensor<1, dim>> displacement;  ///< u = x - X, m
-    std::vector<Tensor<1, dim>> velocity;      ///< v, m/s
-    std::vector<Tensor<1, dim>> acceleration;  ///< a, m/s^2
+    std::vector<Point<dim>>     position;         ///< x, m
+    std::vector<Tensor<1, dim>> displacement;     ///< u = x - X, m
+    std::vector<Tensor<1, dim>> velocity;         ///< v, m/s
+    std::vector<Tensor<1, dim>> acceleration;     ///< a, m/s^2
     std::vector<Point<dim>>     initial_position; ///< X, m
 
     // ---- stress state (transferred incrementally, Box 1) ----
@@ -132,22 +134,18 @@ namespace pfem
     std::vector<Tensor<1, dim>> normal;     ///< outward unit normal (surface)
     std::vector<std::uint8_t>   flags;      ///< ParticleFlags bits
 
-    // ---- contact (§3; written by the contact room after each step) ----
-    /// Normal contact force on the particle, N (N/m in 2D).
-    std::vector<Tensor<1, dim>> contact_normal_force;
-    /// Tangential (friction) contact force on the particle, N (N/m in 2D).
-    std::vector<Tensor<1, dim>> contact_tangential_force;
-    /// Velocity of this particle relative to the surface it touches,
-    /// tangential part v_t, m/s (Eq. 27).
-    std::vector<Tensor<1, dim>> sliding_velocity;
-    /// Tangential traction the particle's contacts carried at the end of
-    /// the last step (the memory of the stick law), Pa, acting on this
-    /// particle's body.
-    std::vector<Tensor<1, dim>> contact_traction;
-    /// Accumulated sliding distance g_T (Eq. 9), m.
-    std::vector<double> sliding_distance;
-    /// ContactStatus of the last step: 0 open, 1 stick, 2 slip.
-    std::vector<std::uint8_t> contact_status;
+    // ---- every other per-particle field (contact, wear, ...), declared
+    // by the room that owns it (particle_fields.h)
+    ParticleFields fields;
+
+    /// Declare a field of this cloud (or find it: see
+    /// ParticleFields::declare); it starts at zero for every particle.
+    template <typename T>
+    std::vector<T> &
+      declare_field(const ParticleFieldDescription &d)
+    {
+      return fields.declare<T>(d, size());
+    }
 
     /// The id the next added particle gets. A checkpoint stores it so that
     /// particles inserted after a restart get the ids they would have got
@@ -167,6 +165,13 @@ namespace pfem
     }
 
   private:
+    /// add_particle without the fields.
+    unsigned int
+      add_core_particle(const Point<dim>  &x,
+                        const unsigned int body_id,
+                        const unsigned int material_id,
+                        const double       alpha_size);
+
     std::uint64_t next_id = 0;
   };
 

@@ -25,14 +25,15 @@ namespace pfem
   {
   public:
     explicit ScopedPhase(double &target)
-      : target(target)
-      , start(std::chrono::steady_clock::now())
-    {}
+        : target(target)
+        , start(std::chrono::steady_clock::now())
+    {
+    }
     ~ScopedPhase()
     {
-      target += std::chrono::duration<double>(
-                  std::chrono::steady_clock::now() - start)
-                  .count();
+      target +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
     }
 
   private:
@@ -51,16 +52,16 @@ namespace pfem
 
     /// One line for a finished step.
     std::string
-    line(const unsigned int step,
-         const double       time,
-         const double       dt,
-         const unsigned int newton_iterations,
-         const StepTimings &timings,
-         const bool         with_timings) const;
+      line(const unsigned int step,
+           const double       time,
+           const double       dt,
+           const unsigned int newton_iterations,
+           const StepTimings &timings,
+           const bool         with_timings) const;
 
     /// Format seconds as h:mm:ss.
     static std::string
-    format_duration(const double seconds);
+      format_duration(const double seconds);
 
   private:
     double                                start_time, end_time;

@@ -35,17 +35,18 @@ namespace pfem
 
     /// Build everything from the body elements of the topology.
     void
-    reinit(const ParticleCloud<dim> &cloud, const MeshTopology<dim> &topology);
+      reinit(const ParticleCloud<dim> &cloud,
+             const MeshTopology<dim>  &topology);
 
-    MPI_Comm                                   comm;
-    parallel::shared::Triangulation<dim>       triangulation;
-    FESystem<dim>                              fe;
-    MappingFE<dim>                             mapping;
+    MPI_Comm                             comm;
+    parallel::shared::Triangulation<dim> triangulation;
+    FESystem<dim>                        fe;
+    MappingFE<dim>                       mapping;
     /// One point: P1 strains are constant in each element.
-    QGaussSimplex<dim>                         quadrature;
-    DoFHandler<dim>                            dof_handler;
-    IndexSet                                   locally_owned_dofs;
-    IndexSet                                   locally_relevant_dofs;
+    QGaussSimplex<dim> quadrature;
+    DoFHandler<dim>    dof_handler;
+    IndexSet           locally_owned_dofs;
+    IndexSet           locally_relevant_dofs;
 
     /// Particle index of each triangulation vertex.
     std::vector<unsigned int> vertex_to_particle;
@@ -59,7 +60,7 @@ namespace pfem
     std::vector<std::pair<unsigned int, unsigned int>> dof_to_particle;
 
     types::global_dof_index
-    n_dofs() const
+      n_dofs() const
     {
       return dof_handler.n_dofs();
     }

@@ -9,6 +9,7 @@
 #include <pfem/core/particle_cloud.h>
 #include <pfem/core/progress.h>
 #include <pfem/fem/fe_space.h>
+#include <pfem/fem/step_result.h>
 #include <pfem/materials/material.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
 
@@ -29,9 +30,9 @@ namespace pfem
     double bossak_alpha = 0.;
 
     static void
-    declare_parameters(ParameterHandler &prm);
+      declare_parameters(ParameterHandler &prm);
     void
-    parse_parameters(ParameterHandler &prm);
+      parse_parameters(ParameterHandler &prm);
   };
 
   /**
@@ -45,25 +46,25 @@ namespace pfem
     double beta, gamma, dt;
     template <typename T>
     T
-    acceleration(const T &du, const T &v, const T &a) const
+      acceleration(const T &du, const T &v, const T &a) const
     {
       return (du - dt * v - dt * dt * (0.5 - beta) * a) / (beta * dt * dt);
     }
     template <typename T>
     T
-    velocity(const T &v, const T &a, const T &a_new) const
+      velocity(const T &v, const T &a, const T &a_new) const
     {
       return v + dt * ((1. - gamma) * a + gamma * a_new);
     }
     /// d a_{n+1} / d du
     double
-    da_ddu() const
+      da_ddu() const
     {
       return 1. / (beta * dt * dt);
     }
     /// d v_{n+1} / d du
     double
-    dv_ddu() const
+      dv_ddu() const
     {
       return gamma / (beta * dt);
     }
@@ -79,47 +80,9 @@ namespace pfem
     unsigned int linear_max_iterations  = 2000;
 
     static void
-    declare_parameters(ParameterHandler &prm);
+      declare_parameters(ParameterHandler &prm);
     void
-    parse_parameters(ParameterHandler &prm);
-  };
-
-  /// What a step computed (all on every rank).
-  template <int dim>
-  struct StepResult
-  {
-    bool         converged = false;
-    std::string  failure; ///< why not
-    unsigned int newton_iterations = 0;
-    /// Per particle (zero for particles not in the mesh).
-    std::vector<Tensor<1, dim>> delta_u, velocity, acceleration;
-    /// Per active cell: state at t (interpolated) and at t + dt.
-    std::vector<MaterialPointState<dim>> old_states, new_states;
-    /// Per active cell: volume at t, m^dim.
-    std::vector<double> cell_volume;
-    /// Per active cell: whether this rank owns it.
-    std::vector<bool> cell_owned;
-    /// Per active cell: sym grad of the step's displacement increment.
-    std::vector<SymmetricTensor<2, dim>> strain_increment;
-    /// Reaction force on the particles of each boundary condition, N.
-    std::vector<Tensor<1, dim>> reactions;
-    double kinetic_energy = 0.; ///< at t + dt, J
-    double strain_energy  = 0.; ///< at t + dt, J
-    double mass           = 0.; ///< of the meshed bodies, kg
-    double external_power = 0.; ///< loads . velocity at t + dt, W
-    /// Gravity potential -int rho g.x dV at t + dt, J.
-    double gravity_energy = 0.;
-    /// Energy stored in the normal contact law (Eq. 11) at t + dt, J.
-    double contact_energy = 0.;
-    /// Contact elements whose state (open / stick / slip) changed in the
-    /// last Newton iteration (0 when the active set was stable).
-    unsigned int active_set_changes = 0;
-    /// Newton iterations in which the contact active set changed.
-    unsigned int active_set_iterations = 0;
-    /// True when the step was accepted on the residual with the active set
-    /// still changing (Contact/Active set iterations reached).
-    bool active_set_unstable = false;
-    StepTimings timings;
+      parse_parameters(ParameterHandler &prm);
   };
 
   /**
@@ -129,48 +92,49 @@ namespace pfem
   class MechanicsSolver
   {
   public:
-    MechanicsSolver(const MPI_Comm                                     comm,
-                    const std::vector<std::unique_ptr<Material<dim>>> &materials,
-                    const std::vector<BoundaryCondition<dim>>         &conditions,
-                    const TimeIntegrationParameters                    &time,
-                    const NewtonParameters                             &newton,
-                    const Tensor<1, dim>                               &gravity);
+    MechanicsSolver(
+      const MPI_Comm                                     comm,
+      const std::vector<std::unique_ptr<Material<dim>>> &materials,
+      const std::vector<BoundaryCondition<dim>>         &conditions,
+      const TimeIntegrationParameters                   &time,
+      const NewtonParameters                            &newton,
+      const Tensor<1, dim>                              &gravity);
 
     /// Solve the step t -> t + dt from the integration-point states at t
     /// (one per active cell, from the transfer room). The cloud is not
     /// modified.
     StepResult<dim>
-    solve_step(const ParticleCloud<dim>                   &cloud,
-               const MeshTopology<dim>                    &topology,
-               const FESpace<dim>                         &space,
-               const std::vector<MaterialPointState<dim>> &old_states,
-               const double                                time,
-               const double                                dt,
-               const std::vector<ContactElement<dim>>     &contact = {},
-               const unsigned int active_set_iterations    = 8) const;
+      solve_step(const ParticleCloud<dim>                   &cloud,
+                 const MeshTopology<dim>                    &topology,
+                 const FESpace<dim>                         &space,
+                 const std::vector<MaterialPointState<dim>> &old_states,
+                 const double                                time,
+                 const double                                dt,
+                 const std::vector<ContactElement<dim>>     &contact = {},
+                 const unsigned int active_set_iterations            = 8) const;
 
     /// Acceleration at t = 0 from M a0 = f_ext - f_int - C v0 (prescribed
     /// components get zero), in result.acceleration; the energies of the
     /// initial state in the energy fields.
     StepResult<dim>
-    initial_state(const ParticleCloud<dim>                   &cloud,
-                         const MeshTopology<dim>                    &topology,
-                         const FESpace<dim>                         &space,
-                         const std::vector<MaterialPointState<dim>> &states,
-                         const double                                time,
-                         const std::vector<ContactElement<dim>> &contact = {}) const;
+      initial_state(const ParticleCloud<dim>                   &cloud,
+                    const MeshTopology<dim>                    &topology,
+                    const FESpace<dim>                         &space,
+                    const std::vector<MaterialPointState<dim>> &states,
+                    const double                                time,
+                    const std::vector<ContactElement<dim>> &contact = {}) const;
 
   private:
     StepResult<dim>
-    do_solve(const ParticleCloud<dim>                   &cloud,
-             const MeshTopology<dim>                    &topology,
-             const FESpace<dim>                         &space,
-             const std::vector<MaterialPointState<dim>> &old_states,
-             const double                                time,
-             const double                                dt,
-             const bool                                  initial,
-             const std::vector<ContactElement<dim>>     &contact,
-             const unsigned int active_set_iterations) const;
+      do_solve(const ParticleCloud<dim>                   &cloud,
+               const MeshTopology<dim>                    &topology,
+               const FESpace<dim>                         &space,
+               const std::vector<MaterialPointState<dim>> &old_states,
+               const double                                time,
+               const double                                dt,
+               const bool                                  initial,
+               const std::vector<ContactElement<dim>>     &contact,
+               const unsigned int active_set_iterations) const;
 
     MPI_Comm                                           comm;
     const std::vector<std::unique_ptr<Material<dim>>> &materials;

@@ -10,6 +10,7 @@
 // HDF5 I/O is needed for data that are not distributed.
 #pragma once
 
+#include <pfem/core/checkpoint_group.h>
 #include <pfem/core/particle_cloud.h>
 #include <pfem/materials/material.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
@@ -33,19 +34,10 @@ namespace pfem
     unsigned int step = 0;  ///< steps taken
     double       time = 0.; ///< simulated time, s
     double       dt   = 0.; ///< the next step's time step (possibly cut), s
-    // energy accounting: work of the loads (trapezoidal rule) and the load
-    // power of the last step, J and W
-    double external_work = 0., last_power = 0.;
-    double next_output_time = 0.; ///< 'Output/Time interval' only, s
-    // summary counters and the last step's results, so that a resumed run
-    // prints the summary of the uninterrupted one
+    double       next_output_time = 0.; ///< 'Output/Time interval' only, s
+    // summary counters, so that a resumed run prints the summary of the
+    // uninterrupted one
     unsigned int step_cuts = 0, total_newton_iterations = 0;
-    double       initial_total_energy = 0.;
-    double       kinetic_energy = 0., strain_energy = 0., gravity_energy = 0.;
-    std::vector<Tensor<1, dim>> reactions;
-    /// Volume of the particles each body released by damage so far (§4.3),
-    /// m^dim.
-    std::vector<double> released_volume;
     /// The damaged elements of the last mesh (ElementDamageMemory rows:
     /// dim + 1 particle ids, kappa, d).
     std::vector<double> damage_memory;
@@ -60,6 +52,10 @@ namespace pfem
     /// states per topology element.
     std::vector<std::array<unsigned int, dim + 1>> initial_cells;
     std::vector<MaterialPointState<dim>>           fem_state_cache;
+    /// The step modules of the run, in their order, and each one's own
+    /// state (its checkpoint group). A checkpoint resumes only a run with
+    /// the same modules.
+    std::vector<std::pair<std::string, CheckpointGroup>> modules;
   };
 
   /**
@@ -81,7 +77,11 @@ namespace pfem
   /// 3: cloud.material is the index 2 b (+ 1 in the body's Material
   /// region) instead of the body index; the released volume of each body;
   /// the damage of the last mesh's elements (run.damage_memory).
-  constexpr int checkpoint_format_version = 3;
+  /// 4: the per-particle fields are those declared in the cloud's
+  /// ParticleFields ("field.<name>", listed in "fields"); the state of each
+  /// step module in its own group ("module.<module>.<array>", listed in
+  /// "modules"): energies, reactions and released volumes moved there.
+  constexpr int checkpoint_format_version = 4;
 
   /**
    * Write <directory>/checkpoint-<step>.h5 (rank 0 writes, collective
@@ -100,7 +100,11 @@ namespace pfem
                      const RunState<dim>      &state);
 
   /**
-   * Read a checkpoint into cloud and state. Everything is read and checked
+   * Read a checkpoint into cloud and state. The cloud's declared fields
+   * (ParticleFields) that are checkpointed must be exactly those of the
+   * file, and state.modules must name the modules of the file in the same
+   * order (else "incompatible"); their groups are filled from the file.
+   * Everything is read and checked
    * into temporaries first: on any failure (unreadable, truncated or
    * corrupt file -- "checkpoint <file> is unreadable: ..."; other format,
    * dimension or bodies -- "checkpoint <file> is incompatible: ...") a

@@ -23,7 +23,8 @@ namespace pfem
   class VtuWriter
   {
   public:
-    VtuWriter(const MPI_Comm comm, const std::string &directory,
+    VtuWriter(const MPI_Comm     comm,
+              const std::string &directory,
               const std::string &base);
 
     /// cells: the body elements (particle indices); cell_owner: the MPI
@@ -31,11 +32,11 @@ namespace pfem
     /// Particles in no element are written as vertices by rank 0.
     /// Returns the name of the file to open (.vtu or .pvtu).
     std::string
-    write(const double                                          time,
-          const ParticleCloud<dim>                             &cloud,
-          const std::vector<std::array<unsigned int, dim + 1>> &cells,
-          const std::vector<unsigned int>                      &cell_body,
-          const std::vector<unsigned int>                      &cell_owner);
+      write(const double                                          time,
+            const ParticleCloud<dim>                             &cloud,
+            const std::vector<std::array<unsigned int, dim + 1>> &cells,
+            const std::vector<unsigned int>                      &cell_body,
+            const std::vector<unsigned int>                      &cell_owner);
 
     /// The number of the next file and the PVD records so far: the run
     /// state a checkpoint stores.
@@ -62,9 +63,9 @@ namespace pfem
     }
 
   private:
-    MPI_Comm                                 comm;
-    std::string                              directory, base;
-    unsigned int                             counter = 0;
+    MPI_Comm                                    comm;
+    std::string                                 directory, base;
+    unsigned int                                counter = 0;
     std::vector<std::pair<double, std::string>> records;
   };
 
@@ -72,7 +73,7 @@ namespace pfem
   /// (sigma_zz, unknown in plane strain, taken as zero).
   template <int dim>
   double
-  von_mises(const SymmetricTensor<2, dim> &s);
+    von_mises(const SymmetricTensor<2, dim> &s);
 
   /**
    * CSV time series: one header line, one row per call, flushed each time
@@ -92,7 +93,7 @@ namespace pfem
               const std::vector<std::string> &columns,
               const long long                 continue_after_step = -1);
     void
-    write_row(const std::vector<double> &values);
+      write_row(const std::vector<double> &values);
 
   private:
     bool          active;

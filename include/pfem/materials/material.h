@@ -23,8 +23,8 @@ namespace pfem
     double      youngs_modulus = 20.5e9;           ///< E, Pa (Table 2 rock)
     double      poisson_ratio  = 0.15;             ///< nu, -
     double      density        = 2500.;            ///< rho_0, kg/m^3
-    double      rayleigh_a1    = 0.;  ///< mass-proportional damping, 1/s
-    double      rayleigh_a2    = 0.;  ///< stiffness-proportional damping, s
+    double      rayleigh_a1    = 0.; ///< mass-proportional damping, 1/s
+    double      rayleigh_a2    = 0.; ///< stiffness-proportional damping, s
 
     // ---- damage laws (§2.4, §5.1) ----
     double tensile_strength = 2.8e6; ///< f_t of Simo-Ju, Pa
@@ -41,30 +41,30 @@ namespace pfem
     double residual_stiffness = 1e-6;
 
     double
-    lambda() const
+      lambda() const
     {
       return youngs_modulus * poisson_ratio /
              ((1. + poisson_ratio) * (1. - 2. * poisson_ratio));
     }
     double
-    mu() const
+      mu() const
     {
       return youngs_modulus / (2. * (1. + poisson_ratio));
     }
     /// Bulk modulus K = lambda + 2 mu / 3 (as in the paper, Eq. 11).
     double
-    bulk_modulus() const
+      bulk_modulus() const
     {
       return lambda() + 2. * mu() / 3.;
     }
 
     /// Entries of a "Material" subsection (the caller enters it).
     static void
-    declare_parameters(ParameterHandler &prm);
+      declare_parameters(ParameterHandler &prm);
     /// Reads and checks them; throws std::invalid_argument naming the entry
     /// (E <= 0, nu outside (-1, 0.5), rho <= 0, a1 or a2 < 0, unknown model).
     void
-    parse_parameters(ParameterHandler &prm);
+      parse_parameters(ParameterHandler &prm);
   };
 
   /// Meaning of the internal variables (ParticleCloud::internal) for the
@@ -83,7 +83,7 @@ namespace pfem
   template <int dim>
   struct MaterialPointState
   {
-    SymmetricTensor<2, dim> stress;                ///< Cauchy stress, Pa
+    SymmetricTensor<2, dim> stress; ///< Cauchy stress, Pa
     Tensor<2, dim>          deformation_gradient = unit_symmetric_tensor<dim>();
     std::array<double, n_internal_variables> internal{};
     /// Characteristic length of the element the point belongs to, m (the
@@ -96,7 +96,7 @@ namespace pfem
   /// cbrt(6 V) in 3D, i.e. the side h of the square (cube) lattice cell
   /// that the element is one of the 2 (6) simplices of.
   double
-  characteristic_length(const int dim, const double volume);
+    characteristic_length(const int dim, const double volume);
 
   /**
    * Interface of a constitutive law.
@@ -106,8 +106,9 @@ namespace pfem
   {
   public:
     explicit Material(const MaterialProperties &properties)
-      : props(properties)
-    {}
+        : props(properties)
+    {
+    }
     virtual ~Material() = default;
 
     /**
@@ -119,30 +120,30 @@ namespace pfem
      *  - the state at t + dt (sigma, F = f F_t, internal variables).
      */
     virtual void
-    evaluate(const Tensor<2, dim>            &f,
-             const MaterialPointState<dim>   &old_state,
-             Tensor<2, dim>                  &P,
-             Tensor<4, dim>                  &A,
-             MaterialPointState<dim>         &new_state) const = 0;
+      evaluate(const Tensor<2, dim>          &f,
+               const MaterialPointState<dim> &old_state,
+               Tensor<2, dim>                &P,
+               Tensor<4, dim>                &A,
+               MaterialPointState<dim>       &new_state) const = 0;
 
     /// Stored energy per unit current volume of a state, J/m^3.
     virtual double
-    strain_energy_density(const MaterialPointState<dim> &state) const = 0;
+      strain_energy_density(const MaterialPointState<dim> &state) const = 0;
 
     /// Name of the law.
     virtual std::string
-    name() const = 0;
+      name() const = 0;
 
     /// True for the laws that carry damage in the InternalVariable slots
     /// (their particles are released at Release damage, §4.3).
     virtual bool
-    has_damage() const
+      has_damage() const
     {
       return false;
     }
 
     const MaterialProperties &
-    properties() const
+      properties() const
     {
       return props;
     }
@@ -150,7 +151,7 @@ namespace pfem
     /// Small-strain isotropic elasticity tensor of (E, nu): used for the
     /// stiffness-proportional Rayleigh damping stress a2 C : sym grad v.
     SymmetricTensor<4, dim>
-    elasticity_tensor() const;
+      elasticity_tensor() const;
 
   protected:
     MaterialProperties props;
@@ -159,11 +160,11 @@ namespace pfem
   /// Names of the registered laws: "linear elastic", "Neo-Hookean",
   /// "Simo-Ju damage", "Drucker-Prager damage".
   std::vector<std::string>
-  material_model_names();
+    material_model_names();
 
   /// Make the law named properties.model; throws std::invalid_argument for
   /// an unknown name (listing the known ones).
   template <int dim>
   std::unique_ptr<Material<dim>>
-  create_material(const MaterialProperties &properties);
+    create_material(const MaterialProperties &properties);
 } // namespace pfem

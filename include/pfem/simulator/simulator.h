@@ -3,9 +3,7 @@
 
 #include <pfem/bodies/body.h>
 #include <pfem/core/particle_cloud.h>
-#include <pfem/fem/mechanics.h>
-#include <pfem/materials/material.h>
-#include <pfem/meshing/alpha_shape_mesher.h>
+#include <pfem/core/run_summary.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -20,40 +18,18 @@ namespace pfem
   /// Counts that decide which subsections exist; read in a first pass.
   struct InputLayout
   {
-    unsigned int dimension           = 2;
-    unsigned int n_bodies            = 1;
-    unsigned int n_conditions        = 1;
+    unsigned int dimension    = 2;
+    unsigned int n_bodies     = 1;
+    unsigned int n_conditions = 1;
   };
 
   /// Declare every entry of an input with the given layout.
   void
-  declare_all_parameters(ParameterHandler &prm, const InputLayout &layout);
+    declare_all_parameters(ParameterHandler &prm, const InputLayout &layout);
 
   /// First pass over an input file: Dimension and the list lengths.
   InputLayout
-  read_input_layout(const std::string &filename);
-
-  /// What a finished run reports (same on every rank).
-  template <int dim>
-  struct RunSummary
-  {
-    unsigned int                steps      = 0;
-    unsigned int                step_cuts  = 0;
-    double                      final_time = 0.;
-    double                      kinetic_energy = 0., strain_energy = 0.,
-                                gravity_energy = 0., contact_energy = 0.,
-                                external_work = 0.,
-                                initial_total_energy = 0.;
-    std::vector<Tensor<1, dim>> monitor_displacement;
-    std::vector<Tensor<1, dim>> reactions;
-    /// Resultant contact force on each body at the end, N (empty when
-    /// contact is off).
-    std::vector<Tensor<1, dim>> contact_force;
-    unsigned int                total_newton_iterations = 0;
-    /// The signal (SIGTERM, SIGINT) that stopped the run before its end
-    /// after writing a checkpoint; 0 when it ran to the end.
-    int interrupted = 0;
-  };
+    read_input_layout(const std::string &filename);
 
   template <int dim>
   class Simulator
@@ -71,7 +47,7 @@ namespace pfem
     /// Make the particles of every body, check the boundary conditions,
     /// build the initial mesh (throws InputError on an empty particle set).
     void
-    setup();
+      setup();
 
     /// Make run() continue from the newest checkpoint-<step>.h5 in the
     /// output directory instead of t = 0 (call after setup()). Throws from
@@ -82,15 +58,47 @@ namespace pfem
     /// Run to the end time. Throws std::runtime_error when a step fails at
     /// the minimum time step.
     RunSummary<dim>
-    run();
+      run();
 
     const ParticleCloud<dim> &
-    particles() const
+      particles() const
     {
       return cloud;
     }
 
   private:
+    // The stages of run(), in their order (doc/architecture.md).
+    /// Output, solver and modules; t = 0 (initial mesh, initial
+    /// acceleration, header, first VTU) or the resumed checkpoint.
+    void
+      start_run();
+    /// The clock's trial time step; Box 4 step 4 (particle refinement on
+    /// the previous mesh); modules' before_mesh.
+    void
+      start_step();
+    /// Box 4 step 7 (the meshing strategy), the FE space, the contact
+    /// elements, the states at the integration points.
+    void
+      remesh();
+    /// Box 4 step 5: Newton/Newmark, halving the time step on failure;
+    /// modules' after_solve.
+    void
+      solve_with_cuts();
+    /// Box 4 step 6: Box 1 increments to the particles, x += du; the clock
+    /// advances; modules' after_update.
+    void
+      update_particles();
+    /// VTU, the statistics row (CSV), the progress line.
+    void
+      postprocess();
+    /// Every Interval steps, after Wall time interval, at the end and on
+    /// SIGTERM / SIGINT; true when a signal stops the run.
+    bool
+      maybe_checkpoint();
+    /// The report at the end and what run() returns.
+    RunSummary<dim>
+      finish_run(const int interrupted);
+
     struct Impl;
     std::unique_ptr<Impl> impl;
     ParticleCloud<dim>    cloud;

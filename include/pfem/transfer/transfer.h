@@ -6,7 +6,7 @@
 
 #include <pfem/core/particle_cloud.h>
 #include <pfem/fem/fe_space.h>
-#include <pfem/fem/mechanics.h>
+#include <pfem/fem/step_result.h>
 #include <pfem/materials/material.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -97,31 +97,9 @@ namespace pfem
     std::vector<double>
       flatten() const;
     void
-      unflatten(const std::vector<double> &rows);
+                                  unflatten(const std::vector<double> &rows);
     static constexpr unsigned int row_length = dim + 3;
   };
-
-  /// Each particle's share of the mesh volume: sum of V_e / (dim + 1) over
-  /// the elements around it, in the particles' current positions, m^dim.
-  /// Sums to the volume of the mesh.
-  template <int dim>
-  std::vector<double>
-    tributary_volumes(const ParticleCloud<dim> &cloud,
-                      const FESpace<dim>       &space);
-
-  /// §4.3: the particles a solved step releases. A particle is released
-  /// when its law has damage, it lies on the free surface, it is not
-  /// prescribed, not released already, and every element around it ends
-  /// the step with d >= its law's Release damage: it then carries no load
-  /// (its own d, the largest of its elements', says less). The same list
-  /// on every rank.
-  template <int dim>
-  std::vector<unsigned int>
-    damage_released_particles(
-      const StepResult<dim>                             &result,
-      const FESpace<dim>                                &space,
-      const ParticleCloud<dim>                          &cloud,
-      const std::vector<std::unique_ptr<Material<dim>>> &materials);
 
   /// Box 1 step 1: the state at the integration point of each active cell
   /// (one point: P1 interpolation at the centroid = mean of the nodes).
@@ -146,11 +124,11 @@ namespace pfem
   /// interpolated F is kept.
   template <int dim>
   std::vector<MaterialPointState<dim>>
-    particles_to_integration_points(const ParticleCloud<dim> &cloud,
-                                    const FESpace<dim>       &space,
-                                    const bool from_reference_positions = false,
-                                    const ElementDamageMemory<dim> *memory =
-                                      nullptr);
+    particles_to_integration_points(
+      const ParticleCloud<dim>       &cloud,
+      const FESpace<dim>             &space,
+      const bool                      from_reference_positions = false,
+      const ElementDamageMemory<dim> *memory                   = nullptr);
 
   /// Box 1 steps 4-5: sigma_p += Delta sigma_p, with Delta sigma_p from the
   /// increments of the elements around p by the given rule; the same for

@@ -3,8 +3,11 @@
 // velocities, tractions, sliding distances and contact statuses is written
 // and read back bit for bit, in 2D and 3D. A checkpoint of the previous
 // format (version 1, without these fields) is refused as incompatible, and
-// one that lacks a contact dataset as unreadable; in both cases the cloud
-// read into is left unchanged.
+// one that lacks a contact dataset as unreadable; a checkpoint with the
+// contact fields does not resume a run without them, nor one without them a
+// run with them (the fields are declared by the contact room, ParticleFields);
+// in every case the cloud read into is left unchanged.
+#include <pfem/contact/contact.h>
 #include <pfem/io/checkpoint.h>
 
 #include <deal.II/base/mpi.h>
@@ -73,13 +76,17 @@ namespace
         for (unsigned int d = 0; d < dim; ++d)
           x[d] = 0.1 * p + 0.01 * d;
         cloud.add_particle(x, 0, 0, 0.05);
-        cloud.contact_normal_force[p]     = distinct_vector<dim>(p, 1);
-        cloud.contact_tangential_force[p] = distinct_vector<dim>(p, 2);
-        cloud.sliding_velocity[p]         = distinct_vector<dim>(p, 3);
-        cloud.contact_traction[p]         = distinct_vector<dim>(p, 4);
-        cloud.sliding_distance[p]         = (2. + p) / 7.;
+      }
+    ContactFields<dim> contact(cloud);
+    for (unsigned int p = 0; p < n_particles; ++p)
+      {
+        contact.normal_force[p]     = distinct_vector<dim>(p, 1);
+        contact.tangential_force[p] = distinct_vector<dim>(p, 2);
+        contact.sliding_velocity[p] = distinct_vector<dim>(p, 3);
+        contact.traction[p]         = distinct_vector<dim>(p, 4);
+        contact.sliding_distance[p] = (2. + p) / 7.;
         // open, stick and slip all occur
-        cloud.contact_status[p] = static_cast<std::uint8_t>(p % 3);
+        contact.status[p] = static_cast<std::uint8_t>(p % 3);
       }
     return cloud;
   }
@@ -110,20 +117,24 @@ namespace
                                const ParticleCloud<dim> &b)
   {
     ASSERT_EQ(a.size(), b.size());
+    ASSERT_EQ(a.fields.has(ContactFields<dim>::status_name),
+              b.fields.has(ContactFields<dim>::status_name));
+    for (unsigned int p = 0; p < a.size(); ++p)
+      EXPECT_EQ(a.id[p], b.id[p]);
+    if (!a.fields.has(ContactFields<dim>::status_name))
+      return;
+    const ContactFieldsView<dim> fa(a), fb(b);
     for (unsigned int p = 0; p < a.size(); ++p)
       {
         for (unsigned int d = 0; d < dim; ++d)
           {
-            EXPECT_EQ(a.contact_normal_force[p][d],
-                      b.contact_normal_force[p][d]);
-            EXPECT_EQ(a.contact_tangential_force[p][d],
-                      b.contact_tangential_force[p][d]);
-            EXPECT_EQ(a.sliding_velocity[p][d], b.sliding_velocity[p][d]);
-            EXPECT_EQ(a.contact_traction[p][d], b.contact_traction[p][d]);
+            EXPECT_EQ(fa.normal_force[p][d], fb.normal_force[p][d]);
+            EXPECT_EQ(fa.tangential_force[p][d], fb.tangential_force[p][d]);
+            EXPECT_EQ(fa.sliding_velocity[p][d], fb.sliding_velocity[p][d]);
+            EXPECT_EQ(fa.traction[p][d], fb.traction[p][d]);
           }
-        EXPECT_EQ(a.sliding_distance[p], b.sliding_distance[p]);
-        EXPECT_EQ(a.contact_status[p], b.contact_status[p]);
-        EXPECT_EQ(a.id[p], b.id[p]);
+        EXPECT_EQ(fa.sliding_distance[p], fb.sliding_distance[p]);
+        EXPECT_EQ(fa.status[p], fb.status[p]);
       }
   }
 
@@ -139,6 +150,7 @@ namespace
       MPI_COMM_WORLD, scratch.path.string(), layout, cloud, make_state<dim>());
 
     ParticleCloud<dim> read;
+    ContactFields<dim> declared(read); // the fields this "run" declares
     RunState<dim>      state;
     read_checkpoint(file, layout, read, state);
     EXPECT_TRUE(read.is_consistent());
@@ -149,10 +161,16 @@ namespace
   /// The cloud is untouched by a refused checkpoint.
   template <int dim>
   void
-    expect_refused(const std::string &file, const std::string &message)
+    expect_refused(const std::string &file,
+                   const std::string &message,
+                   const bool         with_contact = true)
   {
     // one particle more than in the file, so that a replaced cloud shows
-    ParticleCloud<dim> before = make_cloud<dim>();
+    ParticleCloud<dim> before =
+      with_contact ? make_cloud<dim>() : ParticleCloud<dim>();
+    if (!with_contact)
+      for (unsigned int p = 0; p < n_particles; ++p)
+        before.add_particle(Point<dim>(), 0, 0, 0.05);
     before.add_particle(Point<dim>(), 0, 0, 0.05);
     ParticleCloud<dim> cloud = before;
     RunState<dim>      state;
@@ -217,9 +235,93 @@ TEST(CheckpointContactFields, MissingDatasetIsRefused)
   {
     const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);
-    EXPECT_GE(H5Ldelete(f, "cloud.contact_status", H5P_DEFAULT), 0);
+    EXPECT_GE(H5Ldelete(f, "field.contact_status", H5P_DEFAULT), 0);
     H5Fclose(f);
   }
   expect_refused<2>(file,
-                    "is unreadable: dataset cloud.contact_status is missing");
+                    "is unreadable: dataset field.contact_status is missing");
+}
+
+TEST(CheckpointContactFields, RunWithoutContactIsRefused)
+{
+  const ScratchDirectory scratch("checkpoint_contact_without");
+  const std::string      file = write_checkpoint(MPI_COMM_WORLD,
+                                            scratch.path.string(),
+                                            make_layout<2>(),
+                                            make_cloud<2>(),
+                                            make_state<2>());
+  expect_refused<2>(file,
+                    "is incompatible: it carries the particle field "
+                    "'contact_normal_force', which no room or step module "
+                    "of this input declares",
+                    false);
+}
+
+TEST(CheckpointContactFields, CheckpointWithoutContactIsRefused)
+{
+  const ScratchDirectory scratch("checkpoint_contact_lacking");
+  ParticleCloud<2>       cloud;
+  for (unsigned int p = 0; p < n_particles; ++p)
+    cloud.add_particle(Point<2>(0.1 * p, 0.), 0, 0, 0.05);
+  const std::string file = write_checkpoint(MPI_COMM_WORLD,
+                                            scratch.path.string(),
+                                            make_layout<2>(),
+                                            cloud,
+                                            make_state<2>());
+  expect_refused<2>(file,
+                    "is incompatible: it has no particle field "
+                    "'contact_normal_force' (declared by contact): it was "
+                    "written by a run without contact");
+}
+
+TEST(CheckpointModules, ModuleGroupsRoundTripAndMustMatch)
+{
+  const ScratchDirectory scratch("checkpoint_modules");
+  RunState<2>            state = make_state<2>();
+  CheckpointGroup        energy;
+  energy.put("values", {1. / 3., -2. / 7.});
+  energy.put("table", {1., 2., 3., 4., 5., 6.}, 3);
+  state.modules = {{"energy", energy}, {"monitors", CheckpointGroup()}};
+  ParticleCloud<2>  cloud = make_cloud<2>();
+  const std::string file  = write_checkpoint(
+    MPI_COMM_WORLD, scratch.path.string(), make_layout<2>(), cloud, state);
+
+  // the same modules: the groups come back bit for bit
+  {
+    ParticleCloud<2> read;
+    ContactFields<2> declared(read);
+    RunState<2>      back;
+    back.modules = {{"energy", {}}, {"monitors", {}}};
+    read_checkpoint(file, make_layout<2>(), read, back);
+    ASSERT_EQ(back.modules.size(), 2u);
+    EXPECT_EQ(back.modules[0].second.get("values", 1, 2)[0], 1. / 3.);
+    EXPECT_EQ(back.modules[0].second.get("values", 1, 2)[1], -2. / 7.);
+    EXPECT_EQ(back.modules[0].second.get("table", 3, 2)[5], 6.);
+    EXPECT_TRUE(back.modules[1].second.all().empty());
+  }
+  // a run without the module 'monitors' is refused, with the module named
+  for (const auto &modules :
+       {std::vector<std::string>{"energy"},
+        std::vector<std::string>{"energy", "monitors", "damage"}})
+    {
+      ParticleCloud<2> read;
+      ContactFields<2> declared(read);
+      RunState<2>      back;
+      for (const auto &m : modules)
+        back.modules.emplace_back(m, CheckpointGroup());
+      try
+        {
+          read_checkpoint(file, make_layout<2>(), read, back);
+          ADD_FAILURE() << "a run with other modules resumed";
+        }
+      catch (const std::runtime_error &e)
+        {
+          const std::string what = e.what();
+          EXPECT_NE(what.find("is incompatible"), std::string::npos) << what;
+          EXPECT_NE(what.find(modules.size() == 1 ? "'monitors'" : "damage"),
+                    std::string::npos)
+            << what;
+        }
+      EXPECT_EQ(read.size(), 0u);
+    }
 }

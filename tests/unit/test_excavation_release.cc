@@ -1,9 +1,9 @@
 // §4.3: which particles a step releases (damage_released_particles) and
 // the volume counted for them (tributary_volumes), on a remeshed lattice
 // whose elements are given a damage field by hand.
+#include <pfem/excavation/damage_release.h>
 #include <pfem/fem/fe_space.h>
 #include <pfem/materials/material.h>
-#include <pfem/transfer/transfer.h>
 
 #include <deal.II/base/mpi.h>
 

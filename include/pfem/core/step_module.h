@@ -1,0 +1,275 @@
+// The seam of the time loop: step modules (doc/architecture.md).
+//
+// A step module is a piece of physics or postprocessing that the loop
+// calls at fixed points of the paper's Box 4. It owns its parameters (its
+// own subsection), the per-particle fields it needs (declared in the
+// cloud's ParticleFields), its statistics columns, its lines of the run
+// report and its checkpoint group. It registers itself with one macro in
+// its own file:
+//
+//   PFEM_REGISTER_STEP_MODULE(MyModule, "my module", 50, 50,
+//                             "what it does, one line")
+//
+// and the loop calls the hooks of the modules that the input enables, in
+// the order of their registration number. This header lives in core so that
+// every room can write modules; it names the types of the other rooms by
+// forward declaration only, and a module includes the headers of the rooms
+// it reads.
+#pragma once
+
+#include <pfem/core/checkpoint_group.h>
+#include <pfem/core/particle_cloud.h>
+#include <pfem/core/run_summary.h>
+#include <pfem/core/statistics.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <functional>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace pfem
+{
+  template <int dim>
+  struct BodyDescription;
+  template <int dim>
+  struct BoundaryCondition;
+  template <int dim>
+  class Material;
+  template <int dim>
+  struct MeshTopology;
+  template <int dim>
+  class FESpace;
+  template <int dim>
+  struct StepResult;
+  template <int dim>
+  class Contact;
+  template <int dim>
+  struct ContactElement;
+  struct ContactStatistics;
+
+  /// What the input describes, fixed for the whole run.
+  template <int dim>
+  struct ModelDescription
+  {
+    const std::vector<BodyDescription<dim>> &bodies;
+    /// bodies.size(), for the rooms that do not read the bodies room
+    unsigned int n_bodies = 0;
+    /// Material 2 b is body b's, 2 b + 1 that of its Material region.
+    const std::vector<std::unique_ptr<Material<dim>>> &materials;
+    const std::vector<BoundaryCondition<dim>>         &conditions;
+    /// Contact parameters and per-body data (Contact/Enabled may be false).
+    const Contact<dim> &contact;
+    Tensor<1, dim>      gravity;
+    bool                quasi_static = false;
+    /// Meshing/Remesh: false for plain FEM on the initial connectivity.
+    bool remesh = true;
+  };
+
+  /**
+   * What a hook sees. The pointers are set where the loop has the object:
+   * the mesh of the step (topology, space, contact elements) from remesh()
+   * on, the converged result from after_solve on; they are null elsewhere.
+   */
+  template <int dim>
+  struct StepContext
+  {
+    MPI_Comm                     comm;
+    bool                         root; ///< rank 0 (prints, writes)
+    std::ostream                &out;  ///< the run's screen output
+    const ModelDescription<dim> &model;
+    ParticleCloud<dim>          &cloud;
+
+    /// The step being taken (1 for the first; 0 at t = 0).
+    unsigned int step = 0;
+    /// The time the cloud is at: the start of the step up to after_solve,
+    /// its end (t + dt) from after_update on, s.
+    double time = 0.;
+    /// The accepted time step (after any cuts), s.
+    double dt = 0.;
+
+    const MeshTopology<dim>                *topology          = nullptr;
+    const FESpace<dim>                     *space             = nullptr;
+    const StepResult<dim>                  *result            = nullptr;
+    const std::vector<ContactElement<dim>> *contact_elements  = nullptr;
+    const ContactStatistics                *contact_detection = nullptr;
+  };
+
+  /**
+   * The interface. Every hook has an empty default; a module overrides the
+   * ones it needs. Order of the calls in a run (doc/architecture.md):
+   *   parse_parameters, enabled  -- once, after the input is read
+   *   initialize                 -- once, after the particles are made
+   *   write_header               -- fresh runs: with the run's header
+   *   at_start                   -- fresh runs: t = 0, after the initial mesh
+   *   load                       -- resumed runs, instead of at_start
+   *   per step: before_mesh, after_solve, after_update, add_statistics
+   *   save                       -- at every checkpoint
+   *   write_summary, fill_summary -- at the end
+   */
+  template <int dim>
+  class StepModule
+  {
+  public:
+    virtual ~StepModule() = default;
+
+    /// Read the module's entries (the module enters its own subsection
+    /// if it declared one) and decide whether the input enables it.
+    virtual void
+      parse_parameters(ParameterHandler &, const ModelDescription<dim> &)
+    {
+    }
+    /// Whether the input enables the module (after parse_parameters); the
+    /// loop calls no other hook of a disabled module.
+    virtual bool
+      enabled() const
+    {
+      return true;
+    }
+
+    /// Once, after the particles are made: declare fields, find the
+    /// particles or bodies the module follows. Throws InputError for a bad
+    /// input.
+    virtual void
+      initialize(StepContext<dim> &)
+    {
+    }
+    /// Lines of the run's header (after the bodies), rank 0 only.
+    virtual void
+      write_header(const StepContext<dim> &, std::ostream &) const
+    {
+    }
+    /// t = 0 of a fresh run, on the initial mesh: result is the initial
+    /// state of a dynamic run (null when quasi-static).
+    virtual void
+      at_start(const StepContext<dim> &)
+    {
+    }
+
+    /// Box 4 step 4 / 7a: before the step's mesh is built (after the
+    /// particle refinement): insertion, release, removal of particles.
+    virtual void
+      before_mesh(StepContext<dim> &)
+    {
+    }
+    /// End of Box 4 step 5: the step converged; the cloud is still at t.
+    virtual void
+      after_solve(StepContext<dim> &)
+    {
+    }
+    /// Box 4 step 6b: the particles have been updated to t + dt.
+    virtual void
+      after_update(StepContext<dim> &)
+    {
+    }
+    /// The module's columns of the step's statistics row.
+    virtual void
+      add_statistics(const StepContext<dim> &, Statistics &) const
+    {
+    }
+    /// Lines of the report at the end of the run, rank 0 only.
+    virtual void
+      write_summary(const StepContext<dim> &, std::ostream &) const
+    {
+    }
+
+    /// The module's part of what run() returns.
+    virtual void
+      fill_summary(const StepContext<dim> &, RunSummary<dim> &) const
+    {
+    }
+
+    /// The module's state in a checkpoint (its own group).
+    virtual void
+      save(CheckpointGroup &) const
+    {
+    }
+    /// Restore what save wrote; throw std::runtime_error if it does not
+    /// fit.
+    virtual void
+      load(const CheckpointGroup &)
+    {
+    }
+  };
+
+  /// A registered module: how to declare its parameters and make it.
+  struct StepModuleInfo
+  {
+    /// Unique; also the name of its checkpoint group (no blanks or dots).
+    std::string name;
+    /// One line for --help and the docs.
+    std::string description;
+    /// The hooks and the statistics columns of the modules are called in
+    /// increasing order.
+    int order = 0;
+    /// The run report at the end lists the modules in this order.
+    int summary_order = 0;
+    std::function<void(ParameterHandler &, unsigned int dim)>
+                                                    declare_parameters;
+    std::function<std::unique_ptr<StepModule<2>>()> create_2d;
+    std::function<std::unique_ptr<StepModule<3>>()> create_3d;
+  };
+
+  /// Add a module to the registry (the registration macro calls it);
+  /// throws std::logic_error on a duplicate name. Returns true.
+  bool
+    register_step_module(const StepModuleInfo &info);
+
+  /// Every registered module, by increasing order.
+  std::vector<StepModuleInfo>
+    registered_step_modules();
+
+  /// A new instance of every registered module, by increasing order, with
+  /// its name.
+  template <int dim>
+  std::vector<std::pair<std::string, std::unique_ptr<StepModule<dim>>>>
+    create_step_modules();
+
+  namespace internal
+  {
+    template <template <int> class M>
+    StepModuleInfo
+      make_step_module_info(const char *name,
+                            const int   order,
+                            const int   summary_order,
+                            const char *description)
+    {
+      StepModuleInfo info;
+      info.name               = name;
+      info.description        = description;
+      info.order              = order;
+      info.summary_order      = summary_order;
+      info.declare_parameters = [](ParameterHandler  &prm,
+                                   const unsigned int dim) {
+        if (dim == 2)
+          M<2>::declare_parameters(prm);
+        else
+          M<3>::declare_parameters(prm);
+      };
+      info.create_2d = []() { return std::make_unique<M<2>>(); };
+      info.create_3d = []() { return std::make_unique<M<3>>(); };
+      return info;
+    }
+  } // namespace internal
+} // namespace pfem
+
+/**
+ * Register the class template Module (Module<dim> derives from
+ * StepModule<dim> and has a static declare_parameters(ParameterHandler &))
+ * under a name, with its order of call and of the run report. Put it in the
+ * module's .cc file, at namespace scope inside namespace pfem.
+ */
+#define PFEM_REGISTER_STEP_MODULE(                                     \
+  Module, name, order, summary_order, description)                     \
+  namespace                                                            \
+  {                                                                    \
+    const bool pfem_step_module_registered_##Module =                  \
+      ::pfem::register_step_module(                                    \
+        ::pfem::internal::make_step_module_info<Module>(name,          \
+                                                        order,         \
+                                                        summary_order, \
+                                                        description)); \
+  }

@@ -1,0 +1,162 @@
+// The contact room's step module: after each converged step it writes the
+// per-particle contact results (ContactFields) from the step's contact
+// elements, and reports the contact statistics and the resultant contact
+// force on every body.
+#include <pfem/contact/contact.h>
+#include <pfem/core/format.h>
+#include <pfem/core/step_module.h>
+#include <pfem/fem/step_result.h>
+
+#include <iomanip>
+#include <limits>
+#include <ostream>
+
+namespace pfem
+{
+  template <int dim>
+  class ContactReport : public StepModule<dim>
+  {
+  public:
+    static void
+      declare_parameters(ParameterHandler &)
+    {
+    }
+
+    void
+      parse_parameters(ParameterHandler &,
+                       const ModelDescription<dim> &model) override
+    {
+      on = model.contact.get_parameters().enabled;
+    }
+    bool
+      enabled() const override
+    {
+      return on;
+    }
+
+    void
+      initialize(StepContext<dim> &ctx) override
+    {
+      ContactFields<dim> declare(ctx.cloud);
+      const unsigned int n_bodies = ctx.model.n_bodies;
+      summary.body_force.assign(n_bodies, Tensor<1, dim>());
+      // On a graded mesh the prior gap (a multiple of a body's median
+      // spacing) can exceed the detection distance where the spacing is
+      // fine: there contact would start before it is detected.
+      const Contact<dim>       &contact = ctx.model.contact;
+      const ContactParameters  &prm     = contact.get_parameters();
+      const ParticleCloud<dim> &cloud   = ctx.cloud;
+      if (!ctx.root || n_bodies < 2)
+        return;
+      std::vector<double> h_min(n_bodies, std::numeric_limits<double>::max());
+      for (unsigned int p = 0; p < cloud.size(); ++p)
+        if (cloud.alpha_size[p] > 0.)
+          h_min[cloud.body[p]] =
+            std::min(h_min[cloud.body[p]], cloud.alpha_size[p]);
+      for (unsigned int a = 0; a < n_bodies; ++a)
+        for (unsigned int b = a + 1; b < n_bodies; ++b)
+          {
+            const double h = std::min(h_min[a], h_min[b]);
+            if (contact.prior_gap(a, b) >= 0.9 * prm.detection_distance * h)
+              ctx.out << "warning: the contact prior gap of bodies " << a + 1
+                      << "-" << b + 1 << " (" << contact.prior_gap(a, b)
+                      << " m) is close to or above the detection distance "
+                      << "where their spacing is finest ("
+                      << prm.detection_distance * h
+                      << " m): lower Contact/Prior gap or raise "
+                         "Contact/Detection distance (and Meshing/Contact "
+                         "band)\n";
+          }
+    }
+
+    void
+      write_header(const StepContext<dim> &ctx,
+                   std::ostream           &out) const override
+    {
+      const unsigned int n_bodies = ctx.model.n_bodies;
+      if (n_bodies < 2)
+        return;
+      out << "  contact prior gap:";
+      for (unsigned int a = 0; a < n_bodies; ++a)
+        for (unsigned int b = a + 1; b < n_bodies; ++b)
+          out << (a + b > 1 ? "," : "") << " bodies " << a + 1 << "-" << b + 1
+              << " " << ctx.model.contact.prior_gap(a, b) << " m";
+      out << "\n";
+    }
+
+    void
+      after_solve(StepContext<dim> &ctx) override
+    {
+      summary      = ctx.model.contact.update_particles(*ctx.contact_elements,
+                                                   ctx.result->delta_u,
+                                                   ctx.dt,
+                                                   ctx.cloud);
+      self_contact = ctx.contact_detection->self_contact;
+      active_set_iterations = ctx.result->active_set_iterations;
+      energy                = ctx.result->contact_energy;
+    }
+
+    void
+      add_statistics(const StepContext<dim> &, Statistics &row) const override
+    {
+      row.add("self_contact_elements", self_contact);
+      row.add("contact_active", summary.active);
+      row.add("contact_stick", summary.stick);
+      row.add("contact_slip", summary.slip);
+      row.add("active_set_iterations", active_set_iterations);
+      row.add("contact_energy", energy);
+      for (unsigned int b = 0; b < summary.body_force.size(); ++b)
+        for (unsigned int d = 0; d < dim; ++d)
+          row.add("contact_force_" + std::to_string(b + 1) + "_" + axis_name(d),
+                  summary.body_force[b][d]);
+    }
+
+    void
+      write_summary(const StepContext<dim> &, std::ostream &out) const override
+    {
+      for (unsigned int b = 0; b < summary.body_force.size(); ++b)
+        if (summary.body_force[b].norm() > 0.)
+          {
+            out << "contact force on body " << b + 1 << ": "
+                << format_vector<dim>(summary.body_force[b]) << " N\n";
+          }
+    }
+
+    void
+      fill_summary(const StepContext<dim> &, RunSummary<dim> &s) const override
+    {
+      s.contact_force = summary.body_force;
+    }
+
+    void
+      save(CheckpointGroup &g) const override
+    {
+      std::vector<double> flat;
+      for (const auto &f : summary.body_force)
+        for (unsigned int d = 0; d < dim; ++d)
+          flat.push_back(f[d]);
+      g.put("body_force", flat, dim);
+    }
+    void
+      load(const CheckpointGroup &g) override
+    {
+      const auto &flat = g.get("body_force", dim, summary.body_force.size());
+      for (unsigned int b = 0; b < summary.body_force.size(); ++b)
+        for (unsigned int d = 0; d < dim; ++d)
+          summary.body_force[b][d] = flat[b * dim + d];
+    }
+
+  private:
+    bool                on = false;
+    ContactSummary<dim> summary;
+    unsigned int        self_contact = 0, active_set_iterations = 0;
+    double              energy = 0.;
+  };
+
+  PFEM_REGISTER_STEP_MODULE(ContactReport,
+                            "contact",
+                            20,
+                            40,
+                            "per-particle contact results, contact "
+                            "statistics and the contact force on each body")
+} // namespace pfem

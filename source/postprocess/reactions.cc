@@ -1,0 +1,91 @@
+// The reaction force on the particles of every boundary condition (the
+// residual of the constrained degrees of freedom, N; N/m in 2D).
+#include <pfem/bodies/body.h>
+#include <pfem/core/format.h>
+#include <pfem/core/step_module.h>
+#include <pfem/fem/step_result.h>
+
+#include <ostream>
+
+namespace pfem
+{
+  template <int dim>
+  class Reactions : public StepModule<dim>
+  {
+  public:
+    static void
+      declare_parameters(ParameterHandler &)
+    {
+    }
+
+    void
+      parse_parameters(ParameterHandler &,
+                       const ModelDescription<dim> &model) override
+    {
+      reactions.assign(model.conditions.size(), Tensor<1, dim>());
+    }
+    bool
+      enabled() const override
+    {
+      return !reactions.empty();
+    }
+
+    void
+      after_solve(StepContext<dim> &ctx) override
+    {
+      reactions = ctx.result->reactions;
+    }
+
+    void
+      add_statistics(const StepContext<dim> &, Statistics &row) const override
+    {
+      for (unsigned int c = 0; c < reactions.size(); ++c)
+        for (unsigned int d = 0; d < dim; ++d)
+          row.add("reaction_" + std::to_string(c + 1) + "_" + axis_name(d),
+                  reactions[c][d]);
+    }
+
+    void
+      write_summary(const StepContext<dim> &ctx,
+                    std::ostream           &out) const override
+    {
+      for (unsigned int c = 0; c < reactions.size(); ++c)
+        if (ctx.model.conditions[c].is_constraint())
+          out << "reaction on boundary condition " << c + 1 << ": "
+              << format_vector<dim>(reactions[c]) << " N\n";
+    }
+
+    void
+      fill_summary(const StepContext<dim> &, RunSummary<dim> &s) const override
+    {
+      s.reactions = reactions;
+    }
+
+    void
+      save(CheckpointGroup &g) const override
+    {
+      std::vector<double> flat;
+      for (const auto &r : reactions)
+        for (unsigned int d = 0; d < dim; ++d)
+          flat.push_back(r[d]);
+      g.put("reactions", flat, dim);
+    }
+    void
+      load(const CheckpointGroup &g) override
+    {
+      const auto &flat = g.get("reactions", dim, reactions.size());
+      for (unsigned int c = 0; c < reactions.size(); ++c)
+        for (unsigned int d = 0; d < dim; ++d)
+          reactions[c][d] = flat[c * dim + d];
+    }
+
+  private:
+    std::vector<Tensor<1, dim>> reactions;
+  };
+
+  PFEM_REGISTER_STEP_MODULE(Reactions,
+                            "reactions",
+                            40,
+                            20,
+                            "reaction force of every boundary condition")
+} // namespace pfem

@@ -1,0 +1,175 @@
+// The input of a run: the entries the loop and the rooms it drives read
+// (the step modules declare their own).
+#include <pfem/bodies/body.h>
+#include <pfem/contact/contact.h>
+#include <pfem/core/step_module.h>
+#include <pfem/fem/mechanics.h>
+#include <pfem/meshing/alpha_shape_mesher.h>
+#include <pfem/simulator/simulator.h>
+#include <pfem/simulator/time_stepper.h>
+#include <pfem/transfer/transfer.h>
+
+namespace pfem
+{
+  // ---------------------------------------------------------------------
+  // Parameters
+  // ---------------------------------------------------------------------
+  namespace
+  {
+    void
+      declare_layout(ParameterHandler &prm, const InputLayout &layout)
+    {
+      prm.declare_entry("Dimension",
+                        std::to_string(layout.dimension),
+                        Patterns::Integer(2, 3),
+                        "Space dimension: 2 (plane strain, thickness 1 m) "
+                        "or 3.");
+      prm.declare_entry("Number of bodies",
+                        std::to_string(layout.n_bodies),
+                        Patterns::Integer(1, 64),
+                        "How many 'Body N' subsections follow.");
+      prm.declare_entry("Number of boundary conditions",
+                        std::to_string(layout.n_conditions),
+                        Patterns::Integer(0, 64),
+                        "How many 'Boundary condition N' subsections "
+                        "follow.");
+    }
+  } // namespace
+
+  InputLayout
+    read_input_layout(const std::string &filename)
+  {
+    ParameterHandler prm;
+    declare_layout(prm, InputLayout());
+    // Skip everything else: this pass only reads the three counts.
+    prm.parse_input(filename, "", /*skip_undefined=*/true);
+    InputLayout layout;
+    layout.dimension    = prm.get_integer("Dimension");
+    layout.n_bodies     = prm.get_integer("Number of bodies");
+    layout.n_conditions = prm.get_integer("Number of boundary conditions");
+    return layout;
+  }
+
+  void
+    declare_all_parameters(ParameterHandler &prm, const InputLayout &layout)
+  {
+    declare_layout(prm, layout);
+    prm.declare_entry("Gravity",
+                      layout.dimension == 2 ? "0, 0" : "0, 0, 0",
+                      Patterns::Anything(),
+                      "Gravitational acceleration vector, m/s^2 (e.g. "
+                      "'0, -9.81').");
+    prm.enter_subsection("Time");
+    TimeStepper::declare_parameters(prm);
+    prm.leave_subsection();
+    prm.enter_subsection("Time integration");
+    TimeIntegrationParameters::declare_parameters(prm);
+    prm.leave_subsection();
+    prm.enter_subsection("Newton");
+    NewtonParameters::declare_parameters(prm);
+    prm.leave_subsection();
+    prm.enter_subsection("Meshing");
+    {
+      prm.declare_entry("Remesh",
+                        "true",
+                        Patterns::Bool(),
+                        "true: PFEM, a new Delaunay / alpha-shape mesh of "
+                        "the particles every step. false: plain updated-"
+                        "Lagrangian FEM on the initial connectivity (no "
+                        "remeshing, no particle refinement).");
+      TransferParameters::declare_parameters(prm);
+    }
+    prm.leave_subsection();
+    // The meshing room enters subsection "Meshing" itself.
+    if (layout.dimension == 2)
+      {
+        AlphaShapeMesher<2>::declare_parameters(prm);
+        ParticleRefinement<2>::declare_parameters(prm);
+      }
+    else
+      {
+        AlphaShapeMesher<3>::declare_parameters(prm);
+        ParticleRefinement<3>::declare_parameters(prm);
+      }
+    prm.enter_subsection("Output");
+    {
+      prm.declare_entry("Directory",
+                        "results",
+                        Patterns::Anything(),
+                        "Where the VTU/PVD files and the CSV time series "
+                        "go (created if needed), relative to the working "
+                        "directory.");
+      prm.declare_entry("Base name",
+                        "solution",
+                        Patterns::Anything(),
+                        "Prefix of the output files: <base>.pvd, "
+                        "<base>_NNNNN.vtu, <base>.csv.");
+      prm.declare_entry("Write VTU",
+                        "true",
+                        Patterns::Bool(),
+                        "Write the mesh and particle fields for ParaView.");
+      prm.declare_entry("Interval",
+                        "1",
+                        Patterns::Integer(1),
+                        "Write VTU every this many steps (and at the end).");
+      prm.declare_entry("Time interval",
+                        "0",
+                        Patterns::Double(0.),
+                        "If > 0: write VTU every this much simulated time "
+                        "instead, s.");
+      prm.declare_entry("Print timings",
+                        "true",
+                        Patterns::Bool(),
+                        "Print the phase times and the ETA on the progress "
+                        "line (turn off for reproducible output).");
+      prm.declare_entry("Progress",
+                        "true",
+                        Patterns::Bool(),
+                        "Print one progress line per step.");
+    }
+    prm.leave_subsection();
+    prm.enter_subsection("Checkpoint");
+    {
+      prm.declare_entry("Interval",
+                        "0",
+                        Patterns::Integer(0),
+                        "Write a checkpoint (the whole run state, HDF5) "
+                        "to <Output/Directory>/checkpoint-<step>.h5 every "
+                        "this many steps, and at the end of the run; 0: "
+                        "off. The two newest checkpoints are kept. "
+                        "'pfem input.prm --resume' continues from the "
+                        "newest. SIGTERM / SIGINT always write one and "
+                        "stop (exit status 3).");
+      prm.declare_entry("Wall time interval",
+                        "0",
+                        Patterns::Double(0.),
+                        "Also write a checkpoint when this much wall-clock "
+                        "time has passed since the last one (or the start), "
+                        "minutes; 0: off.");
+    }
+    prm.leave_subsection();
+    ContactParameters::declare_parameters(prm);
+    // each step module declares its own entries
+    for (const auto &module : registered_step_modules())
+      module.declare_parameters(prm, layout.dimension);
+    for (unsigned int b = 0; b < layout.n_bodies; ++b)
+      {
+        prm.enter_subsection("Body " + std::to_string(b + 1));
+        if (layout.dimension == 2)
+          BodyDescription<2>::declare_parameters(prm);
+        else
+          BodyDescription<3>::declare_parameters(prm);
+        prm.leave_subsection();
+      }
+    for (unsigned int c = 0; c < layout.n_conditions; ++c)
+      {
+        prm.enter_subsection("Boundary condition " + std::to_string(c + 1));
+        if (layout.dimension == 2)
+          BoundaryCondition<2>::declare_parameters(prm);
+        else
+          BoundaryCondition<3>::declare_parameters(prm);
+        prm.leave_subsection();
+      }
+  }
+
+} // namespace pfem

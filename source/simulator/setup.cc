@@ -1,0 +1,333 @@
+// Simulator::setup(): the particles of every body, checked (Box 4 steps
+// 1-2). Apart from simulator.cc so that the loop reads on one screen; it
+// shares the loop's Impl.
+#include "simulator_impl.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace pfem
+{
+  template <int dim>
+  Simulator<dim>::Simulator(const MPI_Comm     comm,
+                            ParameterHandler  &prm,
+                            const InputLayout &layout,
+                            const std::string &input_directory,
+                            std::ostream      &out)
+      : impl(std::make_unique<Impl>(comm, out, cloud))
+  {
+    Impl                &m = *impl;
+    const Tensor<1, dim> gravity =
+      parse_vector<dim>(prm.get("Gravity"), "Gravity");
+    prm.enter_subsection("Time");
+    m.stepper.parse_parameters(prm);
+    prm.leave_subsection();
+    prm.enter_subsection("Time integration");
+    m.time_parameters.parse_parameters(prm);
+    prm.leave_subsection();
+    prm.enter_subsection("Newton");
+    m.newton.parse_parameters(prm);
+    prm.leave_subsection();
+    prm.enter_subsection("Meshing");
+    const bool remesh = prm.get_bool("Remesh");
+    m.transfer.parse_parameters(prm);
+    prm.leave_subsection();
+    m.mesher.parse_parameters(prm);
+    m.refinement.parse_parameters(prm);
+
+    prm.enter_subsection("Output");
+    m.output_directory = prm.get("Directory");
+    m.base_name        = prm.get("Base name");
+    m.write_vtu        = prm.get_bool("Write VTU");
+    m.stepper.set_output_schedule(prm.get_integer("Interval"),
+                                  prm.get_double("Time interval"));
+    m.print_timings = prm.get_bool("Print timings");
+    m.progress      = prm.get_bool("Progress");
+    prm.leave_subsection();
+    if (m.output_directory.empty())
+      throw InputError("Output/Directory", "the directory is empty");
+
+    prm.enter_subsection("Checkpoint");
+    m.checkpoint_interval  = prm.get_integer("Interval");
+    m.checkpoint_wall_time = 60. * prm.get_double("Wall time interval");
+    prm.leave_subsection();
+
+    std::vector<std::string> names;
+    for (unsigned int b = 0; b < layout.n_bodies; ++b)
+      {
+        const std::string path = "Body " + std::to_string(b + 1);
+        prm.enter_subsection(path);
+        BodyDescription<dim> body;
+        try
+          {
+            body.parse_parameters(prm, path, input_directory);
+          }
+        catch (...)
+          {
+            prm.leave_subsection();
+            throw;
+          }
+        prm.leave_subsection();
+        names.push_back(body.name);
+        // materials 2 b and 2 b + 1 (BodyDescription::material_index)
+        m.materials.push_back(create_material<dim>(body.material));
+        m.materials.push_back(create_material<dim>(body.region_material));
+        m.bodies.push_back(body);
+      }
+    for (unsigned int c = 0; c < layout.n_conditions; ++c)
+      {
+        const std::string path = "Boundary condition " + std::to_string(c + 1);
+        prm.enter_subsection(path);
+        BoundaryCondition<dim> bc;
+        try
+          {
+            bc.parse_parameters(prm, path, names, m.registry);
+          }
+        catch (...)
+          {
+            prm.leave_subsection();
+            throw;
+          }
+        prm.leave_subsection();
+        m.conditions.push_back(bc);
+      }
+    m.contact_parameters.parse_parameters(prm, layout.n_bodies);
+    if (m.contact_parameters.enabled && !remesh && layout.n_bodies > 1)
+      throw InputError("Contact/Enabled",
+                       "contact is detected from the new mesh of every "
+                       "step and needs Meshing/Remesh = true (or set "
+                       "Enabled = false)");
+    m.contact.set_parameters(m.contact_parameters);
+    m.model.n_bodies     = m.bodies.size();
+    m.model.gravity      = gravity;
+    m.model.quasi_static = m.time_parameters.quasi_static;
+    m.model.remesh       = remesh;
+
+    // the step modules the input enables
+    for (auto &[name, module] : create_step_modules<dim>())
+      {
+        module->parse_parameters(prm, m.model);
+        if (module->enabled())
+          for (const auto &info : registered_step_modules())
+            if (info.name == name)
+              m.modules.emplace_back(info, std::move(module));
+      }
+    m.checkpoint_layout.body_names   = names;
+    m.checkpoint_layout.n_conditions = layout.n_conditions;
+    m.checkpoint_layout.remesh       = remesh;
+  }
+
+  template <int dim>
+  void
+    Simulator<dim>::Impl::start_at_zero()
+  {
+    MeshTopology<dim> topology = meshing->build(cloud);
+    FESpace<dim>      space(comm);
+    space.reinit(cloud, topology);
+    const auto      states = particles_to_integration_points(cloud, space);
+    StepResult<dim> initial;
+    if (!time_parameters.quasi_static)
+      {
+        ContactStatistics statistics;
+        const auto        contact_elements =
+          contact_parameters.enabled ?
+                   contact.detect(cloud, topology, statistics) :
+                   std::vector<ContactElement<dim>>();
+        initial = solver->initial_state(
+          cloud, topology, space, states, 0., contact_elements);
+        for (unsigned int p = 0; p < cloud.size(); ++p)
+          cloud.acceleration[p] = topology.particle_in_mesh[p] ?
+                                    initial.acceleration[p] :
+                                    model.gravity;
+      }
+    StepContext<dim> c = context();
+    c.step             = 0;
+    c.topology         = &topology;
+    c.space            = &space;
+    c.result           = time_parameters.quasi_static ? nullptr : &initial;
+    for (auto &module : modules)
+      module.second->at_start(c);
+    if (root)
+      {
+        print_header(topology, space);
+        for (auto &module : modules)
+          module.second->write_header(c, out);
+      }
+    if (write_vtu)
+      vtu->write(0., cloud, topology.cells, topology.cell_body, owners(space));
+    meshing->start(std::move(topology));
+  }
+
+  template <int dim>
+  void
+    Simulator<dim>::Impl::resume_from_checkpoint()
+  {
+    // Rank 0 picks the file, so that every rank reads the same one.
+    std::string file;
+    if (root)
+      file = newest_checkpoint(output_directory);
+    file = Utilities::MPI::broadcast(comm, file, 0);
+    if (file.empty())
+      throw std::runtime_error("--resume: there is no checkpoint-<step>.h5 "
+                               "in '" +
+                               output_directory + "' to resume from");
+    RunState<dim> state;
+    for (const auto &module : modules)
+      state.modules.emplace_back(module.first.name, CheckpointGroup());
+    read_checkpoint(file, checkpoint_layout, cloud, state);
+    for (unsigned int i = 0; i < modules.size(); ++i)
+      try
+        {
+          modules[i].second->load(state.modules[i].second);
+        }
+      catch (const std::exception &e)
+        {
+          throw std::runtime_error("checkpoint " + file +
+                                   " is incompatible: step module '" +
+                                   modules[i].first.name + "': " + e.what());
+        }
+    // the per-body contact data of the restored particles
+    std::vector<double> moduli;
+    for (const auto &body : bodies)
+      moduli.push_back(body.material.bulk_modulus());
+    contact.setup_bodies(cloud, moduli);
+    vtu->restore(state.vtu_counter, state.vtu_records);
+    meshing->load(state);
+    stepper.restore(state.step, state.time, state.dt, state.next_output_time);
+    step_cuts          = state.step_cuts;
+    newton_iterations  = state.total_newton_iterations;
+    csv_continue_after = state.step;
+    if (root)
+      out << "pfem: " << dim << "D, " << bodies.size() << " bod"
+          << (bodies.size() == 1 ? "y" : "ies") << ", " << cloud.size()
+          << " particles, " << Utilities::MPI::n_mpi_processes(comm)
+          << " MPI rank"
+          << (Utilities::MPI::n_mpi_processes(comm) == 1 ? "" : "s")
+          << ", resumed from " << file << " at step " << state.step
+          << ", t = " << state.time << " s\n";
+  }
+
+  template <int dim>
+  void
+    Simulator<dim>::Impl::print_header(const MeshTopology<dim> &topology,
+                                       const FESpace<dim>      &space) const
+  {
+    const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
+    out << "pfem: " << dim << "D, " << bodies.size() << " bod"
+        << (bodies.size() == 1 ? "y" : "ies") << ", " << cloud.size()
+        << " particles, " << topology.cells.size() << " elements, "
+        << space.n_dofs() << " DoFs, " << n_ranks << " MPI rank"
+        << (n_ranks == 1 ? "" : "s") << "\n";
+    for (unsigned int b = 0; b < bodies.size(); ++b)
+      out << "  body " << b + 1 << " '" << bodies[b].name
+          << "': " << materials[2 * b]->name()
+          << (bodies[b].has_material_region ?
+                ", " + materials[2 * b + 1]->name() + " in " +
+                  bodies[b].material_region.description() :
+                std::string())
+          << ", volume " << topology.volume(cloud, b) << " m^" << dim << "\n";
+  }
+
+  template <int dim>
+  void
+    Simulator<dim>::setup()
+  {
+    Impl &m = *impl;
+    cloud.clear();
+    m.initial_cells.clear();
+    for (unsigned int b = 0; b < m.bodies.size(); ++b)
+      {
+        InitialMesh<dim> mesh;
+        try
+          {
+            mesh = m.bodies[b].make_initial_mesh();
+          }
+        catch (const std::exception &e)
+          {
+            throw InputError("Body " + std::to_string(b + 1) + "/" +
+                               (m.bodies[b].source == "gmsh" ? "Mesh file" :
+                                                               "Geometry"),
+                             e.what());
+          }
+        if (mesh.cells.empty())
+          throw InputError("Body " + std::to_string(b + 1) + "/Geometry",
+                           "the body has no element");
+        const auto cells =
+          add_body_particles(cloud, b, m.bodies[b], mesh, m.registry);
+        m.initial_cells.insert(m.initial_cells.end(),
+                               cells.begin(),
+                               cells.end());
+      }
+    // Eq. (1) on the initial mesh (Box 4 step 2).
+    m.initial_topology = m.mesher.from_cells(cloud, m.initial_cells);
+    compute_alpha_sizes(m.initial_topology, cloud);
+
+    // Particles of two bodies at the same place would be merged by the
+    // Delaunay tessellation (one of them would vanish from the mesh).
+    if (m.bodies.size() > 1)
+      {
+        std::vector<unsigned int> order(cloud.size());
+        for (unsigned int p = 0; p < cloud.size(); ++p)
+          order[p] = p;
+        std::sort(order.begin(), order.end(), [&](unsigned a, unsigned b) {
+          for (unsigned int d = 0; d < dim; ++d)
+            if (cloud.position[a][d] != cloud.position[b][d])
+              return cloud.position[a][d] < cloud.position[b][d];
+          return a < b;
+        });
+        for (unsigned int k = 1; k < order.size(); ++k)
+          {
+            const unsigned int a = order[k - 1], b = order[k];
+            if (cloud.body[a] != cloud.body[b] &&
+                cloud.position[a].distance(cloud.position[b]) <=
+                  1e-9 * std::max(cloud.alpha_size[a], cloud.alpha_size[b]))
+              {
+                std::ostringstream why;
+                why << "a particle of body " << cloud.body[a] + 1
+                    << " and one of body " << cloud.body[b] + 1
+                    << " coincide at (" << cloud.position[a] << ")"
+                    << "; bodies that touch must be placed apart by about "
+                       "the contact prior gap (Contact/Prior gap times the "
+                       "finer spacing)";
+                throw InputError(
+                  "Body " +
+                    std::to_string(std::max(cloud.body[a], cloud.body[b]) + 1) +
+                    "/Geometry",
+                  why.str());
+              }
+          }
+      }
+
+    for (unsigned int c = 0; c < m.conditions.size(); ++c)
+      {
+        const auto  &bc = m.conditions[c];
+        unsigned int n  = 0;
+        for (unsigned int p = 0; p < cloud.size(); ++p)
+          if (bc.selects(cloud, p))
+            {
+              ++n;
+              if (bc.is_constraint())
+                cloud.set_flag(p, ParticleFlags::prescribed, true);
+            }
+        if (n == 0)
+          throw InputError("Boundary condition " + std::to_string(c + 1) +
+                             "/Region",
+                           "the region selects no particle");
+      }
+  }
+
+#define PFEM_INSTANTIATE(d)                                               \
+  template Simulator<d>::Simulator(const MPI_Comm,                        \
+                                   ParameterHandler &,                    \
+                                   const InputLayout &,                   \
+                                   const std::string &,                   \
+                                   std::ostream &);                       \
+  template void Simulator<d>::setup();                                    \
+  template void Simulator<d>::Impl::start_at_zero();                      \
+  template void Simulator<d>::Impl::resume_from_checkpoint();             \
+  template void Simulator<d>::Impl::print_header(const MeshTopology<d> &, \
+                                                 const FESpace<d> &) const;
+  PFEM_INSTANTIATE(2)
+  PFEM_INSTANTIATE(3)
+#undef PFEM_INSTANTIATE
+} // namespace pfem

@@ -1,0 +1,157 @@
+// The state of a Simulator (its Impl), shared by the files of the
+// simulator room: setup.cc (input, particles, t = 0, resume) and
+// simulator.cc (the loop). Not installed: no other room reads it.
+#pragma once
+
+#include <pfem/contact/contact.h>
+#include <pfem/core/input.h>
+#include <pfem/core/progress.h>
+#include <pfem/core/step_module.h>
+#include <pfem/fem/fe_space.h>
+#include <pfem/fem/mechanics.h>
+#include <pfem/io/checkpoint.h>
+#include <pfem/io/output.h>
+#include <pfem/simulator/meshing_strategy.h>
+#include <pfem/simulator/simulator.h>
+#include <pfem/simulator/time_stepper.h>
+#include <pfem/transfer/transfer.h>
+
+#include <deal.II/base/utilities.h>
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pfem
+{
+  template <int dim>
+  struct Simulator<dim>::Impl
+  {
+    using Clock = std::chrono::steady_clock;
+
+    Impl(const MPI_Comm comm, std::ostream &out, ParticleCloud<dim> &cloud)
+        : comm(comm)
+        , out(out)
+        , root(Utilities::MPI::this_mpi_process(comm) == 0)
+        , cloud(cloud)
+        , model{bodies, 0, materials, conditions, contact, {}, false, true}
+    {
+    }
+
+    MPI_Comm            comm;
+    std::ostream       &out;
+    bool                root;
+    ParticleCloud<dim> &cloud;
+
+    // ---- the model, read from the input ----
+    std::vector<BodyDescription<dim>>           bodies;
+    std::vector<std::unique_ptr<Material<dim>>> materials;
+    std::vector<BoundaryCondition<dim>>         conditions;
+    BoundaryTagRegistry                         registry;
+    TimeIntegrationParameters                   time_parameters;
+    NewtonParameters                            newton;
+    AlphaShapeMesher<dim>                       mesher;
+    ParticleRefinement<dim>                     refinement;
+    TransferParameters                          transfer;
+    ContactParameters                           contact_parameters;
+    Contact<dim>                                contact;
+    ModelDescription<dim>                       model;
+    /// The step modules the input enables, by their order.
+    std::vector<std::pair<StepModuleInfo, std::unique_ptr<StepModule<dim>>>>
+      modules;
+
+    // ---- output and checkpoints ----
+    std::string      output_directory, base_name;
+    bool             write_vtu = true, print_timings = true, progress = true;
+    unsigned int     checkpoint_interval  = 0;  ///< steps; 0: off
+    double           checkpoint_wall_time = 0.; ///< s; 0: off
+    bool             resume               = false;
+    CheckpointLayout checkpoint_layout;
+
+    /// The initial connectivity (cloud indices), for Remesh = false.
+    std::vector<std::array<unsigned int, dim + 1>> initial_cells;
+    MeshTopology<dim>                              initial_topology;
+
+    // ---- the run ----
+    TimeStepper                           stepper;
+    std::unique_ptr<MeshingStrategy<dim>> meshing;
+    std::unique_ptr<MechanicsSolver<dim>> solver;
+    std::unique_ptr<VtuWriter<dim>>       vtu;
+    std::unique_ptr<CsvWriter>            csv;
+    std::vector<std::string>              csv_columns;
+    long long                             csv_continue_after = -1;
+    std::unique_ptr<Progress>             progress_line;
+    Statistics                            row;
+    unsigned int                          step_cuts = 0, newton_iterations = 0;
+    Clock::time_point                     last_checkpoint_wall;
+
+    // ---- the step being taken (lives for one step) ----
+    struct Step
+    {
+      Clock::time_point                    start;
+      StepTimings                          timings;
+      double                               dt   = 0.;
+      unsigned int                         cuts = 0;
+      RefinementStatistics                 refined;
+      MeshTopology<dim>                    topology;
+      std::unique_ptr<FESpace<dim>>        space;
+      std::vector<MaterialPointState<dim>> states;
+      StepResult<dim>                      result;
+      std::vector<ContactElement<dim>>     contact_elements;
+      ContactStatistics                    contact_statistics;
+      bool                                 solved = false;
+    } step;
+
+    /// What the hooks see now.
+    StepContext<dim>
+      context()
+    {
+      StepContext<dim> c{comm, root, out, model, cloud};
+      c.step = advanced ? stepper.step() : stepper.step() + 1;
+      c.time = stepper.time();
+      c.dt   = step.dt;
+      if (step.space)
+        {
+          c.topology          = &step.topology;
+          c.space             = step.space.get();
+          c.contact_elements  = &step.contact_elements;
+          c.contact_detection = &step.contact_statistics;
+        }
+      if (step.solved)
+        c.result = &step.result;
+      return c;
+    }
+    /// The clock has moved past the step in `step` (true between steps).
+    bool advanced = true;
+
+    template <typename Hook>
+    void
+      call(const Hook &hook)
+    {
+      StepContext<dim> c = context();
+      for (auto &m : modules)
+        hook(*m.second, c);
+    }
+
+    /// The MPI rank that owns each element of the topology.
+    std::vector<unsigned int>
+      owners(const FESpace<dim> &space) const
+    {
+      std::vector<unsigned int> owner(space.triangulation.n_active_cells());
+      for (const auto &cell : space.triangulation.active_cell_iterators())
+        owner[space.cell_to_topology[cell->active_cell_index()]] =
+          cell->subdomain_id();
+      return owner;
+    }
+
+    void
+      print_header(const MeshTopology<dim> &topology,
+                   const FESpace<dim>      &space) const;
+    void
+      resume_from_checkpoint();
+    void
+      start_at_zero();
+  };
+
+} // namespace pfem
