@@ -1,6 +1,8 @@
 #include <pfem/core/input.h>
 #include <pfem/fem/mechanics.h>
 
+#include <deal.II/base/utilities.h>
+
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/fe/fe_values.h>
@@ -136,6 +138,12 @@ namespace pfem
       , newton(newton)
       , gravity(gravity)
   {
+    // the contributions of an element, in the order they are summed
+    cell_terms.push_back(create_internal_force<dim>());
+    if (!time.quasi_static)
+      cell_terms.push_back(create_inertia<dim>());
+    if (gravity.norm() > 0.)
+      cell_terms.push_back(create_gravity<dim>(gravity));
   }
 
   namespace
@@ -302,34 +310,149 @@ namespace pfem
     return r;
   }
 
-  /*
-   * One routine for both uses: a step (initial == false) and the initial
-   * acceleration M a0 = f_ext - f_int - C v0 (initial == true, one linear
-   * solve with the mass matrix, constrained DoFs at zero acceleration).
-   */
-  template <int dim>
-  StepResult<dim>
-    MechanicsSolver<dim>::do_solve(
-      const ParticleCloud<dim>                   &cloud,
-      const MeshTopology<dim>                    &topology,
-      const FESpace<dim>                         &space,
-      const std::vector<MaterialPointState<dim>> &old_states,
-      const double                                time,
-      const double                                dt,
-      const bool                                  initial,
-      const std::vector<ContactElement<dim>>     &contact,
-      const unsigned int                          active_set_iterations) const
+  namespace
   {
-    StepResult<dim>    result;
-    StepSetup<dim>     s;
-    const unsigned int n_cells           = space.triangulation.n_active_cells();
-    const types::global_dof_index n_dofs = space.n_dofs();
-    const unsigned int my_rank      = Utilities::MPI::this_mpi_process(comm);
-    const bool         quasi_static = time_parameters.quasi_static && !initial;
-    const double       t_new        = time + (initial ? 0. : dt);
-    AssertDimension(old_states.size(), n_cells);
+    /// deal.II's exception text is a page (file, line, stack trace): its
+    /// "Additional information" on one line.
+    std::string
+      short_message(const std::string &what)
+    {
+      const auto  info = what.find("Additional information:");
+      std::string message =
+        info == std::string::npos ?
+          Utilities::trim(what.substr(0, what.find('\n'))) :
+          Utilities::trim(
+            what.substr(info + 23, what.find("\n\n", info) - info - 23));
+      for (char &c : message)
+        if (c == '\n')
+          c = ' ';
+      return message.empty() ? std::string("unknown error") : message;
+    }
+
+    /**
+     * One solve: a step (kind.initial == false) or the initial acceleration
+     * M a0 = f_ext - f_int - C v0 (one linear solve with the mass matrix,
+     * constrained DoFs at zero acceleration). The set-up functions build
+     * what stays fixed during Newton; assemble() evaluates the
+     * contributions at the iterate du; newton() iterates; results() fills
+     * the StepResult.
+     */
+    template <int dim>
+    class StepSystem
+    {
+    public:
+      StepSystem(
+        const MPI_Comm                                             comm,
+        const std::vector<std::unique_ptr<Material<dim>>>         &materials,
+        const std::vector<BoundaryCondition<dim>>                 &conditions,
+        const std::vector<std::unique_ptr<CellContribution<dim>>> &terms,
+        const NewtonParameters                                    &newton,
+        const ParticleCloud<dim>                                  &cloud,
+        const MeshTopology<dim>                                   &topology,
+        const FESpace<dim>                                        &space,
+        const std::vector<MaterialPointState<dim>>                &old_states,
+        const std::vector<ContactElement<dim>>                    &contact,
+        const double                                               time,
+        const double                                               dt,
+        const StepKind                                            &kind)
+          : comm(comm)
+          , materials(materials)
+          , conditions(conditions)
+          , terms(terms)
+          , newton(newton)
+          , cloud(cloud)
+          , topology(topology)
+          , space(space)
+          , old_states(old_states)
+          , contact(contact)
+          , time(time)
+          , dt(dt)
+          , t_new(time + (kind.initial ? 0. : dt))
+          , kind(kind)
+          , n_cells(space.triangulation.n_active_cells())
+          , n_dofs(space.n_dofs())
+      {
+        AssertDimension(old_states.size(), n_cells);
+      }
+
+      void
+        setup_geometry();
+      void
+        setup_conditions();
+      void
+        setup_constraints();
+      void
+        setup_matrix();
+      void
+        setup_cells();
+      /// Newton; true when it converged (else result.failure says why).
+      bool
+        newton_iterations(const unsigned int active_set_iterations);
+      void
+        results();
+
+      StepResult<dim> result;
+
+    private:
+      bool
+        assemble(const bool with_matrix, std::string &why);
+      void
+        assemble_contact(const bool with_matrix);
+      bool
+        solve_linear(std::string &why);
+      void
+        update_iterate();
+
+      const MPI_Comm                                             comm;
+      const std::vector<std::unique_ptr<Material<dim>>>         &materials;
+      const std::vector<BoundaryCondition<dim>>                 &conditions;
+      const std::vector<std::unique_ptr<CellContribution<dim>>> &terms;
+      const NewtonParameters                                    &newton;
+      const ParticleCloud<dim>                                  &cloud;
+      const MeshTopology<dim>                                   &topology;
+      const FESpace<dim>                                        &space;
+      const std::vector<MaterialPointState<dim>>                &old_states;
+      const std::vector<ContactElement<dim>>                    &contact;
+      const double                  time, dt, t_new;
+      const StepKind                kind;
+      const unsigned int            n_cells;
+      const types::global_dof_index n_dofs;
+
+      StepSetup<dim> s;
+      // the loads at the start of the step (the work of a quasi-static
+      // step, StepResult::external_work_increment)
+      Vector<double> loads_old;
+      /// Which particles each condition selects, decided once per step and
+      /// shared by the constraints, the loads and the reactions.
+      std::vector<std::vector<bool>> in_set;
+      /// The prescribed increments through the linear system (first
+      /// iteration of a step with prescribed motion).
+      AffineConstraints<double> lifting;
+      bool                      has_lifting = false, use_lifting = false;
+      // per cell: the law, the small-strain elasticity of each material
+      // (the damping stress), the state at t with its crack-band size
+      std::vector<unsigned int>            cell_material;
+      std::vector<SymmetricTensor<4, dim>> elasticity;
+      std::vector<MaterialPointState<dim>> old_with_size;
+      std::vector<unsigned int>            component, node;
+
+      // the iterate and what its assembly gave
+      Vector<double>                       du, full_residual;
+      std::vector<MaterialPointState<dim>> new_states;
+      std::vector<SymmetricTensor<2, dim>> strain_increment;
+      double kinetic = 0., strain = 0., pe = 0., mass = 0.;
+      // contact state of each contact element at the last assembly, for
+      // the active-set test
+      std::vector<std::uint8_t> contact_state;
+      unsigned int              contact_changes = 0;
+      double                    contact_energy  = 0.;
+      double                    correction      = 0.;
+    };
 
     // ---- geometry of the configuration at t (fixed during Newton) ----
+    template <int dim>
+    void
+      StepSystem<dim>::setup_geometry()
     {
       ScopedPhase phase(result.timings.build);
       s.geometry.resize(n_cells);
@@ -362,149 +485,159 @@ namespace pfem
             g.centroid += cloud.position[space.cell_particles[c][k]] /
                           static_cast<double>(dim + 1);
         }
+      result.cell_owned = s.owned;
     }
-    result.cell_owned = s.owned;
 
-    // ---- prescribed motions and loads at t + dt ----
-    s.prescribed.assign(n_dofs, false);
-    s.prescribed_value.assign(n_dofs, 0.);
-    s.loads.reinit(n_dofs);
-    // the loads at the start of the step, for the work of the loads of a
-    // quasi-static step (StepResult::external_work_increment)
-    Vector<double> loads_old(n_dofs);
-    result.reactions.assign(conditions.size(), Tensor<1, dim>());
-    // Which particles each condition selects, decided once per step and
-    // shared by the constraints, the loads and the reactions.
-    std::vector<std::vector<bool>> in_set(conditions.size());
-    for (unsigned int b = 0; b < conditions.size(); ++b)
-      {
-        in_set[b].resize(cloud.size());
-        for (unsigned int p = 0; p < cloud.size(); ++p)
-          in_set[b][p] = conditions[b].selects(cloud, p);
-      }
-    for (unsigned int b = 0; b < conditions.size(); ++b)
-      {
-        const auto &bc = conditions[b];
-        if (bc.is_constraint())
-          {
-            for (unsigned int p = 0; p < cloud.size(); ++p)
-              {
-                if (space.particle_dofs[p][0] == numbers::invalid_dof_index ||
-                    !in_set[b][p])
-                  continue;
-                for (unsigned int d = 0; d < dim; ++d)
-                  if (bc.components[d])
-                    {
-                      const auto dof    = space.particle_dofs[p][d];
-                      double     target = 0.;
-                      if (bc.type == ConditionType::displacement)
-                        target =
-                          bc.value_at(t_new)[d] - cloud.displacement[p][d];
-                      else if (bc.type == ConditionType::velocity)
-                        // trapezoidal: exact for the linear ramp
-                        target = 0.5 * dt *
-                                 (bc.value_at(time)[d] + bc.value_at(t_new)[d]);
-                      else if (bc.type == ConditionType::rigid_motion)
-                        // from the current position, so that the closed
-                        // form motion is followed without drift
-                        target = bc.rigid_motion_position(cloud.position[p],
-                                                          time,
-                                                          t_new)[d] -
-                                 cloud.position[p][d];
-                      if (initial)
-                        target = 0.; // prescribed acceleration: zero
-                      s.prescribed[dof]       = true;
-                      s.prescribed_value[dof] = target;
-                    }
-              }
-          }
-        else if (bc.type == ConditionType::point_load)
-          {
-            std::vector<unsigned int> selected;
-            for (unsigned int p = 0; p < cloud.size(); ++p)
-              if (space.particle_dofs[p][0] != numbers::invalid_dof_index &&
-                  in_set[b][p])
-                selected.push_back(p);
-            if (selected.empty())
-              continue;
-            const Tensor<1, dim> f =
-              bc.value_at(t_new) / static_cast<double>(selected.size());
-            const Tensor<1, dim> f_old =
-              bc.value_at(time) / static_cast<double>(selected.size());
-            for (const unsigned int p : selected)
-              for (unsigned int d = 0; d < dim; ++d)
+    // ---- prescribed motions and loads at t + dt (and the loads at t) ----
+    template <int dim>
+    void
+      StepSystem<dim>::setup_conditions()
+    {
+      s.prescribed.assign(n_dofs, false);
+      s.prescribed_value.assign(n_dofs, 0.);
+      s.loads.reinit(n_dofs);
+      loads_old.reinit(n_dofs);
+      result.reactions.assign(conditions.size(), Tensor<1, dim>());
+      in_set.resize(conditions.size());
+      for (unsigned int b = 0; b < conditions.size(); ++b)
+        {
+          in_set[b].resize(cloud.size());
+          for (unsigned int p = 0; p < cloud.size(); ++p)
+            in_set[b][p] = conditions[b].selects(cloud, p);
+        }
+      auto in_mesh = [&](const unsigned int p) {
+        return space.particle_dofs[p][0] != numbers::invalid_dof_index;
+      };
+      for (unsigned int b = 0; b < conditions.size(); ++b)
+        {
+          const auto &bc = conditions[b];
+          if (bc.is_constraint())
+            {
+              for (unsigned int p = 0; p < cloud.size(); ++p)
                 {
-                  s.loads[space.particle_dofs[p][d]] += f[d];
-                  loads_old[space.particle_dofs[p][d]] += f_old[d];
-                }
-          }
-        else if (bc.type == ConditionType::traction)
-          {
-            const Tensor<1, dim> t     = bc.value_at(t_new);
-            const Tensor<1, dim> t_old = bc.value_at(time);
-            for (const auto &face : topology.boundary_faces)
-              {
-                bool                        all = true;
-                std::array<Point<dim>, dim> x;
-                for (unsigned int k = 0; k < dim; ++k)
-                  {
-                    all  = all && in_set[b][face[k]];
-                    x[k] = cloud.position[face[k]];
-                  }
-                if (!all)
-                  continue;
-                // P1: a constant traction gives each node 1/dim of it.
-                const double share = face_measure<dim>(x) / dim;
-                for (unsigned int k = 0; k < dim; ++k)
+                  if (!in_mesh(p) || !in_set[b][p])
+                    continue;
                   for (unsigned int d = 0; d < dim; ++d)
+                    if (bc.components[d])
+                      {
+                        const auto dof    = space.particle_dofs[p][d];
+                        double     target = 0.;
+                        if (bc.type == ConditionType::displacement)
+                          target =
+                            bc.value_at(t_new)[d] - cloud.displacement[p][d];
+                        else if (bc.type == ConditionType::velocity)
+                          // trapezoidal: exact for the linear ramp
+                          target =
+                            0.5 * dt *
+                            (bc.value_at(time)[d] + bc.value_at(t_new)[d]);
+                        else if (bc.type == ConditionType::rigid_motion)
+                          // from the current position, so that the closed
+                          // form motion is followed without drift
+                          target = bc.rigid_motion_position(cloud.position[p],
+                                                            time,
+                                                            t_new)[d] -
+                                   cloud.position[p][d];
+                        if (kind.initial)
+                          target = 0.; // prescribed acceleration: zero
+                        s.prescribed[dof]       = true;
+                        s.prescribed_value[dof] = target;
+                      }
+                }
+            }
+          else if (bc.type == ConditionType::point_load)
+            {
+              std::vector<unsigned int> selected;
+              for (unsigned int p = 0; p < cloud.size(); ++p)
+                if (in_mesh(p) && in_set[b][p])
+                  selected.push_back(p);
+              if (selected.empty())
+                continue;
+              const double         n     = selected.size();
+              const Tensor<1, dim> f     = bc.value_at(t_new) / n;
+              const Tensor<1, dim> f_old = bc.value_at(time) / n;
+              for (const unsigned int p : selected)
+                for (unsigned int d = 0; d < dim; ++d)
+                  {
+                    s.loads[space.particle_dofs[p][d]] += f[d];
+                    loads_old[space.particle_dofs[p][d]] += f_old[d];
+                  }
+            }
+          else if (bc.type == ConditionType::traction)
+            {
+              const Tensor<1, dim> t     = bc.value_at(t_new);
+              const Tensor<1, dim> t_old = bc.value_at(time);
+              for (const auto &face : topology.boundary_faces)
+                {
+                  bool                        all = true;
+                  std::array<Point<dim>, dim> x;
+                  for (unsigned int k = 0; k < dim; ++k)
                     {
-                      s.loads[space.particle_dofs[face[k]][d]] += share * t[d];
-                      loads_old[space.particle_dofs[face[k]][d]] +=
-                        share * t_old[d];
+                      all  = all && in_set[b][face[k]];
+                      x[k] = cloud.position[face[k]];
                     }
-              }
-          }
-      }
+                  if (!all)
+                    continue;
+                  // P1: a constant traction gives each node 1/dim of it.
+                  const double share = face_measure<dim>(x) / dim;
+                  for (unsigned int k = 0; k < dim; ++k)
+                    for (unsigned int d = 0; d < dim; ++d)
+                      {
+                        const auto dof = space.particle_dofs[face[k]][d];
+                        s.loads[dof] += share * t[d];
+                        loads_old[dof] += share * t_old[d];
+                      }
+                }
+            }
+        }
+    }
 
-    s.constraints.clear();
+    template <int dim>
+    void
+      StepSystem<dim>::setup_constraints()
     {
       IndexSet all(n_dofs);
       all.add_range(0, n_dofs);
+      s.constraints.clear();
       s.constraints.reinit(all);
-    }
-    for (types::global_dof_index i = 0; i < n_dofs; ++i)
-      if (s.prescribed[i])
-        s.constraints.add_line(i);
-    s.constraints.close();
-    // The first Newton iteration of a step with prescribed motion starts
-    // from du = 0 and imposes the prescribed increments through the linear
-    // system (inhomogeneous constraints): the predictor spreads them over
-    // the body with the tangent of the state at t. Starting from du = the
-    // prescribed values instead strains only the elements at the
-    // constrained particles, which drives a softening law far past its
-    // peak in the first iterate (a singular tangent there).
-    AffineConstraints<double> lifting;
-    bool                      has_lifting = false;
-    for (types::global_dof_index i = 0; i < n_dofs; ++i)
-      if (s.prescribed[i] && s.prescribed_value[i] != 0.)
-        has_lifting = true;
-    if (has_lifting && !initial)
-      {
-        IndexSet all(n_dofs);
-        all.add_range(0, n_dofs);
-        lifting.reinit(all);
+      for (types::global_dof_index i = 0; i < n_dofs; ++i)
+        if (s.prescribed[i])
+          s.constraints.add_line(i);
+      s.constraints.close();
+      // The first Newton iteration of a step with prescribed motion starts
+      // from du = 0 and imposes the prescribed increments through the
+      // linear system (inhomogeneous constraints): the predictor spreads
+      // them over the body with the tangent of the state at t. Starting
+      // from du = the prescribed values instead strains only the elements
+      // at the constrained particles, which drives a softening law far past
+      // its peak in the first iterate (a singular tangent there).
+      for (types::global_dof_index i = 0; i < n_dofs; ++i)
+        if (s.prescribed[i] && s.prescribed_value[i] != 0.)
+          has_lifting = true;
+      has_lifting = has_lifting && !kind.initial;
+      if (has_lifting)
+        {
+          lifting.reinit(all);
+          for (types::global_dof_index i = 0; i < n_dofs; ++i)
+            if (s.prescribed[i])
+              {
+                lifting.add_line(i);
+                lifting.set_inhomogeneity(i, s.prescribed_value[i]);
+              }
+          lifting.close();
+        }
+      // the first iterate of the displacement increment, replicated
+      du.reinit(n_dofs);
+      if (!has_lifting)
         for (types::global_dof_index i = 0; i < n_dofs; ++i)
           if (s.prescribed[i])
-            {
-              lifting.add_line(i);
-              lifting.set_inhomogeneity(i, s.prescribed_value[i]);
-            }
-        lifting.close();
-      }
-    else
-      has_lifting = false;
+            du[i] = s.prescribed_value[i];
+      use_lifting = has_lifting;
+    }
 
     // ---- linear algebra ----
+    template <int dim>
+    void
+      StepSystem<dim>::setup_matrix()
     {
       ScopedPhase                          phase(result.timings.build);
       DynamicSparsityPattern               dsp(space.locally_relevant_dofs);
@@ -543,141 +676,141 @@ namespace pfem
       s.solution.reinit(space.locally_owned_dofs, comm);
     }
 
-    const Newmark nm{time_parameters.beta, time_parameters.gamma, dt};
-    const double  alpha_b = time_parameters.bossak_alpha;
-
-    // Current iterate of the displacement increment, replicated.
-    Vector<double> du(n_dofs);
-    if (!has_lifting)
-      for (types::global_dof_index i = 0; i < n_dofs; ++i)
-        if (s.prescribed[i])
-          du[i] = s.prescribed_value[i];
-    // true while the prescribed increments are still to be imposed
-    bool use_lifting = has_lifting;
-
-    std::vector<MaterialPointState<dim>> new_states(n_cells);
-    std::vector<SymmetricTensor<2, dim>> strain_increment(n_cells);
-    Vector<double>                       full_residual(n_dofs);
-    double                               kinetic = 0., strain = 0., pe = 0.;
-    double                               mass = 0.;
-
-    // Small-strain elasticity of each body's material, for the damping
-    // stress: built once per step, not per element and iteration.
-    std::vector<SymmetricTensor<4, dim>> elasticity;
-    for (const auto &material : materials)
-      elasticity.push_back(material->elasticity_tensor());
-
-    constexpr unsigned int n_nodes = dim + 1;
-    const unsigned int     n_local = dim * n_nodes;
-
-    // The law of each cell: the material most of its particles carry (a
-    // body can hold two, by region); a tie takes the lower index, the
-    // body's main Material.
-    std::vector<unsigned int> cell_material(n_cells);
-    for (unsigned int c = 0; c < n_cells; ++c)
-      {
-        std::array<unsigned int, n_nodes> ids;
-        for (unsigned int k = 0; k < n_nodes; ++k)
-          ids[k] = cloud.material[space.cell_particles[c][k]];
-        std::sort(ids.begin(), ids.end());
-        unsigned int best = ids[0], best_count = 0;
-        for (unsigned int k = 0; k < n_nodes;)
-          {
-            unsigned int n = 1;
-            while (k + n < n_nodes && ids[k + n] == ids[k])
-              ++n;
-            if (n > best_count)
-              best = ids[k], best_count = n;
-            k += n;
-          }
-        AssertThrow(best < materials.size(),
-                    ExcMessage("particle material index out of range"));
-        cell_material[c] = best;
-      }
+    template <int dim>
+    void
+      StepSystem<dim>::setup_cells()
+    {
+      for (const auto &material : materials)
+        elasticity.push_back(material->elasticity_tensor());
+      // The law of each cell: the material most of its particles carry (a
+      // body can hold two, by region); a tie takes the lower index, the
+      // body's main Material.
+      constexpr unsigned int n_nodes = dim + 1;
+      cell_material.resize(n_cells);
+      old_with_size = old_states;
+      for (unsigned int c = 0; c < n_cells; ++c)
+        {
+          std::array<unsigned int, n_nodes> ids;
+          for (unsigned int k = 0; k < n_nodes; ++k)
+            ids[k] = cloud.material[space.cell_particles[c][k]];
+          std::sort(ids.begin(), ids.end());
+          unsigned int best = ids[0], best_count = 0;
+          for (unsigned int k = 0; k < n_nodes;)
+            {
+              unsigned int n = 1;
+              while (k + n < n_nodes && ids[k + n] == ids[k])
+                ++n;
+              if (n > best_count)
+                best = ids[k], best_count = n;
+              k += n;
+            }
+          AssertThrow(best < materials.size(),
+                      ExcMessage("particle material index out of range"));
+          cell_material[c] = best;
+          // crack band of the element's reference volume: the current one
+          // grows as a crack opens (less dissipation, measured)
+          if (s.owned[c])
+            old_with_size[c].element_size = characteristic_length(
+              dim,
+              s.geometry[c].volume /
+                std::abs(determinant(old_states[c].deformation_gradient)));
+        }
+      for (unsigned int i = 0; i < space.fe.n_dofs_per_cell(); ++i)
+        {
+          const auto ci = space.fe.system_to_component_index(i);
+          component.push_back(ci.first);
+          node.push_back(ci.second);
+        }
+      new_states.resize(n_cells);
+      strain_increment.resize(n_cells);
+      full_residual.reinit(n_dofs);
+      contact_state.assign(contact.size(), 255u);
+    }
 
     /*
-     * Assemble residual R = f_int + f_inertia + f_damping - f_ext at the
-     * iterate du, and (if with_matrix) the tangent dR/d(du). rhs = -R on the
-     * free DoFs. Returns false when an element inverts (on any rank).
+     * Assemble the residual R = f_int + f_inertia + f_damping - f_ext at
+     * the iterate du, and (if with_matrix) the tangent dR/d(du): the cell
+     * contributions, then the contact elements, then the loads. rhs = -R
+     * on the free DoFs. Returns false when an element fails (on any rank).
      */
-    // Contact state of each contact element at the last assembly, for the
-    // active-set test.
-    std::vector<std::uint8_t> contact_state(contact.size(), 255u);
-    unsigned int              contact_changes = 0;
-    double                    contact_energy  = 0.;
-
-    auto assemble = [&](const bool with_matrix, std::string &why) -> bool {
+    template <int dim>
+    bool
+      StepSystem<dim>::assemble(const bool with_matrix, std::string &why)
+    {
       ScopedPhase phase(result.timings.build);
       if (with_matrix)
         s.matrix = 0.;
       s.rhs         = 0.;
       full_residual = 0.;
-      kinetic = strain = pe = mass = 0.;
-      FullMatrix<double> cell_matrix(n_local, n_local);
-      Vector<double>     cell_rhs(n_local);
-      bool               ok = true;
-      std::string        local_why;
+      kinetic = strain = pe = mass   = 0.;
+      constexpr unsigned int n_nodes = dim + 1;
+      const unsigned int     n_local = dim * n_nodes;
+      FullMatrix<double>     cell_matrix(n_local, n_local);
+      Vector<double>         cell_rhs(n_local);
+      CellState<dim>         cell;
+      cell.component = &component;
+      cell.node      = &node;
+      CellOutput<dim> out;
+      bool            ok = true;
+      std::string     local_why;
       for (unsigned int c = 0; c < n_cells && ok; ++c)
         {
           if (!s.owned[c])
             continue;
-          const ElementGeometry<dim> &g        = s.geometry[c];
-          const auto                 &dofs     = s.cell_dofs[c];
-          const unsigned int          body     = cell_material[c];
-          const Material<dim>        &material = *materials[body];
-          const MaterialProperties   &props    = material.properties();
-
+          const ElementGeometry<dim> &g    = s.geometry[c];
+          const auto                 &dofs = s.cell_dofs[c];
+          cell.grad                        = g.grad;
+          cell.volume                      = g.volume;
+          cell.centroid                    = g.centroid;
+          cell.material                    = materials[cell_material[c]].get();
+          cell.elasticity                  = &elasticity[cell_material[c]];
+          cell.old_state                   = &old_with_size[c];
+          cell.density = cell.material->properties().density /
+                         determinant(old_states[c].deformation_gradient);
           // nodal kinematics in local vertex order
-          std::array<Tensor<1, dim>, n_nodes> u, v_old, a_old, v_new, a_new;
           for (unsigned int i = 0; i < n_local; ++i)
-            {
-              const auto ci          = space.fe.system_to_component_index(i);
-              u[ci.second][ci.first] = du[dofs[i]];
-            }
+            cell.u[node[i]][component[i]] = du[dofs[i]];
           for (unsigned int k = 0; k < n_nodes; ++k)
             {
               const unsigned int p = space.cell_particles[c][k];
-              v_old[k]             = cloud.velocity[p];
-              a_old[k]             = cloud.acceleration[p];
-              if (initial)
+              cell.v_old[k]        = cloud.velocity[p];
+              cell.a_old[k]        = cloud.acceleration[p];
+              if (kind.initial)
                 {
-                  v_new[k] = v_old[k];
-                  a_new[k] = Tensor<1, dim>();
+                  cell.v_new[k] = cell.v_old[k];
+                  cell.a_new[k] = Tensor<1, dim>();
                 }
               else
                 {
-                  a_new[k] = nm.acceleration(u[k], v_old[k], a_old[k]);
-                  v_new[k] = nm.velocity(v_old[k], a_old[k], a_new[k]);
+                  const Newmark &nm = kind.newmark;
+                  cell.a_new[k] =
+                    nm.acceleration(cell.u[k], cell.v_old[k], cell.a_old[k]);
+                  cell.v_new[k] =
+                    nm.velocity(cell.v_old[k], cell.a_old[k], cell.a_new[k]);
                 }
             }
-
           Tensor<2, dim> grad_du, grad_v;
           for (unsigned int k = 0; k < n_nodes; ++k)
             {
-              grad_du += outer_product(u[k], g.grad[k]);
-              grad_v += outer_product(v_new[k], g.grad[k]);
+              grad_du += outer_product(cell.u[k], g.grad[k]);
+              grad_v += outer_product(cell.v_new[k], g.grad[k]);
             }
-          const Tensor<2, dim> f =
-            Tensor<2, dim>(unit_symmetric_tensor<dim>()) + grad_du;
-          if (!(determinant(f) > 0.))
+          cell.F      = Tensor<2, dim>(unit_symmetric_tensor<dim>()) + grad_du;
+          cell.grad_v = grad_v;
+          if (!(determinant(cell.F) > 0.))
             {
               ok        = false;
               local_why = "an element inverted (det F <= 0)";
               break;
             }
-          Tensor<2, dim>          P;
-          Tensor<4, dim>          A;
-          MaterialPointState<dim> updated;
+          out.residual.assign(n_local, 0.);
+          cell_matrix        = 0.;
+          out.matrix         = with_matrix ? &cell_matrix : nullptr;
+          out.kinetic_energy = out.strain_energy = out.gravity_energy = 0.;
           try
             {
-              MaterialPointState<dim> old_state = old_states[c];
-              // crack band of the element's reference volume: the current
-              // one grows as a crack opens (less dissipation, measured)
-              old_state.element_size = characteristic_length(
-                dim,
-                g.volume /
-                  std::abs(determinant(old_states[c].deformation_gradient)));
-              material.evaluate(f, old_state, P, A, updated);
+              for (const auto &term : terms)
+                term->add(cell, kind, out);
             }
           catch (const std::exception &e)
             {
@@ -685,84 +818,17 @@ namespace pfem
               local_why = e.what();
               break;
             }
-          new_states[c]       = updated;
+          new_states[c]       = out.new_state;
           strain_increment[c] = symmetrize(grad_du);
-
-          const double rho =
-            props.density / determinant(old_states[c].deformation_gradient);
-          const double V      = g.volume;
-          const double m_off  = rho * V / ((dim + 1.) * (dim + 2.));
-          const double m_diag = 2. * m_off; // exact P1 consistent mass
-          const SymmetricTensor<4, dim> &C0 = elasticity[body];
-          // Quasi-static: no inertia and no damping of either kind.
-          const double a2 = quasi_static ? 0. : props.rayleigh_a2;
-          const double a1 = quasi_static ? 0. : props.rayleigh_a1;
-          const SymmetricTensor<2, dim> damping_stress =
-            a2 * (C0 * symmetrize(grad_v));
-
-          cell_rhs = 0.;
-          if (with_matrix)
-            cell_matrix = 0.;
-          // factors of d(a_eff)/d(du) and d(v)/d(du) in the tangent
-          const double mass_factor =
-            initial ? 1. : (1. - alpha_b) * nm.da_ddu() + a1 * nm.dv_ddu();
-          const double damp_factor = initial ? 0. : a2 * nm.dv_ddu();
-
           for (unsigned int i = 0; i < n_local; ++i)
             {
-              const auto         ci = space.fe.system_to_component_index(i);
-              const unsigned int a = ci.first, k = ci.second;
-              double             R = 0.;
-              // internal force: V P grad N_k (Eq. 6, first term)
-              for (unsigned int J = 0; J < dim; ++J)
-                R += V * (P[a][J] + damping_stress[a][J]) * g.grad[k][J];
-              // inertia and mass-proportional damping
-              if (!quasi_static)
-                for (unsigned int l = 0; l < n_nodes; ++l)
-                  {
-                    const double m = (l == k) ? m_diag : m_off;
-                    if (initial)
-                      R += m * a1 * v_old[l][a];
-                    else
-                      R += m * ((1. - alpha_b) * a_new[l][a] +
-                                alpha_b * a_old[l][a] + a1 * v_new[l][a]);
-                  }
-              // gravity (P1: each node carries 1/(dim+1) of the weight)
-              R -= rho * V * gravity[a] / (dim + 1.);
-              cell_rhs(i) = -R;
-              full_residual[dofs[i]] += R;
-
-              if (with_matrix)
-                for (unsigned int j = 0; j < n_local; ++j)
-                  {
-                    const auto cj = space.fe.system_to_component_index(j);
-                    const unsigned int b = cj.first, l = cj.second;
-                    double             K = 0.;
-                    if (!initial)
-                      for (unsigned int J = 0; J < dim; ++J)
-                        for (unsigned int L = 0; L < dim; ++L)
-                          K += (A[a][J][b][L] + damp_factor * C0[a][J][b][L]) *
-                               g.grad[k][J] * g.grad[l][L];
-                    K *= V;
-                    if (!quasi_static && a == b)
-                      K += mass_factor * ((l == k) ? m_diag : m_off);
-                    cell_matrix(i, j) = K;
-                  }
+              cell_rhs(i) = -out.residual[i];
+              full_residual[dofs[i]] += out.residual[i];
             }
-
-          // energies of the state at t + dt
-          mass += rho * V;
-          if (!quasi_static)
-            for (unsigned int k = 0; k < n_nodes; ++k)
-              for (unsigned int l = 0; l < n_nodes; ++l)
-                kinetic +=
-                  0.5 * ((l == k) ? m_diag : m_off) * (v_new[k] * v_new[l]);
-          strain +=
-            material.strain_energy_density(updated) * V * determinant(f);
-          Point<dim> centroid_new = g.centroid;
-          for (unsigned int k = 0; k < n_nodes; ++k)
-            centroid_new += u[k] / static_cast<double>(n_nodes);
-          pe -= rho * V * (gravity * centroid_new);
+          mass += cell.density * cell.volume;
+          kinetic += out.kinetic_energy;
+          strain += out.strain_energy;
+          pe += out.gravity_energy;
 
           if (with_matrix && use_lifting)
             lifting.distribute_local_to_global(cell_matrix,
@@ -778,49 +844,10 @@ namespace pfem
           else
             s.constraints.distribute_local_to_global(cell_rhs, dofs, s.rhs);
         }
-      // contact elements (§3.2): every rank evaluates all of them (the
-      // increments are replicated) and adds the rows it owns
       contact_changes = 0;
       contact_energy  = 0.;
       if (ok)
-        for (unsigned int c = 0; c < contact.size(); ++c)
-          {
-            const ContactElement<dim>                          &e = contact[c];
-            std::array<Tensor<1, dim>, dim + 1>                 u;
-            std::array<types::global_dof_index, dim *(dim + 1)> dofs;
-            for (unsigned int k = 0; k <= dim; ++k)
-              for (unsigned int a = 0; a < dim; ++a)
-                {
-                  dofs[k * dim + a] = space.particle_dofs[e.nodes[k]][a];
-                  u[k][a]           = du[dofs[k * dim + a]];
-                }
-            const ContactResponse<dim> r =
-              Contact<dim>::evaluate(e, u, with_matrix, initial ? 0. : dt);
-            const std::uint8_t state =
-              r.pressure > 0. ? r.status : ContactStatus::open;
-            if (state != contact_state[c])
-              ++contact_changes;
-            contact_state[c] = state;
-            if (r.pressure <= 0.)
-              continue;
-            contact_energy += r.energy;
-            for (unsigned int i = 0; i < dim * (dim + 1); ++i)
-              {
-                const auto row = dofs[i];
-                if (!space.locally_owned_dofs.is_element(row) ||
-                    s.prescribed[row])
-                  continue;
-                const double R = r.force[i / dim][i % dim];
-                s.rhs[row] -= R;
-                full_residual[row] += R;
-                // (the initial state solves with the mass matrix alone)
-                if (with_matrix && !initial)
-                  for (unsigned int j = 0; j < dim * (dim + 1); ++j)
-                    if (!s.prescribed[dofs[j]] && r.tangent[i][j] != 0.)
-                      s.matrix.add(row, dofs[j], r.tangent[i][j]);
-              }
-          }
-
+        assemble_contact(with_matrix);
       // point loads and tractions, added once (by the owner of the DoF)
       if (ok)
         for (const auto dof : space.locally_owned_dofs)
@@ -830,8 +857,7 @@ namespace pfem
                 s.rhs[dof] += s.loads[dof];
               full_residual[dof] -= s.loads[dof];
             }
-      const bool all_ok = Utilities::MPI::min(ok ? 1 : 0, comm) == 1;
-      if (!all_ok)
+      if (Utilities::MPI::min(ok ? 1 : 0, comm) != 1)
         {
           why =
             local_why.empty() ? "an element failed on another rank" : local_why;
@@ -841,210 +867,302 @@ namespace pfem
         s.matrix.compress(VectorOperation::add);
       s.rhs.compress(VectorOperation::add);
       return true;
-    };
+    }
 
-    // Reference for the relative residual: the external forces.
-    double external_norm = 0.;
+    // contact elements (§3.2): every rank evaluates all of them (the
+    // increments are replicated) and adds the rows it owns
+    template <int dim>
+    void
+      StepSystem<dim>::assemble_contact(const bool with_matrix)
     {
-      // gravity + loads on the free DoFs (gravity is in the residual at
-      // du = 0 for a body at rest, so the first residual covers it too)
+      for (unsigned int c = 0; c < contact.size(); ++c)
+        {
+          const ContactElement<dim>                          &e = contact[c];
+          std::array<Tensor<1, dim>, dim + 1>                 u;
+          std::array<types::global_dof_index, dim *(dim + 1)> dofs;
+          for (unsigned int k = 0; k <= dim; ++k)
+            for (unsigned int a = 0; a < dim; ++a)
+              {
+                dofs[k * dim + a] = space.particle_dofs[e.nodes[k]][a];
+                u[k][a]           = du[dofs[k * dim + a]];
+              }
+          const ContactResponse<dim> r =
+            Contact<dim>::evaluate(e, u, with_matrix, kind.initial ? 0. : dt);
+          const std::uint8_t state =
+            r.pressure > 0. ? r.status : ContactStatus::open;
+          if (state != contact_state[c])
+            ++contact_changes;
+          contact_state[c] = state;
+          if (r.pressure <= 0.)
+            continue;
+          contact_energy += r.energy;
+          for (unsigned int i = 0; i < dim * (dim + 1); ++i)
+            {
+              const auto row = dofs[i];
+              if (!space.locally_owned_dofs.is_element(row) ||
+                  s.prescribed[row])
+                continue;
+              const double R = r.force[i / dim][i % dim];
+              s.rhs[row] -= R;
+              full_residual[row] += R;
+              // (the initial state solves with the mass matrix alone)
+              if (with_matrix && !kind.initial)
+                for (unsigned int j = 0; j < dim * (dim + 1); ++j)
+                  if (!s.prescribed[dofs[j]] && r.tangent[i][j] != 0.)
+                    s.matrix.add(row, dofs[j], r.tangent[i][j]);
+            }
+        }
+    }
+
+    /// The linear solve of one Newton iteration. A failure may be reported
+    /// on some ranks only (the distributed direct solver): every rank
+    /// leaves the iteration together.
+    template <int dim>
+    bool
+      StepSystem<dim>::solve_linear(std::string &why)
+    {
+      ScopedPhase phase(result.timings.solve);
+      std::string solver_failure;
+      try
+        {
+          solve_linear_system(
+            newton, space, cloud, s.matrix, s.solution, s.rhs);
+        }
+      catch (const std::exception &e)
+        {
+          solver_failure = short_message(e.what());
+        }
+      if (Utilities::MPI::max(solver_failure.empty() ? 0 : 1, comm) != 0)
+        {
+          why = "the linear solver failed (" +
+                (solver_failure.empty() ? std::string("on another rank") :
+                                          solver_failure) +
+                "); a singular tangent, e.g. of a fully softened "
+                "element, is one cause";
+          return false;
+        }
+      return true;
+    }
+
+    /// du += the solution of the linear system, replicated on every rank.
+    template <int dim>
+    void
+      StepSystem<dim>::update_iterate()
+    {
+      if (use_lifting)
+        lifting.distribute(s.solution);
+      else
+        s.constraints.distribute(s.solution);
+      Vector<double> delta(n_dofs);
+      for (const auto dof : space.locally_owned_dofs)
+        delta[dof] = s.solution[dof];
+      Utilities::MPI::sum(delta, comm, delta);
+      for (types::global_dof_index i = 0; i < n_dofs; ++i)
+        if (s.prescribed[i])
+          delta[i] = use_lifting ? s.prescribed_value[i] : 0.;
+      use_lifting = false;
+      correction  = delta.l2_norm();
+      du += delta;
+    }
+
+    template <int dim>
+    bool
+      StepSystem<dim>::newton_iterations(
+        const unsigned int active_set_iterations)
+    {
+      // Reference for the relative residual: the external forces (gravity
+      // + loads on the free DoFs; gravity is in the residual at du = 0 for
+      // a body at rest, so the first residual covers it too).
       double local = 0.;
       for (const auto dof : space.locally_owned_dofs)
         if (!s.prescribed[dof])
           local += s.loads[dof] * s.loads[dof];
-      external_norm = std::sqrt(Utilities::MPI::sum(local, comm));
-    }
+      const double external_norm = std::sqrt(Utilities::MPI::sum(local, comm));
 
-    std::string  why;
-    double       reference = 0., correction = 0.;
-    bool         converged = false;
-    unsigned int it        = 0;
-    for (; it <= newton.max_iterations; ++it)
-      {
-        if (!assemble(/*with_matrix=*/true, why))
-          break;
-        const double residual = s.rhs.l2_norm();
-        if (!std::isfinite(residual))
-          {
-            why = "the residual is not finite";
-            break;
-          }
-        if (it == 0)
-          reference = std::max(residual, external_norm);
-        const double tol = newton.residual_tolerance * reference;
-        if (contact_changes > 0 && it > 0)
-          ++result.active_set_iterations;
-        // Box 4 step 5h: the contact active set must be stable, unless it
-        // has kept changing for the allowed number of iterations.
-        const bool active_set_ok =
-          contact_changes == 0 || it == 0 ||
-          result.active_set_iterations >= active_set_iterations;
-        if (!initial && residual <= tol && active_set_ok)
-          {
-            result.active_set_changes  = (it == 0) ? 0 : contact_changes;
-            result.active_set_unstable = (it > 0 && contact_changes > 0);
-            const double du_norm       = du.l2_norm();
-            if (it == 0 || residual <= 1e-3 * tol ||
-                correction <= newton.displacement_tolerance * du_norm)
-              {
-                converged = true;
-                break;
-              }
-          }
-        if (it == newton.max_iterations)
-          {
-            why = "Newton did not converge in " +
-                  std::to_string(newton.max_iterations) +
-                  " iterations (relative residual " +
-                  std::to_string(residual / std::max(reference, 1e-300)) + ")";
-            break;
-          }
-        if (it > 0 && residual > 1e6 * reference)
-          {
-            why = "Newton diverged";
-            break;
-          }
+      std::string  why;
+      double       reference = 0.;
+      bool         converged = false;
+      unsigned int it        = 0;
+      for (; it <= newton.max_iterations; ++it)
         {
-          ScopedPhase phase(result.timings.solve);
-          // A failure may be reported on some ranks only (the distributed
-          // direct solver): every rank must leave the iteration together.
-          std::string solver_failure;
-          try
+          if (!assemble(/*with_matrix=*/true, why))
+            break;
+          const double residual = s.rhs.l2_norm();
+          if (!std::isfinite(residual))
             {
-              solve_linear_system(
-                newton, space, cloud, s.matrix, s.solution, s.rhs);
+              why = "the residual is not finite";
+              break;
             }
-          catch (const std::exception &e)
+          if (it == 0)
+            reference = std::max(residual, external_norm);
+          const double tol = newton.residual_tolerance * reference;
+          if (contact_changes > 0 && it > 0)
+            ++result.active_set_iterations;
+          // Box 4 step 5h: the contact active set must be stable, unless
+          // it has kept changing for the allowed number of iterations.
+          const bool active_set_ok =
+            contact_changes == 0 || it == 0 ||
+            result.active_set_iterations >= active_set_iterations;
+          if (!kind.initial && residual <= tol && active_set_ok)
             {
-              // deal.II's message is a page (file, line, stack trace):
-              // keep its "Additional information" line
-              const std::string what = e.what();
-              const auto        info = what.find("Additional information:");
-              solver_failure =
-                info == std::string::npos ?
-                  Utilities::trim(what.substr(0, what.find('\n'))) :
-                  Utilities::trim(
-                    what.substr(info + 23,
-                                what.find("\n\n", info) - info - 23));
-              for (char &c : solver_failure)
-                if (c == '\n')
-                  c = ' ';
-              if (solver_failure.empty())
-                solver_failure = "unknown error";
+              result.active_set_changes  = (it == 0) ? 0 : contact_changes;
+              result.active_set_unstable = (it > 0 && contact_changes > 0);
+              if (it == 0 || residual <= 1e-3 * tol ||
+                  correction <= newton.displacement_tolerance * du.l2_norm())
+                {
+                  converged = true;
+                  break;
+                }
             }
-          if (Utilities::MPI::max(solver_failure.empty() ? 0 : 1, comm) != 0)
+          if (it == newton.max_iterations)
             {
-              why = "the linear solver failed (" +
-                    (solver_failure.empty() ? std::string("on another rank") :
-                                              solver_failure) +
-                    "); a singular tangent, e.g. of a fully softened "
-                    "element, is one cause";
+              why = "Newton did not converge in " +
+                    std::to_string(newton.max_iterations) +
+                    " iterations (relative residual " +
+                    std::to_string(residual / std::max(reference, 1e-300)) +
+                    ")";
+              break;
+            }
+          if (it > 0 && residual > 1e6 * reference)
+            {
+              why = "Newton diverged";
+              break;
+            }
+          if (!solve_linear(why))
+            break;
+          update_iterate();
+          if (kind.initial)
+            {
+              // one linear solve with the mass matrix: du now holds a0
+              converged = true;
               break;
             }
         }
-        if (use_lifting)
-          lifting.distribute(s.solution);
-        else
-          s.constraints.distribute(s.solution);
-        Vector<double> delta(n_dofs);
-        for (const auto dof : space.locally_owned_dofs)
-          delta[dof] = s.solution[dof];
-        Utilities::MPI::sum(delta, comm, delta);
-        for (types::global_dof_index i = 0; i < n_dofs; ++i)
-          if (s.prescribed[i])
-            delta[i] = use_lifting ? s.prescribed_value[i] : 0.;
-        use_lifting = false;
-        correction  = delta.l2_norm();
-        du += delta;
-        if (initial)
-          {
-            // one linear solve with the mass matrix: du now holds a0
-            converged = true;
-            break;
-          }
-      }
-
-    result.converged         = converged;
-    result.failure           = why;
-    result.newton_iterations = initial ? 1 : it;
-    if (!converged)
-      return result;
+      result.converged         = converged;
+      result.failure           = why;
+      result.newton_iterations = kind.initial ? 1 : it;
+      return converged;
+    }
 
     // ---- results on every rank ----
-    Utilities::MPI::sum(full_residual, comm, full_residual);
-    result.delta_u.assign(cloud.size(), Tensor<1, dim>());
-    result.velocity.assign(cloud.size(), Tensor<1, dim>());
-    result.acceleration.assign(cloud.size(), Tensor<1, dim>());
-    if (initial)
-      {
-        // the linear solve gave M a0 = rhs: du holds a0
-        for (unsigned int p = 0; p < cloud.size(); ++p)
-          if (space.particle_dofs[p][0] != numbers::invalid_dof_index)
-            for (unsigned int d = 0; d < dim; ++d)
-              result.acceleration[p][d] = du[space.particle_dofs[p][d]];
-        // energies of the assembly at du = 0: the state at t = 0
-        result.kinetic_energy = Utilities::MPI::sum(kinetic, comm);
-        result.strain_energy  = Utilities::MPI::sum(strain, comm);
-        result.gravity_energy = Utilities::MPI::sum(pe, comm);
-        result.mass           = Utilities::MPI::sum(mass, comm);
-        result.contact_energy = contact_energy;
-        return result;
-      }
-    for (unsigned int p = 0; p < cloud.size(); ++p)
-      if (space.particle_dofs[p][0] != numbers::invalid_dof_index)
+    template <int dim>
+    void
+      StepSystem<dim>::results()
+    {
+      Utilities::MPI::sum(full_residual, comm, full_residual);
+      result.delta_u.assign(cloud.size(), Tensor<1, dim>());
+      result.velocity.assign(cloud.size(), Tensor<1, dim>());
+      result.acceleration.assign(cloud.size(), Tensor<1, dim>());
+      // energies of the last assembly: the state at t + dt (at t for the
+      // initial state, assembled at du = 0)
+      result.kinetic_energy = Utilities::MPI::sum(kinetic, comm);
+      result.strain_energy  = Utilities::MPI::sum(strain, comm);
+      result.gravity_energy = Utilities::MPI::sum(pe, comm);
+      result.mass           = Utilities::MPI::sum(mass, comm);
+      result.contact_energy = contact_energy; // the same on every rank
+      auto in_mesh          = [&](const unsigned int p) {
+        return space.particle_dofs[p][0] != numbers::invalid_dof_index;
+      };
+      if (kind.initial)
         {
-          Tensor<1, dim> u;
-          for (unsigned int d = 0; d < dim; ++d)
-            u[d] = du[space.particle_dofs[p][d]];
-          result.delta_u[p] = u;
-          if (quasi_static)
-            {
-              result.velocity[p]     = u / dt;
-              result.acceleration[p] = Tensor<1, dim>();
-            }
-          else
-            {
-              result.acceleration[p] =
-                nm.acceleration(u, cloud.velocity[p], cloud.acceleration[p]);
-              result.velocity[p] = nm.velocity(cloud.velocity[p],
-                                               cloud.acceleration[p],
-                                               result.acceleration[p]);
-            }
+          // the linear solve gave M a0 = rhs: du holds a0
+          for (unsigned int p = 0; p < cloud.size(); ++p)
+            if (in_mesh(p))
+              for (unsigned int d = 0; d < dim; ++d)
+                result.acceleration[p][d] = du[space.particle_dofs[p][d]];
+          return;
         }
-    for (unsigned int b = 0; b < conditions.size(); ++b)
+      const Newmark &nm = kind.newmark;
       for (unsigned int p = 0; p < cloud.size(); ++p)
-        if (space.particle_dofs[p][0] != numbers::invalid_dof_index &&
-            in_set[b][p])
-          for (unsigned int d = 0; d < dim; ++d)
-            result.reactions[b][d] += full_residual[space.particle_dofs[p][d]];
-    double power = 0., work = 0.;
-    for (unsigned int p = 0; p < cloud.size(); ++p)
-      if (space.particle_dofs[p][0] != numbers::invalid_dof_index)
-        for (unsigned int d = 0; d < dim; ++d)
+        if (in_mesh(p))
           {
-            const auto dof = space.particle_dofs[p][d];
-            power += s.loads[dof] * result.velocity[p][d];
-            work +=
-              0.5 * (loads_old[dof] + s.loads[dof]) * result.delta_u[p][d];
+            Tensor<1, dim> u;
+            for (unsigned int d = 0; d < dim; ++d)
+              u[d] = du[space.particle_dofs[p][d]];
+            result.delta_u[p] = u;
+            if (kind.quasi_static)
+              {
+                result.velocity[p]     = u / dt;
+                result.acceleration[p] = Tensor<1, dim>();
+              }
+            else
+              {
+                result.acceleration[p] =
+                  nm.acceleration(u, cloud.velocity[p], cloud.acceleration[p]);
+                result.velocity[p] = nm.velocity(cloud.velocity[p],
+                                                 cloud.acceleration[p],
+                                                 result.acceleration[p]);
+              }
           }
-    result.external_power          = power;
-    result.external_work_increment = work;
+      for (unsigned int b = 0; b < conditions.size(); ++b)
+        for (unsigned int p = 0; p < cloud.size(); ++p)
+          if (in_mesh(p) && in_set[b][p])
+            for (unsigned int d = 0; d < dim; ++d)
+              result.reactions[b][d] +=
+                full_residual[space.particle_dofs[p][d]];
+      double power = 0., work = 0.;
+      for (unsigned int p = 0; p < cloud.size(); ++p)
+        if (in_mesh(p))
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const auto dof = space.particle_dofs[p][d];
+              power += s.loads[dof] * result.velocity[p][d];
+              work +=
+                0.5 * (loads_old[dof] + s.loads[dof]) * result.delta_u[p][d];
+            }
+      result.external_power          = power;
+      result.external_work_increment = work;
 
-    // Per-cell data for the transfer; gather to every rank.
-    result.old_states       = old_states;
-    result.new_states       = std::move(new_states);
-    result.strain_increment = std::move(strain_increment);
-    result.cell_volume.assign(n_cells, 0.);
-    for (unsigned int c = 0; c < n_cells; ++c)
-      if (s.owned[c])
-        result.cell_volume[c] = s.geometry[c].volume;
-    result.kinetic_energy = Utilities::MPI::sum(kinetic, comm);
-    result.strain_energy  = Utilities::MPI::sum(strain, comm);
-    result.gravity_energy = Utilities::MPI::sum(pe, comm);
-    result.mass           = Utilities::MPI::sum(mass, comm);
-    result.contact_energy = contact_energy; // the same on every rank
-    (void)my_rank;
-    return result;
+      // per-cell data for the transfer
+      result.old_states       = old_states;
+      result.new_states       = std::move(new_states);
+      result.strain_increment = std::move(strain_increment);
+      result.cell_volume.assign(n_cells, 0.);
+      for (unsigned int c = 0; c < n_cells; ++c)
+        if (s.owned[c])
+          result.cell_volume[c] = s.geometry[c].volume;
+    }
+  } // namespace
+
+  template <int dim>
+  StepResult<dim>
+    MechanicsSolver<dim>::do_solve(
+      const ParticleCloud<dim>                   &cloud,
+      const MeshTopology<dim>                    &topology,
+      const FESpace<dim>                         &space,
+      const std::vector<MaterialPointState<dim>> &old_states,
+      const double                                time,
+      const double                                dt,
+      const bool                                  initial,
+      const std::vector<ContactElement<dim>>     &contact,
+      const unsigned int                          active_set_iterations) const
+  {
+    StepKind kind;
+    kind.initial      = initial;
+    kind.quasi_static = time_parameters.quasi_static && !initial;
+    kind.newmark = Newmark{time_parameters.beta, time_parameters.gamma, dt};
+    kind.bossak_alpha = time_parameters.bossak_alpha;
+    StepSystem<dim> system(comm,
+                           materials,
+                           conditions,
+                           cell_terms,
+                           newton,
+                           cloud,
+                           topology,
+                           space,
+                           old_states,
+                           contact,
+                           time,
+                           dt,
+                           kind);
+    system.setup_geometry();
+    system.setup_conditions();
+    system.setup_constraints();
+    system.setup_matrix();
+    system.setup_cells();
+    if (system.newton_iterations(active_set_iterations))
+      system.results();
+    return std::move(system.result);
   }
 
   template class MechanicsSolver<2>;

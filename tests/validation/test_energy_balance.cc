@@ -48,7 +48,7 @@ namespace
   RunSummary<2>
     run(const std::string &name, const std::string &time_step = "")
   {
-    const std::string input = std::string(PFEM_SOURCE_DIR) + "/prm/" + name;
+    const std::string input  = std::string(PFEM_SOURCE_DIR) + "/prm/" + name;
     const InputLayout layout = read_input_layout(input);
     ParameterHandler  prm;
     declare_all_parameters(prm, layout);
@@ -89,8 +89,8 @@ TEST(EnergyBalance, CantileverUnevenSteps)
   const RunSummary<2> even   = run("cantilever_2d.prm", "0.1");
   const RunSummary<2> uneven = run("cantilever_2d.prm", "0.3");
   std::cout << "cantilever: total " << total(even) << " J (dt = 0.1 s), "
-            << total(uneven) << " J (dt = 0.3 s), work "
-            << even.external_work << " J\n";
+            << total(uneven) << " J (dt = 0.3 s), work " << even.external_work
+            << " J\n";
   EXPECT_EQ(even.steps, 10u);
   EXPECT_EQ(uneven.steps, 4u);
   const double W = even.external_work;

@@ -166,6 +166,9 @@ namespace
         for (const unsigned int p : cell)
           mass[p] += m;
       }
+    // (the contact fields exist once the contact room has run a step)
+    const bool with_contact_fields =
+      cloud.fields.has(ContactFields<dim>::normal_force_name);
     for (unsigned int p = 0; p < n; ++p)
       {
         const unsigned int b = cloud.body[p];
@@ -173,7 +176,8 @@ namespace
         s.mass[b] += mass[p];
         if (b < uniform_mass.size())
           s.total_uniform += uniform_mass[b] * cloud.velocity[p];
-        if (contact_fields(cloud).normal_force[p].norm() > 0.)
+        if (with_contact_fields &&
+            contact_fields(cloud).normal_force[p].norm() > 0.)
           ++s.in_contact;
       }
     s.total = s.momentum[0] + s.momentum[1];

@@ -8,6 +8,7 @@
 #include <pfem/contact/contact.h>
 #include <pfem/core/particle_cloud.h>
 #include <pfem/core/progress.h>
+#include <pfem/fem/assembly.h>
 #include <pfem/fem/fe_space.h>
 #include <pfem/fem/step_result.h>
 #include <pfem/materials/material.h>
@@ -33,41 +34,6 @@ namespace pfem
       declare_parameters(ParameterHandler &prm);
     void
       parse_parameters(ParameterHandler &prm);
-  };
-
-  /**
-   * Newmark relations for one degree of freedom, written once so that the
-   * assembly, the particle update and the unit test share them:
-   *   a_{n+1} = (du - dt v_n - dt^2 (1/2 - beta) a_n) / (beta dt^2)
-   *   v_{n+1} = v_n + dt ((1 - gamma) a_n + gamma a_{n+1})
-   */
-  struct Newmark
-  {
-    double beta, gamma, dt;
-    template <typename T>
-    T
-      acceleration(const T &du, const T &v, const T &a) const
-    {
-      return (du - dt * v - dt * dt * (0.5 - beta) * a) / (beta * dt * dt);
-    }
-    template <typename T>
-    T
-      velocity(const T &v, const T &a, const T &a_new) const
-    {
-      return v + dt * ((1. - gamma) * a + gamma * a_new);
-    }
-    /// d a_{n+1} / d du
-    double
-      da_ddu() const
-    {
-      return 1. / (beta * dt * dt);
-    }
-    /// d v_{n+1} / d du
-    double
-      dv_ddu() const
-    {
-      return gamma / (beta * dt);
-    }
   };
 
   struct NewtonParameters
@@ -142,5 +108,8 @@ namespace pfem
     TimeIntegrationParameters                          time_parameters;
     NewtonParameters                                   newton;
     Tensor<1, dim>                                     gravity;
+    /// The element contributions chosen for the run (assembly.h): the
+    /// internal force, inertia unless quasi-static, gravity if nonzero.
+    std::vector<std::unique_ptr<CellContribution<dim>>> cell_terms;
   };
 } // namespace pfem
