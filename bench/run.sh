@@ -7,6 +7,10 @@
 #
 #   bench/run.sh [sizes] [runs]     sizes: any of 2d16k 3d160k 3d400k
 #
+# PFEM_BASELINE=/path/to/other/pfem adds the mode pfem-base: the same PFEM
+# input run by that binary, alternating with this build's in the same run,
+# so that a change can be timed before/after side by side.
+#
 # Needs a Release build in build/ (scripts/pfem-setup run).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -79,30 +83,37 @@ median_col() { # column file...
     {print $c}' "$@" | sort -g | awk '{a[NR]=$1} END{print a[int((NR+1)/2)]}'
 }
 
-printf "%-7s %-5s %8s %6s %8s %8s %8s %8s\n" size mode DoFs iters build solver mesh total
+modes="pfem fem"
+[ -n "${PFEM_BASELINE:-}" ] && modes="pfem pfem-base fem"
+printf "%-7s %-9s %8s %6s %8s %8s %8s %8s\n" size mode DoFs iters build solver mesh total
 for size in $sizes; do
   for r in $(seq 1 "$runs"); do
-    for mode in pfem fem; do
+    for mode in $modes; do
       remesh=true; [ $mode = fem ] && remesh=false
+      binary="$build/pfem"; [ $mode = pfem-base ] && binary="$PFEM_BASELINE"
       make_prm "$size" $remesh "$work/$size-$mode-$r.prm"
-      "$build/pfem" "$work/$size-$mode-$r.prm" > "$work/$size-$mode-$r.log"
+      "$binary" "$work/$size-$mode-$r.prm" > "$work/$size-$mode-$r.log"
     done
   done
-  for mode in pfem fem; do
-    csvs=$(ls "$work"/out-$size-$mode-*/solution.csv)
+  for mode in $modes; do
+    csvs=$(ls "$work"/out-$size-$mode-[0-9]*/solution.csv)
     dofs=$(grep -o "[0-9]* DoFs" "$work/$size-$mode-1.log" | cut -d' ' -f1)
-    printf "%-7s %-5s %8s %6s %8.3f %8.3f %8.3f %8.3f\n" "$size" "$mode" "$dofs" \
+    printf "%-7s %-9s %8s %6s %8.3f %8.3f %8.3f %8.3f\n" "$size" "$mode" "$dofs" \
       "$(median_col newton_iterations $csvs)" "$(median_col build_time $csvs)" \
       "$(median_col solver_time $csvs)" "$(median_col mesh_time $csvs)" \
       "$(median_col total_time $csvs)"
   done
-  p=$(median_col total_time "$work"/out-$size-pfem-*/solution.csv)
+  p=$(median_col total_time "$work"/out-$size-pfem-[0-9]*/solution.csv)
+  if [ -n "${PFEM_BASELINE:-}" ]; then
+    b=$(median_col total_time "$work"/out-$size-pfem-base-*/solution.csv)
+    echo "  PFEM step, this build / baseline (same run): $(awk -v p=$p -v b=$b 'BEGIN{printf "%.3f", p/b}')"
+  fi
   f=$(median_col total_time "$work"/out-$size-fem-*/solution.csv)
   echo "  PFEM step / Remesh=false step (initial mesh): $(awk -v p=$p -v f=$f 'BEGIN{printf "%.2f", p/f}')"
   # The same mesh, side by side in the same run: a PFEM step against the
   # FEM work of that step (its total less remeshing and transfer).
   same=$(awk -F, 'FNR==1{for(i=1;i<=NF;i++){if($i=="mesh_time")m=i; if($i=="transfer_time")t=i; if($i=="total_time")T=i}; next}
-    {print $T/($T-$m-$t)}' "$work"/out-$size-pfem-*/solution.csv | sort -g | awk '{a[NR]=$1} END{print a[int((NR+1)/2)]}')
+    {print $T/($T-$m-$t)}' "$work"/out-$size-pfem-[0-9]*/solution.csv | sort -g | awk '{a[NR]=$1} END{print a[int((NR+1)/2)]}')
   echo "  PFEM step / FEM step on the same mesh (same run): $(printf %.2f $same)"
   case $size in
     2d16k)  "$build/bench/remesh_bench" 2 0.0159 "$runs" 2 1 | sed 's/^/  /' ;;

@@ -17,11 +17,6 @@ namespace pfem
   class ContactReport : public StepModule<dim>
   {
   public:
-    static void
-      declare_parameters(ParameterHandler &)
-    {
-    }
-
     void
       parse_parameters(ParameterHandler &,
                        const ModelDescription<dim> &model) override

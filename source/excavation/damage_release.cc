@@ -89,11 +89,6 @@ namespace pfem
   class DamageRelease : public StepModule<dim>
   {
   public:
-    static void
-      declare_parameters(ParameterHandler &)
-    {
-    }
-
     void
       parse_parameters(ParameterHandler &,
                        const ModelDescription<dim> &model) override

@@ -64,6 +64,18 @@ namespace pfem
       std::string                                       name, type;
       unsigned int                                      n_components;
       std::function<void(std::ostream &, unsigned int)> write;
+
+      /// The opening tag's start, "<element type=.. Name=..[ Number..]",
+      /// for the pieces (DataArray) and the PVTU (PDataArray) alike.
+      std::string
+        tag(const char *element) const
+      {
+        std::string t = std::string("<") + element + " type=\"" + type +
+                        "\" Name=\"" + name + "\"";
+        if (n_components > 1)
+          t += " NumberOfComponents=\"" + std::to_string(n_components) + "\"";
+        return t;
+      }
     };
 
     /// Every point-data array, in file order: the kinematic core of the
@@ -222,11 +234,7 @@ namespace pfem
         << "</DataArray>\n</CellData>\n<PointData Vectors=\"displacement\">\n";
       for (const auto &array : point_arrays(cloud))
         {
-          out << "<DataArray type=\"" << array.type << "\" Name=\""
-              << array.name << "\"";
-          if (array.n_components > 1)
-            out << " NumberOfComponents=\"" << array.n_components << "\"";
-          out << " format=\"ascii\">\n";
+          out << array.tag("DataArray") << " format=\"ascii\">\n";
           for (const unsigned int p : points)
             array.write(out, p);
           out << "</DataArray>\n";
@@ -317,13 +325,7 @@ namespace pfem
               << "<PCellData Scalars=\"body\"><PDataArray type=\"Int32\" "
                  "Name=\"body\"/></PCellData>\n<PPointData>\n";
             for (const auto &array : point_arrays(cloud))
-              {
-                out << "<PDataArray type=\"" << array.type << "\" Name=\""
-                    << array.name << "\"";
-                if (array.n_components > 1)
-                  out << " NumberOfComponents=\"" << array.n_components << "\"";
-                out << "/>\n";
-              }
+              out << array.tag("PDataArray") << "/>\n";
             out << "</PPointData>\n";
             for (unsigned int r = 0; r < n_ranks; ++r)
               out << "<Piece Source=\"" << name << "."

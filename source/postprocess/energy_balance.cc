@@ -12,11 +12,6 @@ namespace pfem
   class EnergyBalance : public StepModule<dim>
   {
   public:
-    static void
-      declare_parameters(ParameterHandler &)
-    {
-    }
-
     void
       parse_parameters(ParameterHandler &,
                        const ModelDescription<dim> &model) override

@@ -13,11 +13,6 @@ namespace pfem
   class Reactions : public StepModule<dim>
   {
   public:
-    static void
-      declare_parameters(ParameterHandler &)
-    {
-    }
-
     void
       parse_parameters(ParameterHandler &,
                        const ModelDescription<dim> &model) override

@@ -36,11 +36,9 @@ namespace pfem
         solve_with_cuts();
         update_particles();
         postprocess();
-        if (maybe_checkpoint())
-          {
-            interrupted = stop_signal_received();
-            break;
-          }
+        interrupted = maybe_checkpoint();
+        if (interrupted != 0)
+          break;
       }
     return finish_run(interrupted);
   }
@@ -289,7 +287,7 @@ namespace pfem
   }
 
   template <int dim>
-  bool
+  int
     Simulator<dim>::maybe_checkpoint()
   {
     Impl &m = *impl;
@@ -341,7 +339,7 @@ namespace pfem
             m.out << "\n" << std::flush;
           }
       }
-    return stop_and_clock[0] != 0 && !last;
+    return last ? 0 : stop_and_clock[0];
   }
 
   template <int dim>

@@ -4,16 +4,17 @@
 #
 # Tolerances: deal.II 9.4's run_test.sh hard-codes numdiff -a 1e-6 -r 1e-8
 # (a number passes when either its absolute or its relative difference is
-# within); there is no variable to change them per folder. pfem prints 8
-# significant digits, so the relative 1e-8 means "same digits", and values
-# that are zero up to round-off (e.g. the x reaction of a y load, ~1e-10)
-# pass by the absolute 1e-6. The same absolute 1e-6 means that displacements
-# of a few mm are checked to 1e-6 m only (0.05 % of the 2D cantilever's tip
-# deflection: a change in its 4th digit fails, in its 5th passes).
+# within), which left every value below 1e-6 unchecked (a displacement of
+# -5e-7 m passed with its sign flipped). The harness runs numdiff through
+# tests/numdiff.in instead, which keeps -r 1e-8 and replaces the absolute
+# tolerance by 1e-12: every printed number is compared to its 8 digits.
+# pfem prints a vector component below 1e-10 of the vector's largest as 0
+# (round-off, e.g. the x reaction of a y load, ~1e-10 N of 1000 N), so that
+# such zeros compare exactly.
 #
 # The mpirun=2 outputs are the serial outputs with "1 MPI rank" -> "2 MPI
 # ranks": with the direct solver the two runs agree in every printed digit
-# except such round-off zeros (checked when they were generated).
+# (checked when they were generated).
 #
 # Each run takes 1-2 s; the limit catches hangs (e.g. a rank waiting for
 # another one that threw).

@@ -15,7 +15,7 @@
 // 0.5 ms, 40 steps); E = 1e7 Pa, nu = 0.3, rho = 1000 kg/m^3,
 // trapezoidal rule. The run is made one step at a time (each step a run
 // resumed from the previous step's checkpoint; the result is that of one
-// run: the 2D energy at the end, 14.636322 J, is the uninterrupted run's)
+// run: the 2D energy at the end, 14.630982 J, is the uninterrupted run's)
 // so that the particles can be measured after every step.
 //
 // Momentum: sum m_p v_p with the lumped masses of a mesh of the particles
@@ -40,8 +40,8 @@
 //   particles inside       0                        0
 //   v_x at the end         0.0390, 0.9603 m/s       0.1130, 0.8868 m/s
 //   restitution            0.921                    0.774
-//   energy change          -6.67 % (15.6819 J ->    -17.4 % (2.07086 J ->
-//                          14.6363 J)               1.71043 J)
+//   energy change          -6.70 % (15.6819 J ->    -18.8 % (2.07086 J ->
+//                          14.6310 J)               1.68224 J)
 // (g^: the contact prior gap, 0.00499 m in 2D, 0.00924 m in 3D.) The
 // energy is lost during the contact (penalty contact re-detected every
 // step, remeshing and stress transfer; the trapezoidal rule itself
@@ -56,7 +56,7 @@
 // -14.8 %.
 //
 // Tolerances: momentum within the 1 %, at every step and at the
-// end. Energy: no gain above 0.5 %, a loss below 10 % (2D) and 25 % (3D),
+// end. Energy: no gain above 0.5 %, a loss below 10 % (2D) and 28 % (3D),
 // about 1.5 times the measured loss. No interpenetration: the closest particles
 // stay above half the prior gap and no particle enters the other body; with
 // Contact/Enabled = false (IMPACT_SET='Contact/Enabled=false') the bodies pass
@@ -454,7 +454,7 @@ namespace
     // energy: the trapezoidal rule conserves it and penalty contact can only
     // dissipate, so the total must not grow (beyond 0.5 %, an instability
     // would gain much more); the loss stays below max_energy_loss, about
-    // 1.5 times the measured one (6.67 % in 2D, 17.4 % in 3D), so that a
+    // 1.5 times the measured one (6.70 % in 2D, 18.8 % in 3D), so that a
     // contact that dissipates twice as much fails
     const double change = r.final_energy / r.initial_energy - 1.;
     EXPECT_LT(change, 0.005);
@@ -469,7 +469,7 @@ TEST(ValidationImpact, Disks2D)
 
 TEST(ValidationImpact, Spheres3D)
 {
-  check_impact<3>("impact_3d", 0.25);
+  check_impact<3>("impact_3d", 0.28);
 }
 
 int

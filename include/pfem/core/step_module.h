@@ -29,6 +29,8 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace pfem
@@ -230,6 +232,30 @@ namespace pfem
 
   namespace internal
   {
+    /// Whether M has a static declare_parameters(ParameterHandler &).
+    template <typename M, typename = void>
+    struct has_declare_parameters : std::false_type
+    {
+    };
+    template <typename M>
+    struct has_declare_parameters<M,
+                                  std::void_t<decltype(M::declare_parameters(
+                                    std::declval<ParameterHandler &>()))>>
+        : std::true_type
+    {
+    };
+
+    /// M::declare_parameters(prm), if M has entries.
+    template <typename M>
+    void
+      declare_parameters_of(ParameterHandler &prm)
+    {
+      if constexpr (has_declare_parameters<M>::value)
+        M::declare_parameters(prm);
+      else
+        (void)prm;
+    }
+
     template <template <int> class M>
     StepModuleInfo
       make_step_module_info(const char *name,
@@ -245,9 +271,9 @@ namespace pfem
       info.declare_parameters = [](ParameterHandler  &prm,
                                    const unsigned int dim) {
         if (dim == 2)
-          M<2>::declare_parameters(prm);
+          declare_parameters_of<M<2>>(prm);
         else
-          M<3>::declare_parameters(prm);
+          declare_parameters_of<M<3>>(prm);
       };
       info.create_2d = []() { return std::make_unique<M<2>>(); };
       info.create_3d = []() { return std::make_unique<M<3>>(); };
@@ -258,7 +284,8 @@ namespace pfem
 
 /**
  * Register the class template Module (Module<dim> derives from
- * StepModule<dim> and has a static declare_parameters(ParameterHandler &))
+ * StepModule<dim>; a module with input entries has a static
+ * declare_parameters(ParameterHandler &) that declares them)
  * under a name, with its order of call and of the run report. Put it in the
  * module's .cc file, at namespace scope inside namespace pfem.
  */

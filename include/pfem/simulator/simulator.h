@@ -92,8 +92,9 @@ namespace pfem
     void
       postprocess();
     /// Every Interval steps, after Wall time interval, at the end and on
-    /// SIGTERM / SIGINT; true when a signal stops the run.
-    bool
+    /// SIGTERM / SIGINT; returns the signal that stops the run (received
+    /// by any rank, the same on all), 0 to go on.
+    int
       maybe_checkpoint();
     /// The report at the end and what run() returns.
     RunSummary<dim>
