@@ -187,10 +187,7 @@ namespace pfem
                                    modules[i].first.name + "': " + e.what());
         }
     // the per-body contact data of the restored particles
-    std::vector<double> moduli;
-    for (const auto &body : bodies)
-      moduli.push_back(body.material.bulk_modulus());
-    contact.setup_bodies(cloud, moduli);
+    setup_contact();
     vtu->restore(state.vtu_counter, state.vtu_records);
     meshing->load(state);
     stepper.restore(state.step, state.time, state.dt, state.next_output_time);
@@ -205,6 +202,16 @@ namespace pfem
           << (Utilities::MPI::n_mpi_processes(comm) == 1 ? "" : "s")
           << ", resumed from " << file << " at step " << state.step
           << ", t = " << state.time << " s\n";
+  }
+
+  template <int dim>
+  void
+    Simulator<dim>::Impl::setup_contact()
+  {
+    std::vector<double> moduli;
+    for (const auto &body : bodies)
+      moduli.push_back(body.material.bulk_modulus());
+    contact.setup_bodies(cloud, moduli);
   }
 
   template <int dim>
@@ -325,6 +332,7 @@ namespace pfem
   template void Simulator<d>::setup();                                    \
   template void Simulator<d>::Impl::start_at_zero();                      \
   template void Simulator<d>::Impl::resume_from_checkpoint();             \
+  template void Simulator<d>::Impl::setup_contact();                      \
   template void Simulator<d>::Impl::print_header(const MeshTopology<d> &, \
                                                  const FESpace<d> &) const;
   PFEM_INSTANTIATE(2)

@@ -75,10 +75,7 @@ namespace pfem
 
     // the modules see the particles as made (they declare their fields
     // before a checkpoint is read into them)
-    std::vector<double> moduli;
-    for (const auto &body : m.bodies)
-      moduli.push_back(body.material.bulk_modulus());
-    m.contact.setup_bodies(cloud, moduli);
+    m.setup_contact();
     m.call([](StepModule<dim> &module, StepContext<dim> &c) {
       module.initialize(c);
     });

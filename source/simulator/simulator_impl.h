@@ -150,6 +150,9 @@ namespace pfem
                    const FESpace<dim>      &space) const;
     void
       resume_from_checkpoint();
+    /// The contact room's per-body data (moduli, spacing) of the cloud.
+    void
+      setup_contact();
     void
       start_at_zero();
   };
