@@ -8,6 +8,7 @@
 // SIGTERM / SIGINT write a checkpoint and exit with 3; --resume continues
 // from the newest checkpoint in the output directory.
 #include <pfem/core/input.h>
+#include <pfem/core/step_module.h>
 #include <pfem/io/checkpoint.h>
 #include <pfem/simulator/simulator.h>
 
@@ -17,6 +18,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <regex>
 #include <sstream>
@@ -109,7 +111,14 @@ int
   if (args[0] == "-h" || args[0] == "--help")
     {
       if (root)
-        std::cout << usage;
+        {
+          std::cout << usage
+                    << "\nStep modules (each runs where the input enables "
+                       "it; doc/architecture.md):\n";
+          for (const auto &module : pfem::registered_step_modules())
+            std::cout << "  " << std::left << std::setw(13) << module.name
+                      << module.description << "\n";
+        }
       return 0;
     }
   if (args[0] == "--print-parameters")
