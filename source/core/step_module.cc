@@ -47,23 +47,25 @@ namespace pfem
   }
 
   template <int dim>
-  std::vector<std::pair<std::string, std::unique_ptr<StepModule<dim>>>>
+  std::vector<std::pair<StepModuleInfo, std::unique_ptr<StepModule<dim>>>>
     create_step_modules()
   {
-    std::vector<std::pair<std::string, std::unique_ptr<StepModule<dim>>>>
+    std::vector<std::pair<StepModuleInfo, std::unique_ptr<StepModule<dim>>>>
       modules;
     for (const auto &info : registered_step_modules())
       {
         if constexpr (dim == 2)
-          modules.emplace_back(info.name, info.create_2d());
+          modules.emplace_back(info, info.create_2d());
         else
-          modules.emplace_back(info.name, info.create_3d());
+          modules.emplace_back(info, info.create_3d());
       }
     return modules;
   }
 
-  template std::vector<std::pair<std::string, std::unique_ptr<StepModule<2>>>>
+  template std::vector<
+    std::pair<StepModuleInfo, std::unique_ptr<StepModule<2>>>>
     create_step_modules<2>();
-  template std::vector<std::pair<std::string, std::unique_ptr<StepModule<3>>>>
+  template std::vector<
+    std::pair<StepModuleInfo, std::unique_ptr<StepModule<3>>>>
     create_step_modules<3>();
 } // namespace pfem

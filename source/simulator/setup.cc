@@ -8,6 +8,28 @@
 
 namespace pfem
 {
+  namespace
+  {
+    /// "pfem: 2D, 1 body, 729 particles": how the run's first line starts.
+    std::string
+      header_start(const int          dim,
+                   const unsigned int n_bodies,
+                   const unsigned int n_particles)
+    {
+      return "pfem: " + std::to_string(dim) + "D, " + std::to_string(n_bodies) +
+             (n_bodies == 1 ? " body, " : " bodies, ") +
+             std::to_string(n_particles) + " particles";
+    }
+
+    /// "1 MPI rank", "2 MPI ranks".
+    std::string
+      rank_count(const MPI_Comm comm)
+    {
+      const unsigned int n = Utilities::MPI::n_mpi_processes(comm);
+      return std::to_string(n) + " MPI rank" + (n == 1 ? "" : "s");
+    }
+  } // namespace
+
   template <int dim>
   Simulator<dim>::Simulator(const MPI_Comm     comm,
                             ParameterHandler  &prm,
@@ -104,13 +126,11 @@ namespace pfem
     m.model.remesh       = remesh;
 
     // the step modules the input enables
-    for (auto &[name, module] : create_step_modules<dim>())
+    for (auto &[info, module] : create_step_modules<dim>())
       {
         module->parse_parameters(prm, m.model);
         if (module->enabled())
-          for (const auto &info : registered_step_modules())
-            if (info.name == name)
-              m.modules.emplace_back(info, std::move(module));
+          m.modules.emplace_back(info, std::move(module));
       }
     m.checkpoint_layout.body_names   = names;
     m.checkpoint_layout.n_conditions = layout.n_conditions;
@@ -195,13 +215,9 @@ namespace pfem
     newton_iterations  = state.total_newton_iterations;
     csv_continue_after = state.step;
     if (root)
-      out << "pfem: " << dim << "D, " << bodies.size() << " bod"
-          << (bodies.size() == 1 ? "y" : "ies") << ", " << cloud.size()
-          << " particles, " << Utilities::MPI::n_mpi_processes(comm)
-          << " MPI rank"
-          << (Utilities::MPI::n_mpi_processes(comm) == 1 ? "" : "s")
-          << ", resumed from " << file << " at step " << state.step
-          << ", t = " << state.time << " s\n";
+      out << header_start(dim, bodies.size(), cloud.size()) << ", "
+          << rank_count(comm) << ", resumed from " << file << " at step "
+          << state.step << ", t = " << state.time << " s\n";
   }
 
   template <int dim>
@@ -219,12 +235,9 @@ namespace pfem
     Simulator<dim>::Impl::print_header(const MeshTopology<dim> &topology,
                                        const FESpace<dim>      &space) const
   {
-    const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
-    out << "pfem: " << dim << "D, " << bodies.size() << " bod"
-        << (bodies.size() == 1 ? "y" : "ies") << ", " << cloud.size()
-        << " particles, " << topology.cells.size() << " elements, "
-        << space.n_dofs() << " DoFs, " << n_ranks << " MPI rank"
-        << (n_ranks == 1 ? "" : "s") << "\n";
+    out << header_start(dim, bodies.size(), cloud.size()) << ", "
+        << topology.cells.size() << " elements, " << space.n_dofs() << " DoFs, "
+        << rank_count(comm) << "\n";
     for (unsigned int b = 0; b < bodies.size(); ++b)
       out << "  body " << b + 1 << " '" << bodies[b].name
           << "': " << materials[2 * b]->name()

@@ -225,9 +225,9 @@ namespace pfem
     registered_step_modules();
 
   /// A new instance of every registered module, by increasing order, with
-  /// its name.
+  /// its registration.
   template <int dim>
-  std::vector<std::pair<std::string, std::unique_ptr<StepModule<dim>>>>
+  std::vector<std::pair<StepModuleInfo, std::unique_ptr<StepModule<dim>>>>
     create_step_modules();
 
   namespace internal
