@@ -77,7 +77,7 @@ pfem_add_room(contact core meshing)
 pfem_add_room(fem core meshing materials bodies contact)
 pfem_add_room(transfer core fem)
 pfem_add_room(io core meshing fem)
-pfem_add_room(excavation core meshing materials bodies fem)
+pfem_add_room(excavation core meshing materials bodies contact fem)
 pfem_add_room(postprocess core bodies contact fem)
 pfem_add_room(simulator core geometry meshing materials bodies contact fem
   transfer io excavation postprocess)

@@ -710,10 +710,17 @@ namespace pfem
           // crack band of the element's reference volume: the current one
           // grows as a crack opens (less dissipation, measured)
           if (s.owned[c])
-            old_with_size[c].element_size = characteristic_length(
-              dim,
-              s.geometry[c].volume /
-                std::abs(determinant(old_states[c].deformation_gradient)));
+            {
+              old_with_size[c].element_size = characteristic_length(
+                dim,
+                s.geometry[c].volume /
+                  std::abs(determinant(old_states[c].deformation_gradient)));
+              // §4.3: an element touching the active contact surface of an
+              // excavated body is elastic with the damage it has
+              for (const unsigned int p : space.cell_particles[c])
+                if (cloud.has_flag(p, ParticleFlags::elastic_layer))
+                  old_with_size[c].freeze_damage = true;
+            }
         }
       for (unsigned int i = 0; i < space.fe.n_dofs_per_cell(); ++i)
         {

@@ -106,7 +106,8 @@ namespace pfem
       std::max(old_state.internal[InternalVariable::damage_history], onset());
     const double d_t =
       std::clamp(old_state.internal[InternalVariable::damage], 0., 1.);
-    const bool   loading = eps > kappa_t;
+    // the elastic contact layer (§4.3) keeps the damage of t
+    const bool   loading = eps > kappa_t && !old_state.freeze_damage;
     const double kappa   = loading ? eps : kappa_t;
     double       d_prime = 0.;
     const double d_kappa = damage(kappa, l, d_prime);

@@ -200,6 +200,21 @@ namespace pfem
                       "more and is released from the domain (§4.3); its "
                       "volume is counted as released. In (0, 1]; exponential "
                       "softening only reaches d = 1 asymptotically.");
+    // §4.1, Eq. (22): the material's own abrasive wear
+    prm.declare_entry("Wear coefficient",
+                      "0",
+                      Patterns::Double(),
+                      "Archard abrasive wear coefficient k_abr of Eq. (22), "
+                      "-: the volume a surface particle of this material "
+                      "loses is k_abr |F_N| |v_t| dt / H (Wear and "
+                      "excavation). Typically 1e-5 to 1e-2 (§4.1); 0: the "
+                      "material does not wear. >= 0.");
+    prm.declare_entry("Hardness",
+                      "0",
+                      Patterns::Double(),
+                      "Penetration hardness H of Eq. (22) (Brinell or "
+                      "Vickers), Pa. Must be > 0 when Wear coefficient is "
+                      "> 0.");
   }
 
   void
@@ -219,6 +234,8 @@ namespace pfem
     const double      phi       = prm.get_double("Friction angle");
     const double      d_release = prm.get_double("Release damage");
     const double      residual  = prm.get_double("Residual stiffness");
+    const double      k_wear    = prm.get_double("Wear coefficient");
+    const double      H         = prm.get_double("Hardness");
 
     const auto names = material_model_names();
     if (std::find(names.begin(), names.end(), new_model) == names.end())
@@ -250,6 +267,14 @@ namespace pfem
       throw_bad_entry("Residual stiffness", residual, "must lie in [0, 0.1)");
     if (!(d_release > 0. && d_release <= 1.))
       throw_bad_entry("Release damage", d_release, "must lie in (0, 1]");
+    if (!(k_wear >= 0.))
+      throw_bad_entry("Wear coefficient", k_wear, "must be >= 0 (-)");
+    if (!(H >= 0.))
+      throw_bad_entry("Hardness", H, "must be >= 0 (Pa)");
+    if (k_wear > 0. && !(H > 0.))
+      throw_bad_entry("Hardness",
+                      H,
+                      "must be > 0 (Pa) when Wear coefficient is > 0");
 
     model              = new_model;
     youngs_modulus     = E;
@@ -263,6 +288,8 @@ namespace pfem
     friction_angle     = phi;
     release_damage     = d_release;
     residual_stiffness = residual;
+    wear_coefficient   = k_wear;
+    hardness           = H;
     tension_only       = prm.get("Equivalent strain") == "tension only";
     consistent_tangent = prm.get("Damage tangent") == "consistent";
   }

@@ -151,7 +151,7 @@ namespace pfem
     ContactParameters::declare_parameters(prm);
     // each step module declares its own entries
     for (const auto &module : registered_step_modules())
-      module.declare_parameters(prm, layout.dimension);
+      module.declare_parameters(prm, layout);
     for (unsigned int b = 0; b < layout.n_bodies; ++b)
       {
         prm.enter_subsection("Body " + std::to_string(b + 1));

@@ -38,6 +38,14 @@ namespace pfem
     /// at the end of the last step (§4.3): it is removed before the next
     /// mesh is built.
     constexpr std::uint8_t damage_released = 1u << 4;
+    /// The particle touched the active contact surface of a body that an
+    /// excavation law acts on (§4.3, the elastic contact layer): the
+    /// elements around it keep their damage during the step.
+    constexpr std::uint8_t elastic_layer = 1u << 5;
+    /// Its accumulated wear or excavation volume reached its share of the
+    /// body at the end of the last step (§4.2, Fig. 15): it leaves the body
+    /// before the next mesh.
+    constexpr std::uint8_t excavated = 1u << 6;
   } // namespace ParticleFlags
 
   /**

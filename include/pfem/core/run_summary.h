@@ -26,6 +26,14 @@ namespace pfem
     /// contact is off).
     std::vector<Tensor<1, dim>> contact_force;
     unsigned int                total_newton_iterations = 0;
+    /// Wear and excavation (§4), per body, m^dim: volume lost by Archard
+    /// wear, by the excavation laws of the tools it touched, volume of the
+    /// particles removed, volume taken off by surface shaping; removed mass,
+    /// kg (kg/m in 2D). Empty when the excavation module is off.
+    std::vector<double> wear_volume, excavated_volume, removed_volume,
+      shaped_volume, removed_mass;
+    /// Worn volume of each tool, m^dim.
+    std::vector<double> tool_wear_volume;
     /// The signal (SIGTERM, SIGINT) that stopped the run before its end
     /// after writing a checkpoint; 0 when it ran to the end.
     int interrupted = 0;

@@ -53,6 +53,15 @@ namespace pfem
   struct ContactElement;
   struct ContactStatistics;
 
+  /// Counts that decide which subsections an input has (read in a first
+  /// pass): a module whose entries repeat per body declares them with it.
+  struct InputLayout
+  {
+    unsigned int dimension    = 2;
+    unsigned int n_bodies     = 1;
+    unsigned int n_conditions = 1;
+  };
+
   /// What the input describes, fixed for the whole run.
   template <int dim>
   struct ModelDescription
@@ -209,7 +218,7 @@ namespace pfem
     int order = 0;
     /// The run report at the end lists the modules in this order.
     int summary_order = 0;
-    std::function<void(ParameterHandler &, unsigned int dim)>
+    std::function<void(ParameterHandler &, const InputLayout &)>
                                                     declare_parameters;
     std::function<std::unique_ptr<StepModule<2>>()> create_2d;
     std::function<std::unique_ptr<StepModule<3>>()> create_3d;
@@ -232,6 +241,22 @@ namespace pfem
 
   namespace internal
   {
+    /// Whether M has a static declare_parameters(ParameterHandler &,
+    /// const InputLayout &) (entries per body, e.g. "Body N/...").
+    template <typename M, typename = void>
+    struct has_layout_declare_parameters : std::false_type
+    {
+    };
+    template <typename M>
+    struct has_layout_declare_parameters<
+      M,
+      std::void_t<
+        decltype(M::declare_parameters(std::declval<ParameterHandler &>(),
+                                       std::declval<const InputLayout &>()))>>
+        : std::true_type
+    {
+    };
+
     /// Whether M has a static declare_parameters(ParameterHandler &).
     template <typename M, typename = void>
     struct has_declare_parameters : std::false_type
@@ -245,15 +270,17 @@ namespace pfem
     {
     };
 
-    /// M::declare_parameters(prm), if M has entries.
+    /// M::declare_parameters(prm[, layout]), if M has entries.
     template <typename M>
     void
-      declare_parameters_of(ParameterHandler &prm)
+      declare_parameters_of(ParameterHandler &prm, const InputLayout &layout)
     {
-      if constexpr (has_declare_parameters<M>::value)
+      if constexpr (has_layout_declare_parameters<M>::value)
+        M::declare_parameters(prm, layout);
+      else if constexpr (has_declare_parameters<M>::value)
         M::declare_parameters(prm);
       else
-        (void)prm;
+        (void)prm, (void)layout;
     }
 
     template <template <int> class M>
@@ -269,11 +296,11 @@ namespace pfem
       info.order              = order;
       info.summary_order      = summary_order;
       info.declare_parameters = [](ParameterHandler  &prm,
-                                   const unsigned int dim) {
-        if (dim == 2)
-          declare_parameters_of<M<2>>(prm);
+                                   const InputLayout &layout) {
+        if (layout.dimension == 2)
+          declare_parameters_of<M<2>>(prm, layout);
         else
-          declare_parameters_of<M<3>>(prm);
+          declare_parameters_of<M<3>>(prm, layout);
       };
       info.create_2d = []() { return std::make_unique<M<2>>(); };
       info.create_3d = []() { return std::make_unique<M<3>>(); };
@@ -285,7 +312,9 @@ namespace pfem
 /**
  * Register the class template Module (Module<dim> derives from
  * StepModule<dim>; a module with input entries has a static
- * declare_parameters(ParameterHandler &) that declares them)
+ * declare_parameters(ParameterHandler &), or
+ * declare_parameters(ParameterHandler &, const InputLayout &) when its
+ * entries repeat per body, that declares them)
  * under a name, with its order of call and of the run report. Put it in the
  * module's .cc file, at namespace scope inside namespace pfem.
  */

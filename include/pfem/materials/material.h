@@ -40,6 +40,12 @@ namespace pfem
     /// Fraction of the stiffness a fully damaged element keeps.
     double residual_stiffness = 1e-6;
 
+    // ---- abrasive wear (§4.1, Eq. 22) ----
+    /// Archard wear coefficient k_abr, - (0: the material does not wear).
+    double wear_coefficient = 0.;
+    /// Penetration hardness H, Pa.
+    double hardness = 0.;
+
     double
       lambda() const
     {
@@ -90,6 +96,10 @@ namespace pfem
     /// crack band of the damage laws). Set by the mechanics from the
     /// element's volume before each evaluation; not stored on particles.
     double element_size = 0.;
+    /// The point lies in the elastic contact layer (§4.3): a damage law
+    /// keeps its damage of t (no growth). Set by the mechanics before each
+    /// evaluation; not stored on particles.
+    bool freeze_damage = false;
   };
 
   /// Characteristic length of a simplex of volume V: sqrt(2 V) in 2D,

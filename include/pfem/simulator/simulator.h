@@ -4,6 +4,7 @@
 #include <pfem/bodies/body.h>
 #include <pfem/core/particle_cloud.h>
 #include <pfem/core/run_summary.h>
+#include <pfem/core/step_module.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -15,14 +16,6 @@
 
 namespace pfem
 {
-  /// Counts that decide which subsections exist; read in a first pass.
-  struct InputLayout
-  {
-    unsigned int dimension    = 2;
-    unsigned int n_bodies     = 1;
-    unsigned int n_conditions = 1;
-  };
-
   /// Declare every entry of an input with the given layout.
   void
     declare_all_parameters(ParameterHandler &prm, const InputLayout &layout);

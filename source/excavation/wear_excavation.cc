@@ -1,0 +1,1019 @@
+// The wear and excavation step module (§4, Eqs. 22-29, Box 4 steps 5, 6b
+// and 7a).
+//
+// After each converged step (end of Box 4 step 5) every surface particle in
+// contact loses the volume of Eq. (27) over the step: by the excavation law
+// of the body it touches when that body is a tool (drag pick, disc cutter;
+// divided by 1 - d on damaged rock, Eq. 28), else by its own material's
+// Archard law (Eq. 22). Prescribed particles never lose volume.
+//
+// After the particle update (step 6b) the loss becomes geometry (Fig. 15):
+// optionally the particle moves inward along its normal by the loss over its
+// share of the boundary (Surface shaping); when the rest of its loss reaches
+// its share of the body's volume it is flagged, its volume and mass are
+// booked as removed, and it leaves before the next mesh (step 7a).
+//
+// Per body and per tool the module books the forces, the sliding distance
+// and the volumes; the elastic contact layer (§4.3) is the flag it sets on
+// the particles of excavated bodies that touch the contact surface.
+#include <pfem/bodies/body.h>
+#include <pfem/contact/contact.h>
+#include <pfem/core/format.h>
+#include <pfem/core/input.h>
+#include <pfem/core/step_module.h>
+#include <pfem/excavation/damage_release.h>
+#include <pfem/excavation/wear_laws.h>
+#include <pfem/fem/fe_space.h>
+#include <pfem/meshing/mesh_topology.h>
+#include <pfem/meshing/simplex_geometry.h>
+
+#include <deal.II/base/utilities.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <numeric>
+#include <ostream>
+#include <sstream>
+
+namespace pfem
+{
+  namespace
+  {
+    const char *const subsection = "Wear and excavation";
+
+    std::string
+      body_path(const unsigned int b, const std::string &entry)
+    {
+      return "Body " + std::to_string(b + 1) + "/" + subsection + "/" + entry;
+    }
+  } // namespace
+
+  /// The entries of one body's "Wear and excavation" subsection.
+  template <int dim>
+  struct BodyExcavation
+  {
+    /// The tool's excavation law acting on the bodies it touches (null:
+    /// none).
+    std::unique_ptr<VolumeLossLaw> law;
+    /// The acceleration factor of the Archard wear of this body's
+    /// materials.
+    double wear_acceleration = 1.;
+    /// d of Eq. (28) is capped here.
+    double damage_cap = 0.99;
+    /// auto / true / false
+    std::string elastic_layer = "auto";
+    bool        shaping       = false;
+    double      shaping_limit = 0.1; ///< times h per step
+    /// The tools of the body: particles whose initial position is in
+    /// region k belong to tool k (the first region that holds them).
+    std::vector<Region<dim>> tools;
+  };
+
+  template <int dim>
+  class WearExcavation : public StepModule<dim>
+  {
+  public:
+    static void
+      declare_parameters(ParameterHandler &prm, const InputLayout &layout)
+    {
+      for (unsigned int b = 0; b < layout.n_bodies; ++b)
+        {
+          prm.enter_subsection("Body " + std::to_string(b + 1));
+          prm.enter_subsection(subsection);
+          declare_body_entries(prm);
+          prm.leave_subsection();
+          prm.leave_subsection();
+        }
+    }
+
+    void
+      parse_parameters(ParameterHandler            &prm,
+                       const ModelDescription<dim> &model) override
+    {
+      const unsigned int n_bodies = model.n_bodies;
+      bodies.clear();
+      bodies.resize(n_bodies);
+      archard.clear();
+      for (unsigned int m = 0; m < model.materials.size(); ++m)
+        archard.emplace_back();
+      for (unsigned int b = 0; b < n_bodies; ++b)
+        {
+          prm.enter_subsection("Body " + std::to_string(b + 1));
+          prm.enter_subsection(subsection);
+          try
+            {
+              parse_body(prm, b, bodies[b]);
+            }
+          catch (...)
+            {
+              prm.leave_subsection();
+              prm.leave_subsection();
+              throw;
+            }
+          prm.leave_subsection();
+          prm.leave_subsection();
+          // the Archard law of the body's material(s)
+          for (const unsigned int m : {2 * b, 2 * b + 1})
+            {
+              if (m == 2 * b + 1 && !model.bodies[b].has_material_region)
+                continue;
+              const MaterialProperties &p = model.materials[m]->properties();
+              if (p.wear_coefficient > 0.)
+                archard[m] = create_archard_law(p.wear_coefficient,
+                                                p.hardness,
+                                                bodies[b].wear_acceleration);
+            }
+        }
+      // which bodies a law acts on: every body other than a tool with a
+      // law of its own
+      any_law = false;
+      for (const auto &e : bodies)
+        any_law = any_law || e.law != nullptr;
+      followed.assign(n_bodies, false);
+      layer.assign(n_bodies, false);
+      for (unsigned int b = 0; b < n_bodies; ++b)
+        {
+          const bool excavated = any_law && bodies[b].law == nullptr;
+          followed[b] =
+            bodies[b].law != nullptr || excavated || archard[2 * b] ||
+            (2 * b + 1 < archard.size() && archard[2 * b + 1] != nullptr);
+          const bool damage = model.materials[2 * b]->has_damage() ||
+                              (model.bodies[b].has_material_region &&
+                               model.materials[2 * b + 1]->has_damage());
+          layer[b] = bodies[b].elastic_layer == "true" ||
+                     (bodies[b].elastic_layer == "auto" && excavated && damage);
+        }
+      on = std::find(followed.begin(), followed.end(), true) != followed.end();
+      accelerated.assign(n_bodies, false);
+      for (unsigned int b = 0; b < n_bodies; ++b)
+        {
+          for (const unsigned int m : {2 * b, 2 * b + 1})
+            if (m < archard.size() && archard[m] &&
+                archard[m]->acceleration() != 1.)
+              accelerated[b] = true;
+          for (unsigned int q = 0; q < n_bodies; ++q)
+            if (q != b && bodies[q].law && bodies[b].law == nullptr &&
+                bodies[q].law->acceleration() != 1.)
+              accelerated[b] = true;
+        }
+    }
+    bool
+      enabled() const override
+    {
+      return on;
+    }
+
+    void
+      initialize(StepContext<dim> &ctx) override;
+    void
+      write_header(const StepContext<dim> &ctx,
+                   std::ostream           &out) const override;
+    void
+      at_start(const StepContext<dim> &ctx) override
+    {
+      for (unsigned int b = 0; b < initial_volume.size(); ++b)
+        initial_volume[b] = body_volume[b] = ctx.topology->volume(ctx.cloud, b);
+    }
+    void
+      before_mesh(StepContext<dim> &ctx) override;
+    void
+      after_solve(StepContext<dim> &ctx) override;
+    void
+      after_update(StepContext<dim> &ctx) override;
+    void
+      add_statistics(const StepContext<dim> &ctx,
+                     Statistics             &row) const override;
+    void
+      write_summary(const StepContext<dim> &ctx,
+                    std::ostream           &out) const override;
+    void
+      fill_summary(const StepContext<dim> &, RunSummary<dim> &s) const override
+    {
+      s.wear_volume      = wear_total;
+      s.excavated_volume = excavated_total;
+      s.removed_volume   = removed_volume;
+      s.removed_mass     = removed_mass;
+      s.shaped_volume    = shaped_total;
+      s.tool_wear_volume.clear();
+      for (const auto &t : tools)
+        s.tool_wear_volume.push_back(t.wear_volume);
+    }
+    void
+      save(CheckpointGroup &g) const override;
+    void
+      load(const CheckpointGroup &g) override;
+
+  private:
+    static void
+      declare_body_entries(ParameterHandler &prm);
+    static void
+      parse_body(ParameterHandler    &prm,
+                 const unsigned int   b,
+                 BodyExcavation<dim> &e);
+
+    /// tool[p] for every particle from its initial position
+    void
+      assign_tools(ParticleCloud<dim> &cloud) const;
+
+    /// One tool: a region of a body, or the whole body.
+    struct Tool
+    {
+      unsigned int body = 0;
+      std::string  region; ///< its description ("whole body")
+      // this step
+      Tensor<1, dim> normal_force, tangential_force;
+      double         wear_rate = 0.;
+      // accumulated
+      double wear_volume = 0., wear_physical = 0., sliding_distance = 0.;
+      double peak_normal = 0., normal_impulse = 0.; ///< max |F_N|, int |F_N|
+      double peak_tangential = 0., tangential_impulse = 0.;
+      double contact_time = 0.; ///< time with |F_N| > 0, s
+    };
+
+    bool                             on = false, any_law = false;
+    std::vector<BodyExcavation<dim>> bodies;
+    /// Archard law of each material (null: it does not wear).
+    std::vector<std::unique_ptr<VolumeLossLaw>> archard;
+    std::vector<bool>                           followed, layer;
+    /// Some law acting on the body runs at a factor other than 1.
+    std::vector<bool> accelerated;
+    std::vector<Tool> tools;
+    /// First tool of each body (tools of body b: [first, first + n)).
+    std::vector<unsigned int> first_tool, n_tools;
+
+    // per body, accumulated (checkpointed)
+    std::vector<double> wear_total, excavated_total, wear_physical,
+      excavated_physical, removed_volume, removed_mass, shaped_total,
+      removed_particles, initial_volume;
+    // per body, this step
+    std::vector<double> wear_step, excavated_step, body_volume;
+    double              elapsed = 0.; ///< simulated time so far, s
+
+    // the fields (references into the cloud)
+    std::vector<double> *wear_field = nullptr, *excavated_field = nullptr,
+                        *shaped_field     = nullptr;
+    std::vector<std::uint8_t> *tool_field = nullptr, *removal_field = nullptr;
+  };
+
+  // -------------------------------------------------------------------
+  // parameters
+  // -------------------------------------------------------------------
+
+  template <int dim>
+  void
+    WearExcavation<dim>::declare_body_entries(ParameterHandler &prm)
+  {
+    prm.declare_entry("Excavation law",
+                      "none",
+                      Patterns::Selection("none|drag pick|disc cutter"),
+                      "The law by which this body, a tool, excavates the "
+                      "bodies it touches (§4.2): 'drag pick' (Eqs. 23-24: "
+                      "K_dp |F_N| g_T / H_dp) or 'disc cutter' (Eqs. 25-26: "
+                      "K_d |F_N| g_T / UCS), both divided by 1 - d on "
+                      "damaged ground (Eq. 28). Where it applies it "
+                      "replaces the ground's own Archard wear. 'none': the "
+                      "body is not a tool.");
+    prm.declare_entry("Excavation coefficient",
+                      "",
+                      Patterns::Anything(),
+                      "K_dp (drag pick) or K_d (disc cutter), -. Empty: "
+                      "from the geometry, K_dp = tan(beta + alpha) / pi "
+                      "(Eq. 24, Clearance angle + Rake angle) or K_d = k_p "
+                      "(w + s) / 10^3 (Eq. 26, Penetration coefficient, "
+                      "Edge width, Cutter spacing). > 0.");
+    prm.declare_entry("Clearance angle",
+                      "10",
+                      Patterns::Double(),
+                      "Drag pick: mean clearance angle beta of the bits "
+                      "(Eq. 24), degrees.");
+    prm.declare_entry("Rake angle",
+                      "0",
+                      Patterns::Double(),
+                      "Drag pick: mean rake angle alpha of the bits (Eq. "
+                      "24), degrees; beta + alpha in [0, 90).");
+    prm.declare_entry("Rock hardness",
+                      "0",
+                      Patterns::Double(),
+                      "Drag pick: hardness H_dp of the excavated ground "
+                      "(Eq. 23), Pa. Required (> 0) with 'drag pick'.");
+    prm.declare_entry("Rock compressive strength",
+                      "0",
+                      Patterns::Double(),
+                      "Disc cutter: uniaxial compressive strength UCS of "
+                      "the excavated ground (Eq. 25), Pa. Required (> 0) "
+                      "with 'disc cutter'.");
+    prm.declare_entry("Penetration coefficient",
+                      "3940",
+                      Patterns::Double(),
+                      "Disc cutter: k_p of Eq. (26), - (3940 for hard "
+                      "rock).");
+    prm.declare_entry("Edge width",
+                      "0.02",
+                      Patterns::Double(),
+                      "Disc cutter: mean disc edge width w of Eq. (26), m.");
+    prm.declare_entry("Cutter spacing",
+                      "0.08",
+                      Patterns::Double(),
+                      "Disc cutter: mean spacing s of the discs (Eq. 26), "
+                      "m.");
+    prm.declare_entry("Excavation acceleration factor",
+                      "1",
+                      Patterns::Double(),
+                      "The excavation rate of this tool's law is multiplied "
+                      "by this factor (> 0) to reach a given excavated "
+                      "volume in less simulated time; the run reports the "
+                      "simulated volume and the physical estimate, volume / "
+                      "factor (doc/theory.md §4.5).");
+    prm.declare_entry("Wear acceleration factor",
+                      "1",
+                      Patterns::Double(),
+                      "The Archard wear rate of this body's materials "
+                      "(Material/Wear coefficient) is multiplied by this "
+                      "factor (> 0); reported as for the excavation factor.");
+    prm.declare_entry("Damage cap",
+                      "0.99",
+                      Patterns::Double(),
+                      "Eq. (28) divides the excavation rate of a ground "
+                      "particle by 1 - d with d capped at this value, in "
+                      "[0, 1) (at d = 1 the rate is infinite; a surface "
+                      "particle at its Release damage is released by the "
+                      "damage module).");
+    prm.declare_entry("Elastic contact layer",
+                      "auto",
+                      Patterns::Selection("auto|true|false"),
+                      "§4.3: the elements of this body touching the active "
+                      "contact surface keep the damage they have (elastic "
+                      "with frozen damage); it enters Eq. (28) when the "
+                      "front reaches it. auto: on for a body with a damage "
+                      "law that an excavation law acts on.");
+    prm.declare_entry("Surface shaping",
+                      "false",
+                      Patterns::Bool(),
+                      "Fig. 15: move a surface particle inward along its "
+                      "normal by its lost volume over its share of the "
+                      "boundary, at most Shaping limit times h per step; "
+                      "the volume shaped away is booked as removed and not "
+                      "counted again for the release.");
+    prm.declare_entry("Shaping limit",
+                      "0.1",
+                      Patterns::Double(),
+                      "The largest inward move of a particle by Surface "
+                      "shaping in one step, times its alpha size h; in (0, "
+                      "0.5].");
+    prm.declare_entry("Tools",
+                      "",
+                      Patterns::Anything(),
+                      "Split the body into tools (each pick, each disc) for "
+                      "the per-tool forces and wear: regions separated by "
+                      "'|' (box(...) | ball(...) | half-space(...), see "
+                      "Boundary condition/Region); a particle belongs to the "
+                      "first region holding its initial position. Empty: a "
+                      "body with an excavation law is one tool.");
+  }
+
+  template <int dim>
+  void
+    WearExcavation<dim>::parse_body(ParameterHandler    &prm,
+                                    const unsigned int   b,
+                                    BodyExcavation<dim> &e)
+  {
+    const auto positive = [&](const std::string &entry) {
+      const double v = prm.get_double(entry);
+      if (!(v > 0.))
+        throw InputError(body_path(b, entry),
+                         "must be > 0, got " + prm.get(entry));
+      return v;
+    };
+    e.wear_acceleration = positive("Wear acceleration factor");
+    const double factor = positive("Excavation acceleration factor");
+    e.damage_cap        = prm.get_double("Damage cap");
+    if (!(e.damage_cap >= 0. && e.damage_cap < 1.))
+      throw InputError(body_path(b, "Damage cap"),
+                       "must lie in [0, 1), got " + prm.get("Damage cap"));
+    e.elastic_layer = prm.get("Elastic contact layer");
+    e.shaping       = prm.get_bool("Surface shaping");
+    e.shaping_limit = prm.get_double("Shaping limit");
+    if (!(e.shaping_limit > 0. && e.shaping_limit <= 0.5))
+      throw InputError(body_path(b, "Shaping limit"),
+                       "must lie in (0, 0.5], got " + prm.get("Shaping limit"));
+    const std::string tools_text = Utilities::trim(prm.get("Tools"));
+    e.tools.clear();
+    if (!tools_text.empty())
+      for (const std::string &r : Utilities::split_string_list(tools_text, '|'))
+        {
+          try
+            {
+              e.tools.push_back(Region<dim>::parse(r));
+            }
+          catch (const std::invalid_argument &x)
+            {
+              throw InputError(body_path(b, "Tools"), x.what());
+            }
+        }
+
+    const std::string law = prm.get("Excavation law");
+    e.law.reset();
+    if (law == "none")
+      return;
+    const std::string coefficient_text =
+      Utilities::trim(prm.get("Excavation coefficient"));
+    double K = 0.;
+    try
+      {
+        if (!coefficient_text.empty())
+          {
+            std::size_t used = 0;
+            K                = std::stod(coefficient_text, &used);
+            if (used != coefficient_text.size())
+              throw std::invalid_argument("");
+            if (!(K > 0.))
+              throw InputError(body_path(b, "Excavation coefficient"),
+                               "must be > 0, got " + coefficient_text);
+          }
+        else if (law == "drag pick")
+          K = drag_pick_coefficient(prm.get_double("Clearance angle"),
+                                    prm.get_double("Rake angle"));
+        else
+          K = disc_cutter_coefficient(prm.get_double("Penetration coefficient"),
+                                      prm.get_double("Edge width"),
+                                      prm.get_double("Cutter spacing"));
+      }
+    catch (const InputError &)
+      {
+        throw;
+      }
+    catch (const std::invalid_argument &x)
+      {
+        if (!coefficient_text.empty())
+          throw InputError(body_path(b, "Excavation coefficient"),
+                           "'" + coefficient_text + "' is not a number");
+        throw InputError(
+          body_path(b, law == "drag pick" ? "Clearance angle" : "Edge width"),
+          x.what());
+      }
+    if (!(K > 0.))
+      throw InputError(
+        body_path(b, law == "drag pick" ? "Clearance angle" : "Edge width"),
+        "gives an excavation coefficient of 0; the law would "
+        "excavate nothing");
+    const std::string strength_entry =
+      law == "drag pick" ? "Rock hardness" : "Rock compressive strength";
+    const double S = prm.get_double(strength_entry);
+    if (!(S > 0.))
+      throw InputError(body_path(b, strength_entry),
+                       "must be > 0 (Pa) for the " + law + " law, got " +
+                         prm.get(strength_entry));
+    e.law = create_excavation_law(law, K, S, factor);
+  }
+
+  // -------------------------------------------------------------------
+  // set-up
+  // -------------------------------------------------------------------
+
+  template <int dim>
+  void
+    WearExcavation<dim>::assign_tools(ParticleCloud<dim> &cloud) const
+  {
+    std::vector<std::uint8_t> &tool = *tool_field;
+    for (unsigned int p = 0; p < cloud.size(); ++p)
+      {
+        const unsigned int b = cloud.body[p];
+        tool[p]              = 0;
+        if (n_tools[b] == 0)
+          continue;
+        if (bodies[b].tools.empty())
+          tool[p] = first_tool[b] + 1;
+        else
+          for (unsigned int k = 0; k < bodies[b].tools.size(); ++k)
+            if (bodies[b].tools[k].contains(cloud.initial_position[p]))
+              {
+                tool[p] = first_tool[b] + k + 1;
+                break;
+              }
+      }
+  }
+
+  template <int dim>
+  void
+    WearExcavation<dim>::initialize(StepContext<dim> &ctx)
+  {
+    const unsigned int n_bodies = ctx.model.n_bodies;
+    // a law needs something to touch
+    for (unsigned int b = 0; b < n_bodies; ++b)
+      if (bodies[b].law != nullptr)
+        {
+          if (!ctx.model.contact.get_parameters().enabled)
+            throw InputError(body_path(b, "Excavation law"),
+                             "acts through contact, but Contact/Enabled is "
+                             "false: the tool would never touch the ground");
+          if (n_bodies < 2)
+            throw InputError(body_path(b, "Excavation law"),
+                             "acts on the other bodies the tool touches, "
+                             "but the input has only one body");
+        }
+    // the tools
+    tools.clear();
+    first_tool.assign(n_bodies, 0);
+    n_tools.assign(n_bodies, 0);
+    for (unsigned int b = 0; b < n_bodies; ++b)
+      {
+        first_tool[b] = tools.size();
+        if (!bodies[b].tools.empty())
+          n_tools[b] = bodies[b].tools.size();
+        else if (bodies[b].law != nullptr)
+          n_tools[b] = 1;
+        if (tools.size() + n_tools[b] > 255)
+          throw InputError(body_path(b, "Tools"), "more than 255 tools");
+        for (unsigned int k = 0; k < n_tools[b]; ++k)
+          {
+            Tool t;
+            t.body   = b;
+            t.region = bodies[b].tools.empty() ?
+                         std::string("whole body") :
+                         bodies[b].tools[k].description();
+            tools.push_back(t);
+          }
+      }
+
+    // the fields (doc/theory.md §4.4)
+    ParticleCloud<dim> &cloud = ctx.cloud;
+    ContactFields<dim>  contact(cloud); // declared by contact; here for order
+    (void)contact;
+    ParticleFieldDescription d;
+    d.owner         = "excavation";
+    d.on_insertion  = OnInsertion::zero;
+    d.name          = "wear_volume";
+    wear_field      = &cloud.template declare_field<double>(d);
+    d.name          = "excavated_volume";
+    excavated_field = &cloud.template declare_field<double>(d);
+    shaped_field    = nullptr;
+    for (const auto &e : bodies)
+      if (e.shaping && shaped_field == nullptr)
+        {
+          d.name       = "shaped_volume";
+          shaped_field = &cloud.template declare_field<double>(d);
+        }
+    d.checkpoint  = false; // recomputed from the initial positions
+    d.name        = "tool";
+    tool_field    = &cloud.template declare_field<std::uint8_t>(d);
+    d.name        = "excavation_removal";
+    removal_field = &cloud.template declare_field<std::uint8_t>(d);
+    assign_tools(cloud);
+    // a tool region that selects nothing is a mistake of the input
+    std::vector<unsigned int> count(tools.size(), 0);
+    for (unsigned int p = 0; p < cloud.size(); ++p)
+      if ((*tool_field)[p] > 0)
+        ++count[(*tool_field)[p] - 1];
+    for (unsigned int k = 0; k < tools.size(); ++k)
+      if (count[k] == 0)
+        throw InputError(body_path(tools[k].body, "Tools"),
+                         "the tool region '" + tools[k].region +
+                           "' holds no particle of the body");
+
+    for (auto *v : {&wear_total,
+                    &excavated_total,
+                    &wear_physical,
+                    &excavated_physical,
+                    &removed_volume,
+                    &removed_mass,
+                    &shaped_total,
+                    &removed_particles,
+                    &initial_volume,
+                    &wear_step,
+                    &excavated_step,
+                    &body_volume})
+      v->assign(n_bodies, 0.);
+    elapsed = 0.;
+  }
+
+  template <int dim>
+  void
+    WearExcavation<dim>::write_header(const StepContext<dim> &,
+                                      std::ostream &out) const
+  {
+    for (unsigned int b = 0; b < bodies.size(); ++b)
+      {
+        const auto &e = bodies[b];
+        if (e.law)
+          out << "  body " << b + 1 << " excavates by the " << e.law->name()
+              << " law (" << e.law->equation()
+              << "): K = " << e.law->coefficient()
+              << ", strength = " << e.law->strength() << " Pa"
+              << (e.law->acceleration() != 1. ?
+                    ", acceleration factor " +
+                      Utilities::to_string(e.law->acceleration()) :
+                    std::string())
+              << "\n";
+        for (const unsigned int m : {2 * b, 2 * b + 1})
+          if (m < archard.size() && archard[m])
+            out << "  body " << b + 1 << (m % 2 ? " (region material)" : "")
+                << " wears by Archard (Eq. 22): k = "
+                << archard[m]->coefficient()
+                << ", H = " << archard[m]->strength() << " Pa"
+                << (archard[m]->acceleration() != 1. ?
+                      ", acceleration factor " +
+                        Utilities::to_string(archard[m]->acceleration()) :
+                      std::string())
+                << "\n";
+        if (layer[b])
+          out << "  body " << b + 1 << ": elastic contact layer (§4.3)\n";
+      }
+  }
+
+  // -------------------------------------------------------------------
+  // the step
+  // -------------------------------------------------------------------
+
+  template <int dim>
+  void
+    WearExcavation<dim>::before_mesh(StepContext<dim> &ctx)
+  {
+    ParticleCloud<dim> &cloud = ctx.cloud;
+    // Box 4 step 7a: the excavated particles leave
+    std::vector<bool> remove(cloud.size(), false);
+    bool              some = false;
+    for (unsigned int p = 0; p < cloud.size(); ++p)
+      if (cloud.has_flag(p, ParticleFlags::excavated))
+        remove[p] = some = true;
+    if (some)
+      cloud.remove_particles(remove);
+    // inserted particles get their tool; the removal marks are old
+    assign_tools(cloud);
+    std::fill(removal_field->begin(), removal_field->end(), 0);
+    // §4.3: the elastic contact layer of this step is where the last step
+    // touched
+    const ContactFieldsView<dim> contact(cloud);
+    for (unsigned int p = 0; p < cloud.size(); ++p)
+      cloud.set_flag(p,
+                     ParticleFlags::elastic_layer,
+                     layer[cloud.body[p]] &&
+                       contact.status[p] != ContactStatus::open);
+  }
+
+  template <int dim>
+  void
+    WearExcavation<dim>::after_solve(StepContext<dim> &ctx)
+  {
+    ParticleCloud<dim>          &cloud = ctx.cloud;
+    const unsigned int           n     = cloud.size();
+    const ContactFieldsView<dim> contact(cloud);
+    // the body each particle touches: the other side of its contact
+    // elements, by carried area
+    std::vector<unsigned int> partner(n, numbers::invalid_unsigned_int);
+    std::vector<double>       weight(n, 0.);
+    for (const auto &e : *ctx.contact_elements)
+      for (unsigned int k = 0; k <= dim; ++k)
+        {
+          const unsigned int p = e.nodes[k];
+          const double       w = e.area * std::abs(e.share[k]);
+          if (w > weight[p])
+            {
+              weight[p]  = w;
+              partner[p] = e.on_side_b[k] ? e.body_a : e.body_b;
+            }
+        }
+
+    std::fill(wear_step.begin(), wear_step.end(), 0.);
+    std::fill(excavated_step.begin(), excavated_step.end(), 0.);
+    for (auto &t : tools)
+      {
+        t.normal_force     = Tensor<1, dim>();
+        t.tangential_force = Tensor<1, dim>();
+        t.wear_rate        = 0.;
+      }
+    std::vector<double> speed_weighted(tools.size(), 0.),
+      force_sum(tools.size(), 0.);
+    const double dt = ctx.dt;
+    for (unsigned int p = 0; p < n; ++p)
+      {
+        const double       F_N  = contact.normal_force[p].norm();
+        const double       v_t  = contact.sliding_velocity[p].norm();
+        const unsigned int b    = cloud.body[p];
+        const unsigned int tool = (*tool_field)[p];
+        if (tool > 0)
+          {
+            Tool &t = tools[tool - 1];
+            t.normal_force += contact.normal_force[p];
+            t.tangential_force += contact.tangential_force[p];
+            speed_weighted[tool - 1] += F_N * v_t;
+            force_sum[tool - 1] += F_N;
+          }
+        if (F_N == 0. || v_t == 0. ||
+            cloud.has_flag(p, ParticleFlags::prescribed))
+          continue;
+        const unsigned int q = partner[p];
+        const bool         by_tool =
+          q < bodies.size() && q != b && bodies[q].law && !bodies[b].law;
+        if (by_tool)
+          {
+            // Eqs. (23)/(25) with (27)-(29)
+            const VolumeLossLaw &law = *bodies[q].law;
+            const bool           damage =
+              ctx.model.materials[cloud.material[p]]->has_damage();
+            const double dV =
+              law.volume_loss(F_N,
+                              v_t,
+                              dt,
+                              damage ?
+                                cloud.internal[p][InternalVariable::damage] :
+                                0.,
+                              bodies[b].damage_cap);
+            (*excavated_field)[p] += dV;
+            excavated_step[b] += dV;
+            excavated_physical[b] += law.physical_volume_loss(dV);
+          }
+        else if (archard[cloud.material[p]])
+          {
+            // Eq. (22) with (27)
+            const VolumeLossLaw &law = *archard[cloud.material[p]];
+            const double         dV  = law.volume_loss(F_N, v_t, dt);
+            (*wear_field)[p] += dV;
+            wear_step[b] += dV;
+            wear_physical[b] += law.physical_volume_loss(dV);
+            if (tool > 0)
+              {
+                tools[tool - 1].wear_rate += dV / dt;
+                tools[tool - 1].wear_volume += dV;
+                tools[tool - 1].wear_physical += law.physical_volume_loss(dV);
+              }
+          }
+      }
+    for (unsigned int b = 0; b < bodies.size(); ++b)
+      {
+        wear_total[b] += wear_step[b];
+        excavated_total[b] += excavated_step[b];
+      }
+    for (unsigned int k = 0; k < tools.size(); ++k)
+      {
+        Tool &t = tools[k];
+        // the tool's path: the force-weighted mean sliding speed of its
+        // particles, so that k |F_N| g_T / H is the tool's Eq. (22)
+        if (force_sum[k] > 0.)
+          {
+            t.sliding_distance += speed_weighted[k] / force_sum[k] * dt;
+            t.contact_time += dt;
+          }
+        const double fn = t.normal_force.norm(), ft = t.tangential_force.norm();
+        t.peak_normal     = std::max(t.peak_normal, fn);
+        t.peak_tangential = std::max(t.peak_tangential, ft);
+        t.normal_impulse += fn * dt;
+        t.tangential_impulse += ft * dt;
+      }
+    elapsed += dt;
+  }
+
+  template <int dim>
+  void
+    WearExcavation<dim>::after_update(StepContext<dim> &ctx)
+  {
+    ParticleCloud<dim> &cloud = ctx.cloud;
+    const unsigned int  n     = cloud.size();
+    // shaping (Fig. 15): the share of the boundary of each surface particle
+    bool any_shaping = false;
+    for (const auto &e : bodies)
+      any_shaping = any_shaping || e.shaping;
+    if (any_shaping)
+      {
+        std::vector<double> patch(n, 0.);
+        for (const auto &face : ctx.topology->boundary_faces)
+          {
+            double a;
+            if constexpr (dim == 2)
+              a = cloud.position[face[0]].distance(cloud.position[face[1]]);
+            else
+              a = 0.5 * cross_product_3d(cloud.position[face[1]] -
+                                           cloud.position[face[0]],
+                                         cloud.position[face[2]] -
+                                           cloud.position[face[0]])
+                          .norm();
+            for (const unsigned int p : face)
+              patch[p] += a / dim;
+          }
+        for (unsigned int p = 0; p < n; ++p)
+          {
+            const unsigned int b = cloud.body[p];
+            if (!bodies[b].shaping || patch[p] <= 0. ||
+                cloud.has_flag(p, ParticleFlags::prescribed))
+              continue;
+            const double pending =
+              (*wear_field)[p] + (*excavated_field)[p] - (*shaped_field)[p];
+            if (pending <= 0.)
+              continue;
+            const double depth =
+              std::min(pending / patch[p],
+                       bodies[b].shaping_limit * cloud.alpha_size[p]);
+            const Tensor<1, dim> move = -depth * cloud.normal[p];
+            cloud.position[p] += move;
+            cloud.initial_position[p] += move;
+            (*shaped_field)[p] += depth * patch[p];
+            shaped_total[b] += depth * patch[p];
+          }
+      }
+
+    // release (Fig. 15): the loss reached the particle's share of the body
+    const std::vector<double> tributary = tributary_volumes(cloud, *ctx.space);
+    std::fill(body_volume.begin(), body_volume.end(), 0.);
+    for (unsigned int p = 0; p < n; ++p)
+      body_volume[cloud.body[p]] += tributary[p];
+    std::vector<double> loss(n);
+    for (unsigned int p = 0; p < n; ++p)
+      loss[p] = (*wear_field)[p] + (*excavated_field)[p] -
+                (shaped_field ? (*shaped_field)[p] : 0.);
+    for (const unsigned int p :
+         volume_released_particles(cloud, tributary, loss))
+      {
+        const unsigned int b = cloud.body[p];
+        cloud.set_flag(p, ParticleFlags::excavated, true);
+        (*removal_field)[p] = 1;
+        removed_volume[b] += tributary[p];
+        removed_mass[b] += released_mass(
+          cloud,
+          p,
+          ctx.model.materials[cloud.material[p]]->properties().density,
+          tributary[p]);
+        removed_particles[b] += 1.;
+      }
+  }
+
+  // -------------------------------------------------------------------
+  // reports
+  // -------------------------------------------------------------------
+
+  template <int dim>
+  void
+    WearExcavation<dim>::add_statistics(const StepContext<dim> &ctx,
+                                        Statistics             &row) const
+  {
+    const double dt = ctx.dt > 0. ? ctx.dt : 1.;
+    for (unsigned int b = 0; b < bodies.size(); ++b)
+      if (followed[b])
+        {
+          const std::string s = "_" + std::to_string(b + 1);
+          row.add("wear_volume" + s, wear_total[b]);
+          row.add("wear_rate" + s, wear_step[b] / dt);
+          row.add("wear_volume_physical" + s, wear_physical[b]);
+          row.add("excavated_volume" + s, excavated_total[b]);
+          row.add("excavation_rate" + s, excavated_step[b] / dt);
+          row.add("excavated_volume_physical" + s, excavated_physical[b]);
+          row.add("removed_volume" + s, removed_volume[b]);
+          row.add("removed_mass" + s, removed_mass[b]);
+          row.add("removed_particles" + s, removed_particles[b]);
+          row.add("shaped_volume" + s, shaped_total[b]);
+          row.add("body_volume" + s, body_volume[b]);
+        }
+    for (unsigned int k = 0; k < tools.size(); ++k)
+      {
+        const Tool       &t = tools[k];
+        const std::string s = "tool_" + std::to_string(k + 1) + "_";
+        row.add(s + "normal_force", t.normal_force.norm());
+        row.add(s + "tangential_force", t.tangential_force.norm());
+        row.add(s + "sliding_distance", t.sliding_distance);
+        row.add(s + "wear_volume", t.wear_volume);
+        row.add(s + "wear_rate", t.wear_rate);
+      }
+  }
+
+  template <int dim>
+  void
+    WearExcavation<dim>::write_summary(const StepContext<dim> &,
+                                       std::ostream &out) const
+  {
+    const std::string unit = " m^" + std::to_string(dim);
+    for (unsigned int b = 0; b < bodies.size(); ++b)
+      if (followed[b])
+        {
+          out << "wear and excavation of body " << b + 1 << ": worn "
+              << wear_total[b] << unit << ", excavated " << excavated_total[b]
+              << unit << ", removed " << removed_volume[b] << unit << " ("
+              << removed_particles[b] << " particles, " << removed_mass[b]
+              << (dim == 2 ? " kg/m" : " kg") << ")";
+          if (shaped_total[b] > 0.)
+            out << ", shaped " << shaped_total[b] << unit;
+          out << "\n";
+          if (accelerated[b])
+            out << "  at the physical rate (/ acceleration factor): worn "
+                << wear_physical[b] << unit << ", excavated "
+                << excavated_physical[b] << unit << "\n";
+        }
+    if (tools.empty())
+      return;
+    // the tools, most worn first
+    std::vector<unsigned int> order(tools.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](unsigned a, unsigned c) {
+      return tools[a].wear_volume > tools[c].wear_volume;
+    });
+    const double      T     = elapsed > 0. ? elapsed : 1.;
+    const std::string force = dim == 2 ? " N/m" : " N";
+    out << "tools, most worn first (forces: mean over the run and peak" << force
+        << "; worn volume" << unit << "):\n";
+    for (const unsigned int k : order)
+      {
+        const Tool &t = tools[k];
+        out << "  tool " << k + 1 << " (body " << t.body + 1 << ", " << t.region
+            << "): normal " << t.normal_impulse / T << " / " << t.peak_normal
+            << ", tangential " << t.tangential_impulse / T << " / "
+            << t.peak_tangential << ", sliding distance " << t.sliding_distance
+            << " m, worn " << t.wear_volume << " (physical " << t.wear_physical
+            << "), rate " << t.wear_volume / T << unit << "/s\n";
+      }
+  }
+
+  // -------------------------------------------------------------------
+  // checkpoint
+  // -------------------------------------------------------------------
+
+  template <int dim>
+  void
+    WearExcavation<dim>::save(CheckpointGroup &g) const
+  {
+    g.put("wear_volume", wear_total);
+    g.put("excavated_volume", excavated_total);
+    g.put("wear_volume_physical", wear_physical);
+    g.put("excavated_volume_physical", excavated_physical);
+    g.put("removed_volume", removed_volume);
+    g.put("removed_mass", removed_mass);
+    g.put("removed_particles", removed_particles);
+    g.put("shaped_volume", shaped_total);
+    g.put("initial_volume", initial_volume);
+    g.put("body_volume", body_volume);
+    g.put("step_volumes", [&] {
+      std::vector<double> v = wear_step;
+      v.insert(v.end(), excavated_step.begin(), excavated_step.end());
+      return v;
+    }());
+    g.put("elapsed", std::vector<double>{elapsed});
+    // per tool: 4 + 3 dim ... flattened, 9 + 2 dim columns
+    std::vector<double> t;
+    for (const Tool &x : tools)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          t.push_back(x.normal_force[d]);
+        for (unsigned int d = 0; d < dim; ++d)
+          t.push_back(x.tangential_force[d]);
+        for (const double v : {x.wear_rate,
+                               x.wear_volume,
+                               x.wear_physical,
+                               x.sliding_distance,
+                               x.peak_normal,
+                               x.normal_impulse,
+                               x.peak_tangential,
+                               x.tangential_impulse,
+                               x.contact_time})
+          t.push_back(v);
+      }
+    if (!tools.empty())
+      g.put("tools", t, 9 + 2 * dim);
+  }
+
+  template <int dim>
+  void
+    WearExcavation<dim>::load(const CheckpointGroup &g)
+  {
+    const std::size_t nb = bodies.size();
+    wear_total           = g.get("wear_volume", 1, nb);
+    excavated_total      = g.get("excavated_volume", 1, nb);
+    wear_physical        = g.get("wear_volume_physical", 1, nb);
+    excavated_physical   = g.get("excavated_volume_physical", 1, nb);
+    removed_volume       = g.get("removed_volume", 1, nb);
+    removed_mass         = g.get("removed_mass", 1, nb);
+    removed_particles    = g.get("removed_particles", 1, nb);
+    shaped_total         = g.get("shaped_volume", 1, nb);
+    initial_volume       = g.get("initial_volume", 1, nb);
+    body_volume          = g.get("body_volume", 1, nb);
+    const auto steps     = g.get("step_volumes", 1, 2 * nb);
+    wear_step.assign(steps.begin(), steps.begin() + nb);
+    excavated_step.assign(steps.begin() + nb, steps.end());
+    elapsed = g.get("elapsed", 1, 1)[0];
+    if (tools.empty())
+      return;
+    const unsigned int w = 9 + 2 * dim;
+    const auto         t = g.get("tools", w, tools.size());
+    for (unsigned int k = 0; k < tools.size(); ++k)
+      {
+        const double *r = &t[k * w];
+        Tool         &x = tools[k];
+        for (unsigned int d = 0; d < dim; ++d)
+          x.normal_force[d] = r[d], x.tangential_force[d] = r[dim + d];
+        r += 2 * dim;
+        x.wear_rate          = r[0];
+        x.wear_volume        = r[1];
+        x.wear_physical      = r[2];
+        x.sliding_distance   = r[3];
+        x.peak_normal        = r[4];
+        x.normal_impulse     = r[5];
+        x.peak_tangential    = r[6];
+        x.tangential_impulse = r[7];
+        x.contact_time       = r[8];
+      }
+  }
+
+  PFEM_REGISTER_STEP_MODULE(WearExcavation,
+                            "excavation",
+                            35,
+                            35,
+                            "tool wear and rock excavation (§4, Eqs. 22-29): "
+                            "volume loss, release, surface shaping, per-tool "
+                            "forces and wear")
+} // namespace pfem
