@@ -245,7 +245,12 @@ namespace pfem
     // per body, accumulated (checkpointed)
     std::vector<double> wear_total, excavated_total, wear_physical,
       excavated_physical, removed_volume, removed_mass, shaped_total,
-      removed_particles, initial_volume;
+      removed_particles, initial_volume, removed_share;
+    /// The particles flagged at the end of the last step, per body: their
+    /// number, tributary volume and mass, and the body's volume then (their
+    /// volume is booked when they have left, as the drop of the mesh).
+    std::vector<double> leaving_count, leaving_share, leaving_mass,
+      volume_before;
     // per body, this step
     std::vector<double> wear_step, excavated_step, body_volume;
     double              elapsed = 0.; ///< simulated time so far, s
@@ -580,6 +585,11 @@ namespace pfem
                     &shaped_total,
                     &removed_particles,
                     &initial_volume,
+                    &removed_share,
+                    &leaving_count,
+                    &leaving_share,
+                    &leaving_mass,
+                    &volume_before,
                     &wear_step,
                     &excavated_step,
                     &body_volume})
@@ -658,6 +668,19 @@ namespace pfem
     ParticleCloud<dim>          &cloud = ctx.cloud;
     const unsigned int           n     = cloud.size();
     const ContactFieldsView<dim> contact(cloud);
+    // The particles flagged at the end of the last step have left: the
+    // body lost what the new mesh (same positions) no longer covers, their
+    // share and what the alpha shape trimmed around the gap they left.
+    for (unsigned int b = 0; b < leaving_count.size(); ++b)
+      if (leaving_count[b] > 0.)
+        {
+          const double drop = volume_before[b] - ctx.topology->volume(cloud, b);
+          removed_volume[b] += drop;
+          removed_mass[b] += leaving_mass[b] * drop / leaving_share[b];
+          removed_particles[b] += leaving_count[b];
+          removed_share[b] += leaving_share[b];
+          leaving_count[b] = leaving_share[b] = leaving_mass[b] = 0.;
+        }
     // the body each particle touches: the other side of its contact
     // elements, by carried area
     std::vector<unsigned int> partner(n, numbers::invalid_unsigned_int);
@@ -775,20 +798,20 @@ namespace pfem
       any_shaping = any_shaping || e.shaping;
     if (any_shaping)
       {
+        // A_patch: the particle's share of its boundary facets projected on
+        // its normal, so that moving it by -delta n sweeps delta A_patch (to
+        // first order in delta; the facet's area vector A_f is n_f times its
+        // measure, the swept volume sum_f (delta n . A_f) / dim)
         std::vector<double> patch(n, 0.);
         for (const auto &face : ctx.topology->boundary_faces)
           {
-            double a;
-            if constexpr (dim == 2)
-              a = cloud.position[face[0]].distance(cloud.position[face[1]]);
-            else
-              a = 0.5 * cross_product_3d(cloud.position[face[1]] -
-                                           cloud.position[face[0]],
-                                         cloud.position[face[2]] -
-                                           cloud.position[face[0]])
-                          .norm();
+            std::array<Point<dim>, dim> y;
+            for (unsigned int m = 0; m < dim; ++m)
+              y[m] = cloud.position[face[m]];
+            const Tensor<1, dim> area =
+              simplex::facet_normal<dim>(y) * (dim == 3 ? 0.5 : 1.);
             for (const unsigned int p : face)
-              patch[p] += a / dim;
+              patch[p] += std::max(area * cloud.normal[p], 0.) / dim;
           }
         for (unsigned int p = 0; p < n; ++p)
           {
@@ -826,14 +849,15 @@ namespace pfem
         const unsigned int b = cloud.body[p];
         cloud.set_flag(p, ParticleFlags::excavated, true);
         (*removal_field)[p] = 1;
-        removed_volume[b] += tributary[p];
-        removed_mass[b] += released_mass(
+        leaving_count[b] += 1.;
+        leaving_share[b] += tributary[p];
+        leaving_mass[b] += released_mass(
           cloud,
           p,
           ctx.model.materials[cloud.material[p]]->properties().density,
           tributary[p]);
-        removed_particles[b] += 1.;
       }
+    volume_before = body_volume;
   }
 
   // -------------------------------------------------------------------
@@ -859,6 +883,7 @@ namespace pfem
           row.add("removed_volume" + s, removed_volume[b]);
           row.add("removed_mass" + s, removed_mass[b]);
           row.add("removed_particles" + s, removed_particles[b]);
+          row.add("removed_share_volume" + s, removed_share[b]);
           row.add("shaped_volume" + s, shaped_total[b]);
           row.add("body_volume" + s, body_volume[b]);
         }
@@ -886,7 +911,8 @@ namespace pfem
           out << "wear and excavation of body " << b + 1 << ": worn "
               << wear_total[b] << unit << ", excavated " << excavated_total[b]
               << unit << ", removed " << removed_volume[b] << unit << " ("
-              << removed_particles[b] << " particles, " << removed_mass[b]
+              << removed_particles[b] << " particles of tributary volume "
+              << removed_share[b] << unit << ", " << removed_mass[b]
               << (dim == 2 ? " kg/m" : " kg") << ")";
           if (shaped_total[b] > 0.)
             out << ", shaped " << shaped_total[b] << unit;
@@ -937,6 +963,20 @@ namespace pfem
     g.put("removed_particles", removed_particles);
     g.put("shaped_volume", shaped_total);
     g.put("initial_volume", initial_volume);
+    g.put("removed_share", removed_share);
+    g.put(
+      "leaving",
+      [&] {
+        std::vector<double> v;
+        for (unsigned int b = 0; b < leaving_count.size(); ++b)
+          for (const double x : {leaving_count[b],
+                                 leaving_share[b],
+                                 leaving_mass[b],
+                                 volume_before[b]})
+            v.push_back(x);
+        return v;
+      }(),
+      4);
     g.put("body_volume", body_volume);
     g.put("step_volumes", [&] {
       std::vector<double> v = wear_step;
@@ -981,8 +1021,17 @@ namespace pfem
     removed_particles    = g.get("removed_particles", 1, nb);
     shaped_total         = g.get("shaped_volume", 1, nb);
     initial_volume       = g.get("initial_volume", 1, nb);
-    body_volume          = g.get("body_volume", 1, nb);
-    const auto steps     = g.get("step_volumes", 1, 2 * nb);
+    removed_share        = g.get("removed_share", 1, nb);
+    const auto leaving   = g.get("leaving", 4, nb);
+    for (unsigned int b = 0; b < nb; ++b)
+      {
+        leaving_count[b] = leaving[4 * b];
+        leaving_share[b] = leaving[4 * b + 1];
+        leaving_mass[b]  = leaving[4 * b + 2];
+        volume_before[b] = leaving[4 * b + 3];
+      }
+    body_volume      = g.get("body_volume", 1, nb);
+    const auto steps = g.get("step_volumes", 1, 2 * nb);
     wear_step.assign(steps.begin(), steps.begin() + nb);
     excavated_step.assign(steps.begin() + nb, steps.end());
     elapsed = g.get("elapsed", 1, 1)[0];

@@ -1,0 +1,199 @@
+// Validation: Archard wear (Eq. 22 in the incremental form of Eq. 27) of a
+// slider pressed on a plate and driven along it, and the conservation of
+// volume when the worn material leaves the bodies (Fig. 15).
+//
+// Model: prm/slider_wear_2d.prm. A 0.1 m x 0.05 m slider (E = 1e8 Pa,
+// spacing 0.01 m) is pressed on a fixed 0.6 m x 0.05 m plate by F_N =
+// 1000 N/m and its top row is driven at v = 1 m/s; Coulomb mu = 0.3.
+//
+// (a) Reference: the worn volume of the slider after a path s is
+//   V = k F_N s / H,
+// here with k = 0.01, H = 1e5 Pa, s = 0.2 m: 2e-5 m^2 per m. Measured
+// (quasi-static, 20 steps of 0.01 s): 1.99993e-5 m^2 (-3.4e-6); the sum of
+// the particles' normal forces is the load to 5e-7 and their sliding speed
+// lags the drive by 3.4e-5 (the slider's shear). With dt = 0.005 s:
+// the same to 1e-7. Tolerance 1e-3: the elastic lag of the slip, a few
+// 1e-5, is the only departure from the reference the model has.
+// Pure indentation (the drive at rest) wears only by the lateral slip of
+// the slider's Poisson spreading under the load: measured 1.5e-11 m^2
+// (8e-7 of the driven case), bound 1e-5 of it.
+//
+// (b) Both bodies worn (plate k = 0.02, slider k = 0.05), dynamic (Bossak
+// alpha = -0.3; the slider starts with the drive's velocity), a soft contact
+// (Penalty factor 0.01, so that the surface shaped away in a step, 5e-5 m,
+// is less than the contact's penetration, 7e-5 m), Surface shaping on,
+// 0.3 s: body volume + shaped + removed must stay the initial volume.
+// Measured: slider within 5.5e-5 of 0.005 m^2, plate within 2e-6 of
+// 0.03 m^2 (the elastic volume change under the contact pressure).
+// Tolerances 2e-4 and 1e-5.
+//
+// (c) The same without shaping and with k = 1 (slider) and 0.5 (plate):
+// surface particles are released when their loss reaches their tributary
+// volume (21 of the slider, 8 of the plate in 0.3 s). The removed volume
+// is the drop of the mesh when they leave (their tributary share is about
+// 40 % of it: the alpha shape trims the elements around the gap they
+// leave). Plate: within 2.7e-5 of 0.03 m^2 (in the steps where the
+// bouncing slider hits it, 2e4 N/m: elastic compression), tolerance 1e-4. The slider loses
+// its lower row at once and bounces on the plate; its volume then swings
+// by 1.5 % elastically (E = 1e8 Pa, impacts of 2e4 N/m), tolerance 3 %
+// (the check there is that no removed particle is forgotten: one missing
+// row would be 20 %).
+#include <pfem/core/input.h>
+#include <pfem/simulator/simulator.h>
+
+#include "validation_common.h"
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+
+using namespace pfem;
+using namespace pfem_test;
+
+namespace
+{
+  const std::string input_file =
+    std::string(PFEM_SOURCE_DIR) + "/prm/slider_wear_2d.prm";
+
+  struct SliderRun
+  {
+    Csv           csv;
+    std::string   log;
+    RunSummary<2> summary;
+  };
+
+  SliderRun
+    run(const std::string                        &name,
+        const std::map<std::string, std::string> &overrides)
+  {
+    const InputLayout layout    = read_input_layout(input_file);
+    const std::string directory = "wear_slider_" + name;
+    std::filesystem::remove_all(directory);
+    ParameterHandler prm;
+    declare_all_parameters(prm, layout);
+    prm.parse_input(input_file);
+    set_entry(prm, "Output/Directory", directory);
+    set_entry(prm, "Output/Write VTU", "false");
+    set_entry(prm, "Output/Progress", "false");
+    set_entry(prm, "Output/Print timings", "false");
+    for (const auto &[path, value] : overrides)
+      set_entry(prm, path, value);
+    std::ostringstream log;
+    Simulator<2>       simulator(MPI_COMM_WORLD, prm, layout, ".", log);
+    simulator.setup();
+    SliderRun r;
+    r.summary = simulator.run();
+    r.log     = log.str();
+    r.csv     = read_csv(directory + "/slider_wear_2d.csv");
+    return r;
+  }
+
+  double
+    last(const Csv &csv, const std::string &column)
+  {
+    return csv.rows.back()[csv.column(column)];
+  }
+
+  /// Largest |body volume + shaped + removed - V0| / V0 over the run.
+  double
+    volume_error(const Csv &csv, const unsigned int body, const double V0)
+  {
+    const std::string b = std::to_string(body);
+    double            e = 0.;
+    for (const auto &row : csv.rows)
+      e = std::max(e,
+                   std::abs(row[csv.column("body_volume_" + b)] +
+                            row[csv.column("shaped_volume_" + b)] +
+                            row[csv.column("removed_volume_" + b)] - V0) /
+                     V0);
+    return e;
+  }
+
+  // the dynamic runs of (b) and (c)
+  const std::map<std::string, std::string> dynamic = {
+    {"Time integration/Quasi-static", "false"},
+    {"Time integration/Bossak alpha", "-0.3"},
+    {"Time/End time", "0.3"},
+    {"Contact/Penalty factor", "0.01"},
+    // the equilibrium gap of the softer contact under 1e4 Pa
+    {"Body 1/Corner 1", "0.1, 0.0056221"},
+    {"Body 1/Corner 2", "0.2, 0.0556221"},
+    {"Body 1/Initial velocity", "1, 0"},
+    {"Body 2/Material/Hardness", "1e5"}};
+} // namespace
+
+TEST(WearSlider, ArchardVolumeIsKFsOverH)
+{
+  const double    k = 0.01, F = 1000., s = 0.2, H = 1e5;
+  const double    reference = k * F * s / H;
+  const SliderRun a         = run("a", {});
+  const double    V         = last(a.csv, "wear_volume_1");
+  EXPECT_NEAR(V / reference, 1., 1e-3) << V;
+  EXPECT_NEAR(a.summary.wear_volume[0] / reference, 1., 1e-3);
+  // the tool's own books: the same volume, the drive's path
+  EXPECT_NEAR(last(a.csv, "tool_1_wear_volume") / V, 1., 1e-12);
+  EXPECT_NEAR(last(a.csv, "tool_1_sliding_distance") / s, 1., 1e-3);
+  EXPECT_NEAR(last(a.csv, "tool_1_normal_force") / F, 1., 1e-3);
+  // the plate does not wear (k = 0) and nothing is released
+  EXPECT_EQ(a.summary.wear_volume[1], 0.);
+  EXPECT_EQ(last(a.csv, "removed_particles_1"), 0.);
+
+  // independent of the time step
+  const SliderRun half = run("a_half", {{"Time/Time step", "0.005"}});
+  EXPECT_NEAR(last(half.csv, "wear_volume_1") / V, 1., 1e-4);
+}
+
+TEST(WearSlider, PureIndentationDoesNotWear)
+{
+  const SliderRun r = run("indent", {{"Boundary condition 2/Value", "0, 0"}});
+  EXPECT_GT(last(r.csv, "tool_1_normal_force"), 990.);
+  // only the Poisson spreading of the pressed slider slips (8e-7 of the
+  // driven case's volume measured)
+  EXPECT_LT(last(r.csv, "wear_volume_1"), 1e-5 * 2e-5);
+}
+
+TEST(WearSlider, ShapingConservesVolume)
+{
+  auto o                                          = dynamic;
+  o["Body 1/Material/Wear coefficient"]           = "0.05";
+  o["Body 2/Material/Wear coefficient"]           = "0.02";
+  o["Body 1/Wear and excavation/Surface shaping"] = "true";
+  o["Body 2/Wear and excavation/Surface shaping"] = "true";
+  const SliderRun r                               = run("b", o);
+  // both bodies wore and the loss was shaped away
+  EXPECT_GT(last(r.csv, "wear_volume_1"), 1e-4);
+  EXPECT_GT(last(r.csv, "wear_volume_2"), 3e-5);
+  EXPECT_NEAR(last(r.csv, "shaped_volume_1") / last(r.csv, "wear_volume_1"),
+              1.,
+              1e-12);
+  EXPECT_LT(volume_error(r.csv, 1, 0.005), 2e-4);
+  EXPECT_LT(volume_error(r.csv, 2, 0.03), 1e-5);
+}
+
+TEST(WearSlider, ReleaseConservesVolume)
+{
+  auto o                                = dynamic;
+  o["Body 1/Material/Wear coefficient"] = "1";
+  o["Body 2/Material/Wear coefficient"] = "0.5";
+  const SliderRun r                     = run("c", o);
+  EXPECT_GE(last(r.csv, "removed_particles_1"), 10.);
+  EXPECT_GE(last(r.csv, "removed_particles_2"), 4.);
+  EXPECT_GT(last(r.csv, "removed_mass_2"), 0.);
+  EXPECT_LT(volume_error(r.csv, 2, 0.03), 1e-4);
+  EXPECT_LT(volume_error(r.csv, 1, 0.005), 3e-2);
+}
+
+int
+  main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
