@@ -173,7 +173,8 @@ namespace pfem
       at_start(const StepContext<dim> &ctx) override
     {
       for (unsigned int b = 0; b < initial_volume.size(); ++b)
-        initial_volume[b] = body_volume[b] = ctx.topology->volume(ctx.cloud, b);
+        initial_volume[b] = body_volume[b] = volume_before[b] =
+          ctx.topology->volume(ctx.cloud, b);
     }
     void
       before_mesh(StepContext<dim> &ctx) override;
@@ -229,6 +230,9 @@ namespace pfem
       double peak_normal = 0., normal_impulse = 0.; ///< max |F_N|, int |F_N|
       double peak_tangential = 0., tangential_impulse = 0.;
       double contact_time = 0.; ///< time with |F_N| > 0, s
+      /// int sum_p |F_N| |v_t| dt over the tool's particles: the F_N g_T of
+      /// Eqs. (22)-(25) from the tool's side, N m (N m/m in 2D)
+      double force_path = 0.;
     };
 
     bool                             on = false, any_law = false;
@@ -251,6 +255,16 @@ namespace pfem
     /// volume is booked when they have left, as the drop of the mesh).
     std::vector<double> leaving_count, leaving_share, leaving_mass,
       volume_before;
+    /// The tributary volume of the particles the damage module releases at
+    /// the same time (their share of the drop is the damage module's).
+    std::vector<double> leaving_damaged;
+    /// The volume that left with the particles the damage module released
+    /// (the drop of the mesh), and the change of the body's volume by the
+    /// mesher in steps where no particle left, m^dim.
+    std::vector<double> damage_removed, mesh_change;
+    /// int sum |F_N| |v_t| dt over the particles of the body a tool
+    /// excavated: Eq. (23)/(25) without K, S and 1 / (1 - d), N m.
+    std::vector<double> excavation_force_path;
     // per body, this step
     std::vector<double> wear_step, excavated_step, body_volume;
     double              elapsed = 0.; ///< simulated time so far, s
@@ -565,6 +579,8 @@ namespace pfem
     d.name        = "excavation_removal";
     removal_field = &cloud.template declare_field<std::uint8_t>(d);
     assign_tools(cloud);
+    for (unsigned int p = 0; p < cloud.size(); ++p)
+      cloud.set_flag(p, ParticleFlags::elastic_layer, layer[cloud.body[p]]);
     // a tool region that selects nothing is a mistake of the input
     std::vector<unsigned int> count(tools.size(), 0);
     for (unsigned int p = 0; p < cloud.size(); ++p)
@@ -576,23 +592,14 @@ namespace pfem
                          "the tool region '" + tools[k].region +
                            "' holds no particle of the body");
 
-    for (auto *v : {&wear_total,
-                    &excavated_total,
-                    &wear_physical,
-                    &excavated_physical,
-                    &removed_volume,
-                    &removed_mass,
-                    &shaped_total,
-                    &removed_particles,
-                    &initial_volume,
-                    &removed_share,
-                    &leaving_count,
-                    &leaving_share,
-                    &leaving_mass,
-                    &volume_before,
-                    &wear_step,
-                    &excavated_step,
-                    &body_volume})
+    for (auto *v :
+         {&wear_total,         &excavated_total,   &wear_physical,
+          &excavated_physical, &removed_volume,    &removed_mass,
+          &shaped_total,       &removed_particles, &initial_volume,
+          &removed_share,      &leaving_count,     &leaving_share,
+          &leaving_mass,       &volume_before,     &leaving_damaged,
+          &damage_removed,     &mesh_change,       &wear_step,
+          &excavated_step,     &body_volume,       &excavation_force_path})
       v->assign(n_bodies, 0.);
     elapsed = 0.;
   }
@@ -651,14 +658,10 @@ namespace pfem
     // inserted particles get their tool; the removal marks are old
     assign_tools(cloud);
     std::fill(removal_field->begin(), removal_field->end(), 0);
-    // §4.3: the elastic contact layer of this step is where the last step
-    // touched
-    const ContactFieldsView<dim> contact(cloud);
+    // §4.3: the bodies with an elastic contact layer (the mechanics
+    // freezes the damage of their elements at the step's contact surface)
     for (unsigned int p = 0; p < cloud.size(); ++p)
-      cloud.set_flag(p,
-                     ParticleFlags::elastic_layer,
-                     layer[cloud.body[p]] &&
-                       contact.status[p] != ContactStatus::open);
+      cloud.set_flag(p, ParticleFlags::elastic_layer, layer[cloud.body[p]]);
   }
 
   template <int dim>
@@ -668,19 +671,31 @@ namespace pfem
     ParticleCloud<dim>          &cloud = ctx.cloud;
     const unsigned int           n     = cloud.size();
     const ContactFieldsView<dim> contact(cloud);
-    // The particles flagged at the end of the last step have left: the
-    // body lost what the new mesh (same positions) no longer covers, their
-    // share and what the alpha shape trimmed around the gap they left.
+    // What the new mesh (built on the same positions as the last step's
+    // end) no longer covers. When particles left (flagged at the end of the
+    // last step, by this module or the damage module), the drop is theirs:
+    // their share and what the alpha shape trimmed around the gap they
+    // left, split between the two by their tributary volumes. Otherwise it
+    // is the mesher's own change of the body's volume (alpha shape, Box 2).
     for (unsigned int b = 0; b < leaving_count.size(); ++b)
-      if (leaving_count[b] > 0.)
-        {
-          const double drop = volume_before[b] - ctx.topology->volume(cloud, b);
-          removed_volume[b] += drop;
-          removed_mass[b] += leaving_mass[b] * drop / leaving_share[b];
-          removed_particles[b] += leaving_count[b];
-          removed_share[b] += leaving_share[b];
-          leaving_count[b] = leaving_share[b] = leaving_mass[b] = 0.;
-        }
+      {
+        const double drop = volume_before[b] - ctx.topology->volume(cloud, b);
+        const double leaving = leaving_share[b] + leaving_damaged[b];
+        if (leaving > 0.)
+          {
+            const double mine = drop * leaving_share[b] / leaving;
+            removed_volume[b] += mine;
+            if (leaving_share[b] > 0.)
+              removed_mass[b] += leaving_mass[b] * mine / leaving_share[b];
+            damage_removed[b] += drop - mine;
+            removed_particles[b] += leaving_count[b];
+            removed_share[b] += leaving_share[b];
+          }
+        else
+          mesh_change[b] -= drop;
+        leaving_count[b] = leaving_share[b] = leaving_mass[b] = 0.;
+        leaving_damaged[b]                                    = 0.;
+      }
     // the body each particle touches: the other side of its contact
     // elements, by carried area
     std::vector<unsigned int> partner(n, numbers::invalid_unsigned_int);
@@ -710,8 +725,15 @@ namespace pfem
     const double dt = ctx.dt;
     for (unsigned int p = 0; p < n; ++p)
       {
-        const double       F_N  = contact.normal_force[p].norm();
-        const double       v_t  = contact.sliding_velocity[p].norm();
+        // F_N: the particle's assembled normal contact force, when it
+        // presses the particle into its body. At the edge of a contact
+        // zone a gap share of the other sign can pull a particle outwards
+        // (the projection of the opposite node falls beyond the facet,
+        // Eq. 12): that is no load on the surface and wears nothing.
+        const double F_N = (contact.normal_force[p] * cloud.normal[p] <= 0.) ?
+                             contact.normal_force[p].norm() :
+                             0.;
+        const double v_t = contact.sliding_velocity[p].norm();
         const unsigned int b    = cloud.body[p];
         const unsigned int tool = (*tool_field)[p];
         if (tool > 0)
@@ -743,6 +765,7 @@ namespace pfem
                                 0.,
                               bodies[b].damage_cap);
             (*excavated_field)[p] += dV;
+            excavation_force_path[b] += F_N * v_t * dt;
             excavated_step[b] += dV;
             excavated_physical[b] += law.physical_volume_loss(dV);
           }
@@ -775,6 +798,7 @@ namespace pfem
         if (force_sum[k] > 0.)
           {
             t.sliding_distance += speed_weighted[k] / force_sum[k] * dt;
+            t.force_path += speed_weighted[k] * dt;
             t.contact_time += dt;
           }
         const double fn = t.normal_force.norm(), ft = t.tangential_force.norm();
@@ -858,6 +882,10 @@ namespace pfem
           tributary[p]);
       }
     volume_before = body_volume;
+    std::fill(leaving_damaged.begin(), leaving_damaged.end(), 0.);
+    for (unsigned int p = 0; p < n; ++p)
+      if (cloud.has_flag(p, ParticleFlags::damage_released))
+        leaving_damaged[cloud.body[p]] += tributary[p];
   }
 
   // -------------------------------------------------------------------
@@ -884,6 +912,9 @@ namespace pfem
           row.add("removed_mass" + s, removed_mass[b]);
           row.add("removed_particles" + s, removed_particles[b]);
           row.add("removed_share_volume" + s, removed_share[b]);
+          row.add("damage_removed_volume" + s, damage_removed[b]);
+          row.add("mesh_volume_change" + s, mesh_change[b]);
+          row.add("excavation_force_path" + s, excavation_force_path[b]);
           row.add("shaped_volume" + s, shaped_total[b]);
           row.add("body_volume" + s, body_volume[b]);
         }
@@ -894,6 +925,7 @@ namespace pfem
         row.add(s + "normal_force", t.normal_force.norm());
         row.add(s + "tangential_force", t.tangential_force.norm());
         row.add(s + "sliding_distance", t.sliding_distance);
+        row.add(s + "force_path", t.force_path);
         row.add(s + "wear_volume", t.wear_volume);
         row.add(s + "wear_rate", t.wear_rate);
       }
@@ -916,7 +948,12 @@ namespace pfem
               << (dim == 2 ? " kg/m" : " kg") << ")";
           if (shaped_total[b] > 0.)
             out << ", shaped " << shaped_total[b] << unit;
-          out << "\n";
+          out << "\n  volume " << body_volume[b] << unit << " of "
+              << initial_volume[b] << unit;
+          if (damage_removed[b] != 0.)
+            out << ", left with damage-released particles " << damage_removed[b]
+                << unit;
+          out << ", changed by the mesher " << mesh_change[b] << unit << "\n";
           if (accelerated[b])
             out << "  at the physical rate (/ acceleration factor): worn "
                 << wear_physical[b] << unit << ", excavated "
@@ -964,6 +1001,9 @@ namespace pfem
     g.put("shaped_volume", shaped_total);
     g.put("initial_volume", initial_volume);
     g.put("removed_share", removed_share);
+    g.put("damage_removed", damage_removed);
+    g.put("mesh_change", mesh_change);
+    g.put("excavation_force_path", excavation_force_path);
     g.put(
       "leaving",
       [&] {
@@ -972,11 +1012,12 @@ namespace pfem
           for (const double x : {leaving_count[b],
                                  leaving_share[b],
                                  leaving_mass[b],
-                                 volume_before[b]})
+                                 volume_before[b],
+                                 leaving_damaged[b]})
             v.push_back(x);
         return v;
       }(),
-      4);
+      5);
     g.put("body_volume", body_volume);
     g.put("step_volumes", [&] {
       std::vector<double> v = wear_step;
@@ -984,7 +1025,7 @@ namespace pfem
       return v;
     }());
     g.put("elapsed", std::vector<double>{elapsed});
-    // per tool: 4 + 3 dim ... flattened, 9 + 2 dim columns
+    // per tool: its two force vectors and ten scalars
     std::vector<double> t;
     for (const Tool &x : tools)
       {
@@ -1000,35 +1041,40 @@ namespace pfem
                                x.normal_impulse,
                                x.peak_tangential,
                                x.tangential_impulse,
-                               x.contact_time})
+                               x.contact_time,
+                               x.force_path})
           t.push_back(v);
       }
     if (!tools.empty())
-      g.put("tools", t, 9 + 2 * dim);
+      g.put("tools", t, 10 + 2 * dim);
   }
 
   template <int dim>
   void
     WearExcavation<dim>::load(const CheckpointGroup &g)
   {
-    const std::size_t nb = bodies.size();
-    wear_total           = g.get("wear_volume", 1, nb);
-    excavated_total      = g.get("excavated_volume", 1, nb);
-    wear_physical        = g.get("wear_volume_physical", 1, nb);
-    excavated_physical   = g.get("excavated_volume_physical", 1, nb);
-    removed_volume       = g.get("removed_volume", 1, nb);
-    removed_mass         = g.get("removed_mass", 1, nb);
-    removed_particles    = g.get("removed_particles", 1, nb);
-    shaped_total         = g.get("shaped_volume", 1, nb);
-    initial_volume       = g.get("initial_volume", 1, nb);
-    removed_share        = g.get("removed_share", 1, nb);
-    const auto leaving   = g.get("leaving", 4, nb);
+    const std::size_t nb  = bodies.size();
+    wear_total            = g.get("wear_volume", 1, nb);
+    excavated_total       = g.get("excavated_volume", 1, nb);
+    wear_physical         = g.get("wear_volume_physical", 1, nb);
+    excavated_physical    = g.get("excavated_volume_physical", 1, nb);
+    removed_volume        = g.get("removed_volume", 1, nb);
+    removed_mass          = g.get("removed_mass", 1, nb);
+    removed_particles     = g.get("removed_particles", 1, nb);
+    shaped_total          = g.get("shaped_volume", 1, nb);
+    initial_volume        = g.get("initial_volume", 1, nb);
+    removed_share         = g.get("removed_share", 1, nb);
+    damage_removed        = g.get("damage_removed", 1, nb);
+    mesh_change           = g.get("mesh_change", 1, nb);
+    excavation_force_path = g.get("excavation_force_path", 1, nb);
+    const auto leaving    = g.get("leaving", 5, nb);
     for (unsigned int b = 0; b < nb; ++b)
       {
-        leaving_count[b] = leaving[4 * b];
-        leaving_share[b] = leaving[4 * b + 1];
-        leaving_mass[b]  = leaving[4 * b + 2];
-        volume_before[b] = leaving[4 * b + 3];
+        leaving_count[b]   = leaving[5 * b];
+        leaving_share[b]   = leaving[5 * b + 1];
+        leaving_mass[b]    = leaving[5 * b + 2];
+        volume_before[b]   = leaving[5 * b + 3];
+        leaving_damaged[b] = leaving[5 * b + 4];
       }
     body_volume      = g.get("body_volume", 1, nb);
     const auto steps = g.get("step_volumes", 1, 2 * nb);
@@ -1037,7 +1083,7 @@ namespace pfem
     elapsed = g.get("elapsed", 1, 1)[0];
     if (tools.empty())
       return;
-    const unsigned int w = 9 + 2 * dim;
+    const unsigned int w = 10 + 2 * dim;
     const auto         t = g.get("tools", w, tools.size());
     for (unsigned int k = 0; k < tools.size(); ++k)
       {
@@ -1055,6 +1101,7 @@ namespace pfem
         x.peak_tangential    = r[6];
         x.tangential_impulse = r[7];
         x.contact_time       = r[8];
+        x.force_path         = r[9];
       }
   }
 

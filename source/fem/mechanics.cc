@@ -688,6 +688,11 @@ namespace pfem
       constexpr unsigned int n_nodes = dim + 1;
       cell_material.resize(n_cells);
       old_with_size = old_states;
+      // the nodes of this step's contact elements (the contact surface)
+      std::vector<bool> in_contact(cloud.size(), false);
+      for (const auto &e : contact)
+        for (const unsigned int p : e.nodes)
+          in_contact[p] = true;
       for (unsigned int c = 0; c < n_cells; ++c)
         {
           std::array<unsigned int, n_nodes> ids;
@@ -715,10 +720,11 @@ namespace pfem
                 dim,
                 s.geometry[c].volume /
                   std::abs(determinant(old_states[c].deformation_gradient)));
-              // §4.3: an element touching the active contact surface of an
-              // excavated body is elastic with the damage it has
+              // §4.3: an element of a body with an elastic contact layer
+              // that touches this step's contact surface keeps its damage
               for (const unsigned int p : space.cell_particles[c])
-                if (cloud.has_flag(p, ParticleFlags::elastic_layer))
+                if (in_contact[p] &&
+                    cloud.has_flag(p, ParticleFlags::elastic_layer))
                   old_with_size[c].freeze_damage = true;
             }
         }

@@ -38,9 +38,9 @@ namespace pfem
     /// at the end of the last step (§4.3): it is removed before the next
     /// mesh is built.
     constexpr std::uint8_t damage_released = 1u << 4;
-    /// The particle touched the active contact surface of a body that an
-    /// excavation law acts on (§4.3, the elastic contact layer): the
-    /// elements around it keep their damage during the step.
+    /// The particle's body has an elastic contact layer (§4.3): the
+    /// elements around it keep their damage during a step in which it is a
+    /// node of a contact element.
     constexpr std::uint8_t elastic_layer = 1u << 5;
     /// Its accumulated wear or excavation volume reached its share of the
     /// body at the end of the last step (§4.2, Fig. 15): it leaves the body

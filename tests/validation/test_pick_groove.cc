@@ -1,0 +1,182 @@
+// Validation: a drag pick ploughing a groove through a rock block with
+// Drucker-Prager damage (§4.2-4.3, Eqs. 23, 27-29; prm/pick_groove_2d.prm).
+//
+// The pick (a steel disc of radius 0.02 m, its hub driven at (1, -0.02)
+// m/s) slides over a 0.3 m x 0.1 m rock block (c = 4 MPa, phi = 30 deg)
+// and excavates it by the drag pick law, K_dp = 1, H_dp = 5e6 Pa.
+//
+// (1) The groove: the run ends (no element inverts: that would fail the
+// step and cut dt below its minimum), the rock releases at least 15
+// surface particles (measured 20: two rows of the 1 cm lattice over the
+// pick's path), and the mesh of the particles at the end is valid: every
+// element positively oriented and the boundary of each body closed (every
+// boundary vertex has exactly two boundary edges of its body). Volume:
+// body + removed (excavation and damage release, the drop of the mesh
+// when the particles leave) - the mesher's own change = initial, within
+// 1e-3 (measured 2e-4: the elastic compression under the pick).
+//
+// (2) Eq. (23) against the run's own force history. With the damage
+// coupling off (Damage cap = 0 on the rock) the excavated volume is
+// K_dp / H_dp times the rock's integral of |F_N| |v_t| dt
+// (excavation_force_path_1) to rounding, 1e-9; and K_dp / H_dp times the
+// pick's integral of the same (tool_1_force_path, the other side of the
+// same contact elements) within 15 %: measured -12 % (layer on) and -10 %
+// (layer off). The two sides split each contact element's force between
+// their particles differently (a facet's two nodes share the force by the
+// projection of the opposite node, Eq. 12), so the sums of the particles'
+// |F_N| |v_t| differ by that much on a round tool whose contact zone is two
+// or three elements wide. The tolerance states that discretisation, not a
+// physical effect.
+//
+// (3) The 1/(1 - d) effect, Eq. (28): with the elastic contact layer off
+// (so that the surface particles the pick reaches carry damage), the run
+// with the coupling (Damage cap 0.99) excavates 1.43 times the volume of
+// the run without (cap 0), and its volume is 1.42 times K_dp / H_dp times
+// its own force path: the mean 1 / (1 - d) over the load. Bound: 1.2.
+#include <pfem/core/input.h>
+#include <pfem/meshing/alpha_shape_mesher.h>
+#include <pfem/meshing/simplex_geometry.h>
+#include <pfem/simulator/simulator.h>
+
+#include "validation_common.h"
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+
+using namespace pfem;
+using namespace pfem_test;
+
+namespace
+{
+  const std::string input_file =
+    std::string(PFEM_SOURCE_DIR) + "/prm/pick_groove_2d.prm";
+  constexpr double K_over_H = 1. / 5e6;
+
+  struct PickRun
+  {
+    Csv              csv;
+    ParticleCloud<2> cloud;
+  };
+
+  PickRun
+    run(const std::string                        &name,
+        const std::map<std::string, std::string> &overrides)
+  {
+    const InputLayout layout    = read_input_layout(input_file);
+    const std::string directory = "pick_groove_" + name;
+    std::filesystem::remove_all(directory);
+    ParameterHandler prm;
+    declare_all_parameters(prm, layout);
+    prm.parse_input(input_file);
+    set_entry(prm, "Output/Directory", directory);
+    set_entry(prm, "Output/Write VTU", "false");
+    set_entry(prm, "Output/Progress", "false");
+    set_entry(prm, "Output/Print timings", "false");
+    for (const auto &[path, value] : overrides)
+      set_entry(prm, path, value);
+    std::ostringstream log;
+    Simulator<2>       simulator(MPI_COMM_WORLD, prm, layout, ".", log);
+    simulator.setup();
+    simulator.run();
+    PickRun r;
+    r.csv   = read_csv(directory + "/pick_groove_2d.csv");
+    r.cloud = simulator.particles();
+    return r;
+  }
+
+  double
+    last(const Csv &csv, const std::string &column)
+  {
+    return csv.rows.back()[csv.column(column)];
+  }
+} // namespace
+
+TEST(PickGroove, GrooveKeepsTheMeshValidAndTheVolume)
+{
+  PickRun r = run("base", {});
+  EXPECT_GE(last(r.csv, "removed_particles_1"), 15.);
+  // the rock's volume is accounted for
+  const double V = last(r.csv, "body_volume_1") +
+                   last(r.csv, "removed_volume_1") +
+                   last(r.csv, "damage_removed_volume_1") -
+                   last(r.csv, "mesh_volume_change_1");
+  EXPECT_NEAR(V / 0.03, 1., 1e-3);
+  // no sliver reached the solver in any step (they are dropped and
+  // counted), and the step never had to be abandoned
+  for (const auto &row : r.csv.rows)
+    EXPECT_LT(row[r.csv.column("newton_iterations")], 26.);
+
+  // the mesh of the final particles
+  AlphaShapeMesher<2>     mesher;
+  const MeshTopology<2>   topology = mesher.build(r.cloud);
+  std::map<unsigned, int> edges_at; // boundary edges at each vertex
+  for (unsigned int c = 0; c < topology.cells.size(); ++c)
+    {
+      std::array<Point<2>, 3> x;
+      for (unsigned int k = 0; k < 3; ++k)
+        x[k] = r.cloud.position[topology.cells[c][k]];
+      EXPECT_GT(simplex::signed_volume<2>(x), 0.) << "cell " << c;
+    }
+  for (const auto &face : topology.boundary_faces)
+    for (const unsigned int p : face)
+      ++edges_at[p];
+  for (const auto &[p, n] : edges_at)
+    EXPECT_EQ(n, 2) << "particle " << p << " at " << r.cloud.position[p];
+  // the groove is there: the rock's top surface under the pick's path
+  // (x in [0.08, 0.2]) went down by at least one particle row
+  double top = 0.;
+  for (unsigned int p = 0; p < r.cloud.size(); ++p)
+    if (r.cloud.body[p] == 0 && r.cloud.position[p][0] > 0.08 &&
+        r.cloud.position[p][0] < 0.2)
+      top = std::max(top, r.cloud.position[p][1]);
+  EXPECT_LT(top, 0.1 - 0.009);
+}
+
+TEST(PickGroove, ExcavatedVolumeIsEq23OfTheForceHistory)
+{
+  for (const std::string layer : {"true", "false"})
+    {
+      const PickRun r =
+        run("no_coupling_" + layer,
+            {{"Body 1/Wear and excavation/Damage cap", "0"},
+             {"Body 1/Wear and excavation/Elastic contact layer", layer}});
+      const double V = last(r.csv, "excavated_volume_1");
+      EXPECT_GT(V, 1e-3);
+      EXPECT_NEAR(V / (K_over_H * last(r.csv, "excavation_force_path_1")),
+                  1.,
+                  1e-9);
+      EXPECT_NEAR(V / (K_over_H * last(r.csv, "tool_1_force_path")), 1., 0.15)
+        << "layer " << layer;
+    }
+}
+
+TEST(PickGroove, DamageAmplifiesTheExcavation)
+{
+  const PickRun on =
+    run("coupling",
+        {{"Body 1/Wear and excavation/Elastic contact layer", "false"}});
+  const PickRun off =
+    run("no_coupling",
+        {{"Body 1/Wear and excavation/Damage cap", "0"},
+         {"Body 1/Wear and excavation/Elastic contact layer", "false"}});
+  const double V_on  = last(on.csv, "excavated_volume_1");
+  const double V_off = last(off.csv, "excavated_volume_1");
+  EXPECT_GT(V_on / V_off, 1.2);
+  EXPECT_GT(V_on / (K_over_H * last(on.csv, "excavation_force_path_1")), 1.2);
+}
+
+int
+  main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
