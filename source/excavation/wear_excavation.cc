@@ -49,6 +49,11 @@ namespace pfem
     }
   } // namespace
 
+  /// Relative round-off of a body's volume summed over its elements: two
+  /// meshes of the same particles (e.g. before and after a resume) give
+  /// sums that differ in their last bits; a change below this is none.
+  constexpr double volume_round_off = 1e-12;
+
   /// The entries of one body's "Wear and excavation" subsection.
   template <int dim>
   struct BodyExcavation
@@ -213,6 +218,22 @@ namespace pfem
                  const unsigned int   b,
                  BodyExcavation<dim> &e);
 
+    /// Point the field pointers at the cloud's fields (a resumed run's
+    /// cloud holds new ones: call at the start of every hook that uses
+    /// them).
+    void
+      bind_fields(ParticleCloud<dim> &cloud)
+    {
+      wear_field      = &cloud.fields.template get<double>("wear_volume");
+      excavated_field = &cloud.fields.template get<double>("excavated_volume");
+      shaped_field    = shaped_declared ?
+                          &cloud.fields.template get<double>("shaped_volume") :
+                          nullptr;
+      tool_field      = &cloud.fields.template get<std::uint8_t>("tool");
+      removal_field =
+        &cloud.fields.template get<std::uint8_t>("excavation_removal");
+    }
+
     /// tool[p] for every particle from its initial position
     void
       assign_tools(ParticleCloud<dim> &cloud) const;
@@ -273,6 +294,7 @@ namespace pfem
     std::vector<double> *wear_field = nullptr, *excavated_field = nullptr,
                         *shaped_field     = nullptr;
     std::vector<std::uint8_t> *tool_field = nullptr, *removal_field = nullptr;
+    bool                       shaped_declared = false;
   };
 
   // -------------------------------------------------------------------
@@ -567,11 +589,13 @@ namespace pfem
     d.name          = "excavated_volume";
     excavated_field = &cloud.template declare_field<double>(d);
     shaped_field    = nullptr;
+    shaped_declared = false;
     for (const auto &e : bodies)
       if (e.shaping && shaped_field == nullptr)
         {
-          d.name       = "shaped_volume";
-          shaped_field = &cloud.template declare_field<double>(d);
+          d.name          = "shaped_volume";
+          shaped_field    = &cloud.template declare_field<double>(d);
+          shaped_declared = true;
         }
     d.checkpoint  = false; // recomputed from the initial positions
     d.name        = "tool";
@@ -647,6 +671,7 @@ namespace pfem
     WearExcavation<dim>::before_mesh(StepContext<dim> &ctx)
   {
     ParticleCloud<dim> &cloud = ctx.cloud;
+    bind_fields(cloud);
     // Box 4 step 7a: the excavated particles leave
     std::vector<bool> remove(cloud.size(), false);
     bool              some = false;
@@ -668,8 +693,9 @@ namespace pfem
   void
     WearExcavation<dim>::after_solve(StepContext<dim> &ctx)
   {
-    ParticleCloud<dim>          &cloud = ctx.cloud;
-    const unsigned int           n     = cloud.size();
+    ParticleCloud<dim> &cloud = ctx.cloud;
+    bind_fields(cloud);
+    const unsigned int           n = cloud.size();
     const ContactFieldsView<dim> contact(cloud);
     // What the new mesh (built on the same positions as the last step's
     // end) no longer covers. When particles left (flagged at the end of the
@@ -683,7 +709,9 @@ namespace pfem
         const double leaving = leaving_share[b] + leaving_damaged[b];
         if (leaving > 0.)
           {
-            const double mine = drop * leaving_share[b] / leaving;
+            const double mine = leaving_damaged[b] > 0. ?
+                                  drop * leaving_share[b] / leaving :
+                                  drop;
             removed_volume[b] += mine;
             if (leaving_share[b] > 0.)
               removed_mass[b] += leaving_mass[b] * mine / leaving_share[b];
@@ -691,7 +719,7 @@ namespace pfem
             removed_particles[b] += leaving_count[b];
             removed_share[b] += leaving_share[b];
           }
-        else
+        else if (std::abs(drop) > volume_round_off * volume_before[b])
           mesh_change[b] -= drop;
         leaving_count[b] = leaving_share[b] = leaving_mass[b] = 0.;
         leaving_damaged[b]                                    = 0.;
@@ -815,7 +843,8 @@ namespace pfem
     WearExcavation<dim>::after_update(StepContext<dim> &ctx)
   {
     ParticleCloud<dim> &cloud = ctx.cloud;
-    const unsigned int  n     = cloud.size();
+    bind_fields(cloud);
+    const unsigned int n = cloud.size();
     // shaping (Fig. 15): the share of the boundary of each surface particle
     bool any_shaping = false;
     for (const auto &e : bodies)

@@ -4,7 +4,7 @@
 # block (about 1 s a run); see run_checkpoint_test.cmake for the cases.
 set(_cases exact_1 exact_2 ranks_2_1 ranks_1_2 truncated corrupt incompatible
   no_checkpoint leftover_tmp mid_run_cuts mid_run_plain_fem
-  wall_time signal)
+  wall_time signal excavation_1 excavation_2)
 foreach(_case ${_cases})
   set(_extra)
   set(_prm restart_2d.prm)
@@ -14,6 +14,9 @@ foreach(_case ${_cases})
   elseif(_case STREQUAL "mid_run_plain_fem")
     set(_prm plain_fem_2d.prm)
     set(_extra -DEND=0.01 -DRESUME_STEP=4 -DLAST_STEP=5)
+  elseif(_case MATCHES "^excavation")
+    set(_prm pick_groove_2d.prm)
+    set(_extra -DEND=0.05 -DHALF=0.02 -DLAST_STEP=20)
   elseif(_case STREQUAL "signal")
     # long enough (100 steps) that the signal arrives during the run
     set(_extra -DEND=0.5)

@@ -40,6 +40,12 @@
 #                      newest (steps 9 and 10) are kept.
 #   signal             SIGTERM during the run: a checkpoint, exit status 3,
 #                      and the resumed run ends as the uninterrupted one.
+#   excavation_1, excavation_2  on 1 (2) ranks, pick_groove_2d.prm
+#                      (LAST_STEP steps): the run stops where particles
+#                      are flagged for removal (the wear and excavation
+#                      module's state between two steps); summary (with
+#                      the wear and excavation report) and CSV compared
+#                      by numdiff as for ranks_2_1 (see the case).
 cmake_minimum_required(VERSION 3.16)
 foreach(_v PFEM MPIEXEC NUMDIFF PRM WORKDIR CASE)
   if(NOT DEFINED ${_v})
@@ -95,7 +101,9 @@ endfunction()
 
 # the summary printed at the end (lines done/energy/reaction/monitor)
 function(summary_of _dir _var)
-  string(REGEX MATCHALL "(done|energy|reaction|monitor)[^\n]*\n" _lines
+  string(REGEX MATCHALL
+         "(done|energy|reaction|monitor|wear and|  volume|tool)[^\n]*\n"
+         _lines
          "${${_dir}_out}")
   string(REPLACE ";" "" _lines "${_lines}")
   if(_lines STREQUAL "")
@@ -187,6 +195,20 @@ if(CASE STREQUAL "exact_1")
 elseif(CASE STREQUAL "exact_2")
   full_and_resumed(2 2 2)
   check_equivalence(TRUE 10)
+elseif(CASE MATCHES "^excavation_")
+  # The pick case resumed is not bit-identical to the uninterrupted run,
+  # with the excavation module on or off: its state differs in the last
+  # digits after the resume (contact with friction on damaged rock; seen
+  # in cloud.stress and the contact tractions of the first resumed step),
+  # where the elastic inputs of exact_1 agree to the bit. Compared, as
+  # across rank counts, to 8 digits: the wear and excavation report and
+  # every CSV column, the removal in the first resumed step included.
+  if(CASE STREQUAL "excavation_1")
+    full_and_resumed(0 0 0)
+  else()
+    full_and_resumed(2 2 2)
+  endif()
+  check_equivalence(FALSE ${LAST_STEP})
 elseif(CASE STREQUAL "ranks_2_1")
   full_and_resumed(0 2 0)
   check_equivalence(FALSE 10)
