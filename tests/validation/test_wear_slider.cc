@@ -33,8 +33,9 @@
 // is the drop of the mesh when they leave (their tributary share is about
 // 40 % of it: the alpha shape trims the elements around the gap they
 // leave). Plate: within 2.7e-5 of 0.03 m^2 (in the steps where the
-// bouncing slider hits it, 2e4 N/m: elastic compression), tolerance 1e-4. The slider loses
-// its lower row at once and bounces on the plate; its volume then swings
+// bouncing slider hits it, 2e4 N/m: elastic compression), tolerance
+// 1e-4. The slider loses its lower row at once and bounces on the plate;
+// its volume then swings
 // by 1.5 % elastically (E = 1e8 Pa, impacts of 2e4 N/m), tolerance 3 %
 // (the check there is that no removed particle is forgotten: one missing
 // row would be 20 %).
