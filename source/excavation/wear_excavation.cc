@@ -69,7 +69,9 @@ namespace pfem
     /// auto / true / false
     std::string elastic_layer = "auto";
     bool        shaping       = false;
-    double      shaping_limit = 0.1; ///< times h per step
+    /// Removed particles: deleted (false) or kept as free debris (true).
+    bool   debris        = false;
+    double shaping_limit = 0.1; ///< times h per step
     /// The tools of the body: particles whose initial position is in
     /// region k belong to tool k (the first region that holds them).
     std::vector<Region<dim>> tools;
@@ -232,6 +234,10 @@ namespace pfem
       tool_field      = &cloud.fields.template get<std::uint8_t>("tool");
       removal_field =
         &cloud.fields.template get<std::uint8_t>("excavation_removal");
+      origin_field =
+        debris_declared ?
+          &cloud.fields.template get<Tensor<1, dim>>("debris_origin") :
+          nullptr;
     }
 
     /// tool[p] for every particle from its initial position
@@ -292,9 +298,13 @@ namespace pfem
 
     // the fields (references into the cloud)
     std::vector<double> *wear_field = nullptr, *excavated_field = nullptr,
-                        *shaped_field     = nullptr;
-    std::vector<std::uint8_t> *tool_field = nullptr, *removal_field = nullptr;
-    bool                       shaped_declared = false;
+                        *shaped_field       = nullptr;
+    std::vector<std::uint8_t>   *tool_field = nullptr, *removal_field = nullptr;
+    bool                         shaped_declared = false;
+    std::vector<Tensor<1, dim>> *origin_field    = nullptr;
+    bool                         debris_declared = false;
+    /// Debris particles of each body (out of its mesh) now.
+    std::vector<double> debris_count;
   };
 
   // -------------------------------------------------------------------
@@ -402,6 +412,18 @@ namespace pfem
                       "The largest inward move of a particle by Surface "
                       "shaping in one step, times its alpha size h; in (0, "
                       "0.5].");
+    prm.declare_entry("Removed particles",
+                      "delete",
+                      Patterns::Selection("delete|debris"),
+                      "What becomes of a particle of this body whose lost "
+                      "volume reached its share of the body: 'delete' "
+                      "(it leaves the domain), or 'debris' (§2.1: it stays "
+                      "as a free particle out of the body's mesh, flying "
+                      "under gravity with its velocity; once it is farther "
+                      "than its alpha size h from where it left, the mesher "
+                      "may take it back into its body, never into another "
+                      "body). Its volume and mass are booked as removed "
+                      "either way.");
     prm.declare_entry("Tools",
                       "",
                       Patterns::Anything(),
@@ -434,6 +456,7 @@ namespace pfem
                        "must lie in [0, 1), got " + prm.get("Damage cap"));
     e.elastic_layer = prm.get("Elastic contact layer");
     e.shaping       = prm.get_bool("Surface shaping");
+    e.debris        = prm.get("Removed particles") == "debris";
     e.shaping_limit = prm.get_double("Shaping limit");
     if (!(e.shaping_limit > 0. && e.shaping_limit <= 0.5))
       throw InputError(body_path(b, "Shaping limit"),
@@ -597,6 +620,17 @@ namespace pfem
           shaped_field    = &cloud.template declare_field<double>(d);
           shaped_declared = true;
         }
+    origin_field    = nullptr;
+    debris_declared = false;
+    for (const auto &e : bodies)
+      if (e.debris && origin_field == nullptr)
+        {
+          ParticleFieldDescription o = d;
+          o.name                     = "debris_origin";
+          o.output                   = false;
+          origin_field    = &cloud.template declare_field<Tensor<1, dim>>(o);
+          debris_declared = true;
+        }
     d.checkpoint  = false; // recomputed from the initial positions
     d.name        = "tool";
     tool_field    = &cloud.template declare_field<std::uint8_t>(d);
@@ -623,7 +657,8 @@ namespace pfem
           &removed_share,      &leaving_count,     &leaving_share,
           &leaving_mass,       &volume_before,     &leaving_damaged,
           &damage_removed,     &mesh_change,       &wear_step,
-          &excavated_step,     &body_volume,       &excavation_force_path})
+          &excavated_step,     &body_volume,       &excavation_force_path,
+          &debris_count})
       v->assign(n_bodies, 0.);
     elapsed = 0.;
   }
@@ -672,14 +707,38 @@ namespace pfem
   {
     ParticleCloud<dim> &cloud = ctx.cloud;
     bind_fields(cloud);
-    // Box 4 step 7a: the excavated particles leave
+    // debris that is farther than h from where it left may rejoin its body
+    if (origin_field != nullptr)
+      for (unsigned int p = 0; p < cloud.size(); ++p)
+        if (cloud.has_flag(p, ParticleFlags::debris) &&
+            (cloud.position[p] - Point<dim>((*origin_field)[p])).norm() >
+              cloud.alpha_size[p])
+          cloud.set_flag(p, ParticleFlags::debris, false);
+    // Box 4 step 7a: the excavated particles leave (deleted, or as debris)
     std::vector<bool> remove(cloud.size(), false);
     bool              some = false;
     for (unsigned int p = 0; p < cloud.size(); ++p)
       if (cloud.has_flag(p, ParticleFlags::excavated))
-        remove[p] = some = true;
+        {
+          if (!bodies[cloud.body[p]].debris)
+            {
+              remove[p] = some = true;
+              continue;
+            }
+          cloud.set_flag(p, ParticleFlags::excavated, false);
+          cloud.set_flag(p, ParticleFlags::debris, true);
+          (*origin_field)[p]    = cloud.position[p];
+          (*wear_field)[p]      = 0.;
+          (*excavated_field)[p] = 0.;
+          if (shaped_field != nullptr)
+            (*shaped_field)[p] = 0.;
+        }
     if (some)
       cloud.remove_particles(remove);
+    std::fill(debris_count.begin(), debris_count.end(), 0.);
+    for (unsigned int p = 0; p < cloud.size(); ++p)
+      if (cloud.has_flag(p, ParticleFlags::debris))
+        debris_count[cloud.body[p]] += 1.;
     // inserted particles get their tool; the removal marks are old
     assign_tools(cloud);
     std::fill(removal_field->begin(), removal_field->end(), 0);
@@ -940,6 +999,8 @@ namespace pfem
           row.add("removed_volume" + s, removed_volume[b]);
           row.add("removed_mass" + s, removed_mass[b]);
           row.add("removed_particles" + s, removed_particles[b]);
+          if (bodies[b].debris)
+            row.add("debris_particles" + s, debris_count[b]);
           row.add("removed_share_volume" + s, removed_share[b]);
           row.add("damage_removed_volume" + s, damage_removed[b]);
           row.add("mesh_volume_change" + s, mesh_change[b]);

@@ -473,7 +473,9 @@ namespace pfem
       {
         if (cloud.body[p] >= particles_of_body.size())
           particles_of_body.resize(cloud.body[p] + 1);
-        particles_of_body[cloud.body[p]].push_back(p);
+        // debris of wear and excavation stays out of its body's mesh
+        if (!cloud.has_flag(p, ParticleFlags::debris))
+          particles_of_body[cloud.body[p]].push_back(p);
       }
     const unsigned int n_bodies = particles_of_body.size();
     std::vector<std::array<unsigned int, dim + 1>> delaunay;

@@ -46,6 +46,11 @@ namespace pfem
     /// body at the end of the last step (§4.2, Fig. 15): it leaves the body
     /// before the next mesh.
     constexpr std::uint8_t excavated = 1u << 6;
+    /// Debris (§2.1): a particle that left its body by wear or excavation
+    /// and is kept as a free particle: the mesher leaves it out of its
+    /// body's mesh (it flies ballistically, §2.2) until the excavation
+    /// module lets it rejoin.
+    constexpr std::uint8_t debris = 1u << 7;
   } // namespace ParticleFlags
 
   /**
