@@ -382,6 +382,28 @@ namespace pfem
         for (const unsigned int v : mesh.boundary_faces[f])
           cloud.boundary_mask[first + v] |= (1u << bit);
       }
+    // The Gmsh physical group of each particle (tools by group, Wear and
+    // excavation/Tools): the lowest nonzero group of its cells. Declared
+    // only for meshes with more than one group.
+    std::vector<int> groups(mesh.cell_tags.begin(), mesh.cell_tags.end());
+    std::sort(groups.begin(), groups.end());
+    groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
+    if (groups.size() > 1 || cloud.fields.has("physical_group"))
+      {
+        ParticleFieldDescription d;
+        d.name         = "physical_group";
+        d.owner        = "bodies";
+        d.on_insertion = OnInsertion::interpolate;
+        auto &group    = cloud.template declare_field<double>(d);
+        for (unsigned int c = 0; c < mesh.cells.size(); ++c)
+          if (mesh.cell_tags[c] != 0)
+            for (const unsigned int v : mesh.cells[c])
+              {
+                double &g = group[first + v];
+                if (g == 0. || mesh.cell_tags[c] < g)
+                  g = mesh.cell_tags[c];
+              }
+      }
     std::vector<std::array<unsigned int, dim + 1>> cells(mesh.cells.size());
     for (unsigned int c = 0; c < mesh.cells.size(); ++c)
       for (unsigned int v = 0; v < dim + 1; ++v)

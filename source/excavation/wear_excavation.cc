@@ -54,6 +54,28 @@ namespace pfem
   /// sums that differ in their last bits; a change below this is none.
   constexpr double volume_round_off = 1e-12;
 
+  /// How a tool picks its particles: a region of their initial positions,
+  /// or a physical group of the body's Gmsh mesh (the particle's
+  /// physical_group field, written by the bodies room).
+  template <int dim>
+  struct ToolSelector
+  {
+    std::string text;
+    bool        by_group = false;
+    int         group    = 0;
+    Region<dim> region;
+
+    bool
+      holds(const ParticleCloud<dim> &cloud, const unsigned int p) const
+    {
+      if (!by_group)
+        return region.contains(cloud.initial_position[p]);
+      return cloud.fields.has("physical_group") &&
+             std::lround(
+               cloud.fields.template get<double>("physical_group")[p]) == group;
+    }
+  };
+
   /// The entries of one body's "Wear and excavation" subsection.
   template <int dim>
   struct BodyExcavation
@@ -72,9 +94,9 @@ namespace pfem
     /// Removed particles: deleted (false) or kept as free debris (true).
     bool   debris        = false;
     double shaping_limit = 0.1; ///< times h per step
-    /// The tools of the body: particles whose initial position is in
-    /// region k belong to tool k (the first region that holds them).
-    std::vector<Region<dim>> tools;
+    /// The tools of the body: a particle belongs to the first tool whose
+    /// selector holds it.
+    std::vector<ToolSelector<dim>> tools;
   };
 
   template <int dim>
@@ -428,11 +450,15 @@ namespace pfem
                       "",
                       Patterns::Anything(),
                       "Split the body into tools (each pick, each disc) for "
-                      "the per-tool forces and wear: regions separated by "
-                      "'|' (box(...) | ball(...) | half-space(...), see "
-                      "Boundary condition/Region); a particle belongs to the "
-                      "first region holding its initial position. Empty: a "
-                      "body with an excavation law is one tool.");
+                      "the per-tool forces and wear, separated by '|': "
+                      "regions of the initial positions (box(...), "
+                      "ball(...), half-space(...), see Boundary "
+                      "condition/Region) or 'physical group(N)', the "
+                      "particles of physical group N of the body's Gmsh "
+                      "mesh (a vertex shared by two groups belongs to the "
+                      "lower number). A particle belongs to the first tool "
+                      "that holds it. Empty: a body with an excavation law "
+                      "is one tool.");
   }
 
   template <int dim>
@@ -468,11 +494,34 @@ namespace pfem
         {
           try
             {
-              e.tools.push_back(Region<dim>::parse(r));
+              ToolSelector<dim> t;
+              t.text                    = Utilities::trim(r);
+              const std::string keyword = "physical group(";
+              if (t.text.rfind(keyword, 0) == 0 && t.text.back() == ')')
+                {
+                  t.by_group = true;
+                  const std::string number =
+                    t.text.substr(keyword.size(),
+                                  t.text.size() - keyword.size() - 1);
+                  std::size_t used = 0;
+                  t.group          = std::stoi(number, &used);
+                  if (used != Utilities::trim(number).size() &&
+                      used != number.size())
+                    throw std::invalid_argument("");
+                }
+              else
+                t.region = Region<dim>::parse(r);
+              e.tools.push_back(t);
             }
-          catch (const std::invalid_argument &x)
+          catch (const std::logic_error &x)
             {
-              throw InputError(body_path(b, "Tools"), x.what());
+              throw InputError(body_path(b, "Tools"),
+                               "'" + Utilities::trim(r) +
+                                 "' is neither a region nor 'physical "
+                                 "group(N)'" +
+                                 (std::string(x.what()).empty() ?
+                                    std::string() :
+                                    std::string(": ") + x.what()));
             }
         }
 
@@ -550,7 +599,7 @@ namespace pfem
           tool[p] = first_tool[b] + 1;
         else
           for (unsigned int k = 0; k < bodies[b].tools.size(); ++k)
-            if (bodies[b].tools[k].contains(cloud.initial_position[p]))
+            if (bodies[b].tools[k].holds(cloud, p))
               {
                 tool[p] = first_tool[b] + k + 1;
                 break;
@@ -593,9 +642,8 @@ namespace pfem
           {
             Tool t;
             t.body   = b;
-            t.region = bodies[b].tools.empty() ?
-                         std::string("whole body") :
-                         bodies[b].tools[k].description();
+            t.region = bodies[b].tools.empty() ? std::string("whole body") :
+                                                 bodies[b].tools[k].text;
             tools.push_back(t);
           }
       }

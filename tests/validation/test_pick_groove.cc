@@ -173,6 +173,46 @@ TEST(PickGroove, DamageAmplifiesTheExcavation)
   EXPECT_GT(V_on / (K_over_H * last(on.csv, "excavation_force_path_1")), 1.2);
 }
 
+// Removed particles = debris: the excavated particles stay as free
+// particles (none is deleted by the excavation; the damage module may
+// still delete broken ones), out of the rock's mesh while they are within
+// h of where they left, never in the pick's mesh, and their volume is
+// booked as removed.
+TEST(PickGroove, DebrisStaysAsFreeParticles)
+{
+  const PickRun r =
+    run("debris", {{"Body 1/Wear and excavation/Removed particles", "debris"}});
+  const double released = last(r.csv, "removed_particles_1");
+  EXPECT_GE(released, 10.);
+  double most_debris = 0.;
+  for (const auto &row : r.csv.rows)
+    most_debris =
+      std::max(most_debris, row[r.csv.column("debris_particles_1")]);
+  EXPECT_GT(most_debris, 0.);
+  EXPECT_GT(last(r.csv, "removed_volume_1"), 0.);
+  // the particles the run deleted are the damage module's (flagged at the
+  // end of a step, gone in the next) and the refinement's only: at least
+  // the count that leaves (the two overlap where the refinement releases a
+  // flagged particle: 380 against 378 measured; deleting the 19 excavated
+  // particles would give 361)
+  const auto &rows     = r.csv.rows;
+  double      expected = rows.front()[r.csv.column("particles")];
+  for (unsigned int k = 1; k < rows.size(); ++k)
+    expected += rows[k][r.csv.column("inserted")] -
+                rows[k][r.csv.column("released")] -
+                rows[k - 1][r.csv.column("damage_released")];
+  EXPECT_GE(last(r.csv, "particles"), expected);
+  EXPECT_LE(last(r.csv, "particles"), expected + 5.);
+  // debris is never meshed with the pick: every element of the final mesh
+  // is of one body, and the pick's elements hold pick particles only
+  ParticleCloud<2>      cloud = r.cloud;
+  AlphaShapeMesher<2>   mesher;
+  const MeshTopology<2> topology = mesher.build(cloud);
+  for (unsigned int c = 0; c < topology.cells.size(); ++c)
+    for (const unsigned int p : topology.cells[c])
+      EXPECT_EQ(cloud.body[p], topology.cell_body[c]);
+}
+
 int
   main(int argc, char **argv)
 {

@@ -191,6 +191,45 @@ TEST(WearSlider, ReleaseConservesVolume)
   EXPECT_LT(volume_error(r.csv, 1, 0.005), 3e-2);
 }
 
+// Tools by Gmsh physical group: the slider read from a mesh of two
+// physical surfaces (its left and right halves, tests/data), split into
+// the two tools 'physical group(1) | physical group(2)', against the
+// lattice slider split into the same halves by regions. Their worn
+// volumes add up to the slider's (to the 10 digits of the CSV), and the
+// rear half carries the same share in both: measured 35.10 % (groups) and
+// 35.08 % (regions), bound 1 %. Not half: the drive at the top and the
+// friction at the bottom tip the slider forward, so the leading half
+// presses harder (for a rigid slider with a linear pressure, 27.5 %).
+TEST(WearSlider, ToolsByPhysicalGroup)
+{
+  const SliderRun r =
+    run("groups",
+        {{"Body 1/Geometry", "gmsh"},
+         {"Body 1/Mesh file",
+          std::string(PFEM_SOURCE_DIR) + "/tests/data/slider_two_tools.msh"},
+         // the equilibrium gap under 1e4 Pa of this mesh's prior gap,
+         // 0.00474864 m (its median alpha size is the smaller)
+         {"Body 1/Translation", "0.1, 0.00474807"},
+         {"Boundary condition 2/Region", "box(0, 0.054; 1, 1)"},
+         {"Boundary condition 3/Region", "box(0, 0.054; 1, 1)"},
+         {"Body 1/Wear and excavation/Tools",
+          "physical group(1) | physical group(2)"}});
+  const double V  = last(r.csv, "wear_volume_1");
+  const double V1 = last(r.csv, "tool_1_wear_volume");
+  const double V2 = last(r.csv, "tool_2_wear_volume");
+  EXPECT_NEAR((V1 + V2) / V, 1., 1e-9);
+  EXPECT_NEAR(V / 2e-5, 1., 1e-3);
+
+  const SliderRun regions =
+    run("regions",
+        {{"Body 1/Wear and excavation/Tools",
+          "box(0, -1; 0.15, 1) | box(0.15, -1; 1, 1)"}});
+  const double share = last(regions.csv, "tool_1_wear_volume") /
+                       last(regions.csv, "wear_volume_1");
+  EXPECT_NEAR(V1 / V, share, 0.01);
+  EXPECT_LT(share, 0.45);
+}
+
 int
   main(int argc, char **argv)
 {
