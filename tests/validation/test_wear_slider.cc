@@ -29,7 +29,7 @@
 //
 // (c) The same without shaping and with k = 1 (slider) and 0.5 (plate):
 // surface particles are released when their loss reaches their tributary
-// volume (21 of the slider, 8 of the plate in 0.3 s). The removed volume
+// volume (22 of the slider, 13 of the plate in 0.3 s). The removed volume
 // is the drop of the mesh when they leave (their tributary share is about
 // 40 % of it: the alpha shape trims the elements around the gap they
 // leave). Plate: within 2.7e-5 of 0.03 m^2 (in the steps where the
