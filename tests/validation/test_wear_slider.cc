@@ -23,7 +23,7 @@
 // (Penalty factor 0.01, so that the surface shaped away in a step, 5e-5 m,
 // is less than the contact's penetration, 7e-5 m), Surface shaping on,
 // 0.3 s: body volume + shaped + removed must stay the initial volume.
-// Measured: slider within 5.5e-5 of 0.005 m^2, plate within 2e-6 of
+// Measured: slider within 9.3e-5 of 0.005 m^2, plate within 1.9e-6 of
 // 0.03 m^2 (the elastic volume change under the contact pressure).
 // Tolerances 2e-4 and 1e-5.
 //
@@ -32,13 +32,11 @@
 // volume (22 of the slider, 13 of the plate in 0.3 s). The removed volume
 // is the drop of the mesh when they leave (their tributary share is about
 // 40 % of it: the alpha shape trims the elements around the gap they
-// leave). Plate: within 2.7e-5 of 0.03 m^2 (in the steps where the
-// bouncing slider hits it, 2e4 N/m: elastic compression), tolerance
-// 1e-4. The slider loses its lower row at once and bounces on the plate;
-// its volume then swings
-// by 1.5 % elastically (E = 1e8 Pa, impacts of 2e4 N/m), tolerance 3 %
-// (the check there is that no removed particle is forgotten: one missing
-// row would be 20 %).
+// leave). Plate: within 1.2e-5 of 0.03 m^2 (elastic compression where
+// the slider hits it), tolerance 1e-4. The slider loses its lower row
+// within a few steps and bounces on the plate: within 2.1e-3 of 0.005 m^2
+// (its elastic volume swings), tolerance 1e-2 (one forgotten particle,
+// with the elements trimmed around it, is 2 %).
 #include <pfem/core/input.h>
 #include <pfem/simulator/simulator.h>
 
@@ -188,7 +186,7 @@ TEST(WearSlider, ReleaseConservesVolume)
   EXPECT_GE(last(r.csv, "removed_particles_2"), 4.);
   EXPECT_GT(last(r.csv, "removed_mass_2"), 0.);
   EXPECT_LT(volume_error(r.csv, 2, 0.03), 1e-4);
-  EXPECT_LT(volume_error(r.csv, 1, 0.005), 3e-2);
+  EXPECT_LT(volume_error(r.csv, 1, 0.005), 1e-2);
 }
 
 // Tools by Gmsh physical group: the slider read from a mesh of two
