@@ -124,14 +124,18 @@ int
   if (args[0] == "--print-parameters")
     {
       pfem::InputLayout layout;
+      // the counts as the input's entries allow them (Number of bodies
+      // 1-64, Number of boundary conditions 0-64)
+      int counts[3] = {2, 1, 1};
       try
         {
-          if (args.size() > 1)
-            layout.dimension = std::stoi(args[1]);
-          if (args.size() > 2)
-            layout.n_bodies = std::stoi(args[2]);
-          if (args.size() > 3)
-            layout.n_conditions = std::stoi(args[3]);
+          for (unsigned int k = 1; k < args.size() && k <= 3; ++k)
+            {
+              std::size_t used = 0;
+              counts[k - 1]    = std::stoi(args[k], &used);
+              if (used != args[k].size())
+                throw std::invalid_argument(args[k]);
+            }
         }
       catch (const std::exception &)
         {
@@ -139,12 +143,23 @@ int
             std::cerr << "pfem: --print-parameters takes numbers\n";
           return 2;
         }
-      if (layout.dimension != 2 && layout.dimension != 3)
+      if (counts[0] != 2 && counts[0] != 3)
         {
           if (root)
             std::cerr << "pfem: the dimension must be 2 or 3\n";
           return 2;
         }
+      if (counts[1] < 1 || counts[1] > 64 || counts[2] < 0 || counts[2] > 64)
+        {
+          if (root)
+            std::cerr << "pfem: --print-parameters N B C: the number of "
+                         "bodies B must lie in 1-64 and the number of "
+                         "boundary conditions C in 0-64\n";
+          return 2;
+        }
+      layout.dimension    = counts[0];
+      layout.n_bodies     = counts[1];
+      layout.n_conditions = counts[2];
       ParameterHandler prm;
       pfem::declare_all_parameters(prm, layout);
       if (root)

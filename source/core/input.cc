@@ -1,5 +1,7 @@
 #include <pfem/core/input.h>
 
+#include <cmath>
+
 #include <deal.II/base/utilities.h>
 
 #include <algorithm>
@@ -112,6 +114,11 @@ namespace pfem
           {
             throw InputError(entry, "\"" + parts[d] + "\" is not a number");
           }
+        // nan and inf parse; no vector of the input may hold them
+        if (!std::isfinite(v[d]))
+          throw InputError(entry,
+                           "\"" + Utilities::trim(parts[d]) +
+                             "\" is not a finite number");
       }
     return v;
   }
