@@ -20,7 +20,6 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <regex>
 #include <sstream>
 
 namespace
@@ -220,12 +219,32 @@ int
       if (root)
         {
           // ParameterHandler says "Line <N> of file <F>: why"; say it our way.
-          const std::string message = clean_message(e.what());
-          const std::regex  located("^Line <([0-9]+)> of file <[^>]*>: (.*)$");
-          std::smatch       match;
-          if (std::regex_match(message, match, located))
-            std::cerr << "pfem: error in " << filename << ", line " << match[1]
-                      << ": " << match[2] << "\n";
+          // (no std::regex over the message: it holds the user's text,
+          // of any length, and libstdc++'s matcher recurses per character)
+          std::string message = clean_message(e.what());
+          // an entry of tens of kB is quoted by its start
+          constexpr std::size_t longest = 600;
+          if (message.size() > longest)
+            message = message.substr(0, longest) + "... (" +
+                      std::to_string(message.size()) + " characters)";
+          const std::string head       = "Line <";
+          const std::size_t number_end = message.rfind(head, 0) == 0 ?
+                                           message.find('>', head.size()) :
+                                           std::string::npos;
+          const std::string file_part  = "> of file <";
+          const std::size_t reason =
+            (number_end != std::string::npos &&
+             message.compare(number_end, file_part.size(), file_part) == 0) ?
+              message.find(">: ", number_end + file_part.size()) :
+              std::string::npos;
+          const std::string number =
+            number_end == std::string::npos ?
+              std::string() :
+              message.substr(head.size(), number_end - head.size());
+          if (reason != std::string::npos && !number.empty() &&
+              number.find_first_not_of("0123456789") == std::string::npos)
+            std::cerr << "pfem: error in " << filename << ", line " << number
+                      << ": " << message.substr(reason + 3) << "\n";
           else
             std::cerr << "pfem: error in " << filename << ": " << message
                       << "\n";
