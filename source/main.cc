@@ -182,12 +182,33 @@ int
     }
 
   const std::string filename = args[0];
+  if (std::filesystem::is_directory(filename))
+    {
+      if (root)
+        std::cerr << "pfem: '" << filename
+                  << "' is a directory, not an input file\n";
+      return 2;
+    }
   if (!std::ifstream(filename))
     {
       if (root)
         std::cerr << "pfem: cannot open input file '" << filename << "'\n";
       return 2;
     }
+
+  // an entry set twice: ParameterHandler would take the second silently
+  {
+    const pfem::DuplicateEntry twice = pfem::find_duplicate_entry(filename);
+    if (!twice.path.empty())
+      {
+        if (root)
+          std::cerr << "pfem: error in " << filename << ", line "
+                    << twice.second << ": entry '" << twice.path
+                    << "' is set twice (also line " << twice.first
+                    << "); set each entry once\n";
+        return 2;
+      }
+  }
 
   pfem::InputLayout layout;
   ParameterHandler  prm;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace pfem
@@ -76,6 +77,39 @@ namespace pfem
         return eq != std::string::npos &&
                trim(line.substr(4, eq - 4)) == wanted.back();
       });
+  }
+
+  DuplicateEntry
+    find_duplicate_entry(const std::string &filename)
+  {
+    std::map<std::string, unsigned int> first_line;
+    DuplicateEntry                      found;
+    unsigned int                        number = 0;
+    find_line(filename,
+              [&](const std::vector<std::string> &current,
+                  const std::string              &line) {
+                ++number;
+                if (line.rfind("set ", 0) != 0)
+                  return false;
+                const auto eq = line.find('=');
+                if (eq == std::string::npos)
+                  return false;
+                std::string path;
+                for (const auto &s : current)
+                  path += s + "/";
+                path += trim(line.substr(4, eq - 4));
+                const auto it = first_line.find(path);
+                if (it == first_line.end())
+                  {
+                    first_line[path] = number;
+                    return false;
+                  }
+                found.path   = path;
+                found.first  = it->second;
+                found.second = number;
+                return true;
+              });
+    return found;
   }
 
   unsigned int

@@ -68,6 +68,14 @@ namespace pfem
     prm.leave_subsection();
     if (m.output_directory.empty())
       throw InputError("Output/Directory", "the directory is empty");
+    if (Utilities::trim(m.base_name).empty())
+      throw InputError("Output/Base name",
+                       "is empty: the output files would be hidden "
+                       "(.pvd, _00000.vtu, .csv)");
+    if (m.base_name.find('/') != std::string::npos)
+      throw InputError("Output/Base name",
+                       "'" + m.base_name +
+                         "' holds a '/': set the folder in Output/Directory");
 
     prm.enter_subsection("Checkpoint");
     m.checkpoint_interval  = prm.get_integer("Interval");
@@ -90,6 +98,14 @@ namespace pfem
             throw;
           }
         prm.leave_subsection();
+        // the boundary conditions and the messages name bodies: one name
+        // one body
+        for (unsigned int a = 0; a < names.size(); ++a)
+          if (names[a] == body.name)
+            throw InputError(path + "/Name",
+                             "'" + body.name + "' is also the name of Body " +
+                               std::to_string(a + 1) +
+                               ": every body needs a name of its own");
         names.push_back(body.name);
         // materials 2 b and 2 b + 1 (BodyDescription::material_index)
         m.materials.push_back(create_material<dim>(body.material));

@@ -40,6 +40,18 @@ namespace pfem
   unsigned int
     find_subsection_line(const std::string &filename, const std::string &path);
 
+  /// An entry set twice in the same subsection of an input file.
+  struct DuplicateEntry
+  {
+    std::string  path; ///< "A/B/Entry"; empty when there is none
+    unsigned int first = 0, second = 0; ///< its lines
+  };
+
+  /// The first entry an input file sets twice in one subsection
+  /// (ParameterHandler would keep the second silently).
+  DuplicateEntry
+    find_duplicate_entry(const std::string &filename);
+
   /// Parse "a, b[, c]" into a Tensor<1,dim>; throws InputError(entry, ...)
   /// when the count is not dim or a number is malformed.
   template <int dim>
