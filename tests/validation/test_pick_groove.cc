@@ -38,7 +38,7 @@
 #include <pfem/meshing/simplex_geometry.h>
 #include <pfem/simulator/simulator.h>
 
-#include "validation_common.h"
+#include "validation_run.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -60,42 +60,16 @@ namespace
     std::string(PFEM_SOURCE_DIR) + "/prm/pick_groove_2d.prm";
   constexpr double K_over_H = 1. / 5e6;
 
-  struct PickRun
-  {
-    Csv              csv;
-    ParticleCloud<2> cloud;
-  };
+  using PickRun = InputRun<2>;
 
   PickRun
     run(const std::string                        &name,
         const std::map<std::string, std::string> &overrides)
   {
-    const InputLayout layout    = read_input_layout(input_file);
-    const std::string directory = "pick_groove_" + name;
-    std::filesystem::remove_all(directory);
-    ParameterHandler prm;
-    declare_all_parameters(prm, layout);
-    prm.parse_input(input_file);
-    set_entry(prm, "Output/Directory", directory);
-    set_entry(prm, "Output/Write VTU", "false");
-    set_entry(prm, "Output/Progress", "false");
-    set_entry(prm, "Output/Print timings", "false");
-    for (const auto &[path, value] : overrides)
-      set_entry(prm, path, value);
-    std::ostringstream log;
-    Simulator<2>       simulator(MPI_COMM_WORLD, prm, layout, ".", log);
-    simulator.setup();
-    simulator.run();
-    PickRun r;
-    r.csv   = read_csv(directory + "/pick_groove_2d.csv");
-    r.cloud = simulator.particles();
-    return r;
-  }
-
-  double
-    last(const Csv &csv, const std::string &column)
-  {
-    return csv.rows.back()[csv.column(column)];
+    return run_input<2>(input_file,
+                        "pick_groove_" + name,
+                        "pick_groove_2d.csv",
+                        overrides);
   }
 } // namespace
 

@@ -40,7 +40,7 @@
 #include <pfem/core/input.h>
 #include <pfem/simulator/simulator.h>
 
-#include "validation_common.h"
+#include "validation_run.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -61,43 +61,16 @@ namespace
   const std::string input_file =
     std::string(PFEM_SOURCE_DIR) + "/prm/slider_wear_2d.prm";
 
-  struct SliderRun
-  {
-    Csv           csv;
-    std::string   log;
-    RunSummary<2> summary;
-  };
+  using SliderRun = InputRun<2>;
 
   SliderRun
     run(const std::string                        &name,
         const std::map<std::string, std::string> &overrides)
   {
-    const InputLayout layout    = read_input_layout(input_file);
-    const std::string directory = "wear_slider_" + name;
-    std::filesystem::remove_all(directory);
-    ParameterHandler prm;
-    declare_all_parameters(prm, layout);
-    prm.parse_input(input_file);
-    set_entry(prm, "Output/Directory", directory);
-    set_entry(prm, "Output/Write VTU", "false");
-    set_entry(prm, "Output/Progress", "false");
-    set_entry(prm, "Output/Print timings", "false");
-    for (const auto &[path, value] : overrides)
-      set_entry(prm, path, value);
-    std::ostringstream log;
-    Simulator<2>       simulator(MPI_COMM_WORLD, prm, layout, ".", log);
-    simulator.setup();
-    SliderRun r;
-    r.summary = simulator.run();
-    r.log     = log.str();
-    r.csv     = read_csv(directory + "/slider_wear_2d.csv");
-    return r;
-  }
-
-  double
-    last(const Csv &csv, const std::string &column)
-  {
-    return csv.rows.back()[csv.column(column)];
+    return run_input<2>(input_file,
+                        "wear_slider_" + name,
+                        "slider_wear_2d.csv",
+                        overrides);
   }
 
   /// Largest |body volume + shaped + removed - V0| / V0 over the run.
