@@ -164,9 +164,8 @@ namespace pfem
       for (unsigned int b = 0; b < n_bodies; ++b)
         {
           const bool excavated = any_law && bodies[b].law == nullptr;
-          followed[b] =
-            bodies[b].law != nullptr || excavated || archard[2 * b] ||
-            (2 * b + 1 < archard.size() && archard[2 * b + 1] != nullptr);
+          followed[b]          = bodies[b].law != nullptr || excavated ||
+                        archard[2 * b] || archard[2 * b + 1];
           const bool damage = model.materials[2 * b]->has_damage() ||
                               (model.bodies[b].has_material_region &&
                                model.materials[2 * b + 1]->has_damage());
@@ -551,10 +550,6 @@ namespace pfem
           K = disc_cutter_coefficient(prm.get_double("Penetration coefficient"),
                                       prm.get_double("Edge width"),
                                       prm.get_double("Cutter spacing"));
-      }
-    catch (const InputError &)
-      {
-        throw;
       }
     catch (const std::invalid_argument &x)
       {
