@@ -20,6 +20,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 namespace
@@ -182,30 +183,55 @@ int
     }
 
   const std::string filename = args[0];
-  if (std::filesystem::is_directory(filename))
+  // Read the file and what it includes: a directory, a binary file, JSON,
+  // an include cycle stop here with the file and line.
+  std::unique_ptr<pfem::InputFile> input;
+  try
     {
-      if (root)
-        std::cerr << "pfem: '" << filename
-                  << "' is a directory, not an input file\n";
-      return 2;
+      input = std::make_unique<pfem::InputFile>(filename);
     }
-  if (!std::ifstream(filename))
+  catch (const pfem::InputFileError &e)
     {
       if (root)
-        std::cerr << "pfem: cannot open input file '" << filename << "'\n";
+        {
+          std::cerr << "pfem: ";
+          if (e.origin.line > 0)
+            std::cerr << "error in " << pfem::InputFile::describe(e.origin)
+                      << ": ";
+          std::cerr << e.what() << "\n";
+        }
       return 2;
     }
 
   // an entry set twice: ParameterHandler would take the second silently
   {
-    const pfem::DuplicateEntry twice = pfem::find_duplicate_entry(filename);
+    const auto twice = input->duplicate_entry();
     if (!twice.path.empty())
       {
         if (root)
-          std::cerr << "pfem: error in " << filename << ", line "
-                    << twice.second << ": entry '" << twice.path
-                    << "' is set twice (also line " << twice.first
+          std::cerr << "pfem: error in "
+                    << pfem::InputFile::describe(twice.second) << ": entry '"
+                    << twice.path << "' is set twice (also "
+                    << (twice.first.file == twice.second.file ?
+                          "line " + std::to_string(twice.first.line) :
+                          pfem::InputFile::describe(twice.first))
                     << "); set each entry once\n";
+        return 2;
+      }
+  }
+
+  // a number without a double value (1e-320, 1e400): refused here rather
+  // than where an entry is converted, far from the input
+  {
+    const auto bad = input->out_of_range_number();
+    if (!bad.path.empty())
+      {
+        if (root)
+          std::cerr << "pfem: error in " << pfem::InputFile::describe(bad.where)
+                    << ": entry '" << bad.path << "': the number " << bad.number
+                    << " has no double-precision value (it lies outside "
+                       "2.2e-308 ... 1.8e308 in magnitude, or is "
+                       "denormal); write 0 or a representable number\n";
         return 2;
       }
   }
@@ -214,9 +240,10 @@ int
   ParameterHandler  prm;
   try
     {
-      layout = pfem::read_input_layout(filename);
+      layout = pfem::read_input_layout(*input);
       pfem::declare_all_parameters(prm, layout);
-      prm.parse_input(filename);
+      std::istringstream text(input->text());
+      prm.parse_input(text, filename);
       // A listed body or boundary condition must be described: defaults
       // would silently put a unit block into the model.
       std::vector<std::string> required;
@@ -225,7 +252,7 @@ int
       for (unsigned int c = 1; c <= layout.n_conditions; ++c)
         required.push_back("Boundary condition " + std::to_string(c));
       for (const auto &name : required)
-        if (pfem::find_subsection_line(filename, name) == 0)
+        if (input->subsection(name).line == 0)
           {
             if (root)
               std::cerr << "pfem: error in " << filename << ": subsection '"
@@ -239,9 +266,11 @@ int
     {
       if (root)
         {
-          // ParameterHandler says "Line <N> of file <F>: why"; say it our way.
-          // (no std::regex over the message: it holds the user's text,
-          // of any length, and libstdc++'s matcher recurses per character)
+          // ParameterHandler says "Line <N> of file <F>: why" of the text
+          // with the includes expanded; say it our way, with the file and
+          // line the text came from. (No std::regex over the message: it
+          // holds the user's text, of any length, and libstdc++'s matcher
+          // recurses per character.)
           std::string message = clean_message(e.what());
           // an entry of tens of kB is quoted by its start
           constexpr std::size_t longest = 600;
@@ -263,8 +292,11 @@ int
               std::string() :
               message.substr(head.size(), number_end - head.size());
           if (reason != std::string::npos && !number.empty() &&
+              number.size() < 10 &&
               number.find_first_not_of("0123456789") == std::string::npos)
-            std::cerr << "pfem: error in " << filename << ", line " << number
+            std::cerr << "pfem: error in "
+                      << pfem::InputFile::describe(
+                           input->origin(std::stoul(number)))
                       << ": " << message.substr(reason + 3) << "\n";
           else
             std::cerr << "pfem: error in " << filename << ": " << message
@@ -283,13 +315,13 @@ int
     {
       if (root)
         {
-          const unsigned int line = pfem::find_entry_line(filename, e.entry);
-          std::cerr << "pfem: error in " << filename;
-          if (line > 0)
-            std::cerr << ", line " << line;
-          std::cerr << ": entry '" << e.entry << "'"
-                    << (line == 0 ? " (default value)" : "") << ": " << e.what()
-                    << "\n";
+          const pfem::InputOrigin where = input->entry(e.entry);
+          std::cerr << "pfem: error in "
+                    << (where.line > 0 ? pfem::InputFile::describe(where) :
+                                         filename)
+                    << ": entry '" << e.entry << "'"
+                    << (where.line == 0 ? " (default value)" : "") << ": "
+                    << e.what() << "\n";
         }
       return 2;
     }

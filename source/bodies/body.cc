@@ -1,11 +1,16 @@
 #include <pfem/bodies/body.h>
 #include <pfem/core/input.h>
 
+#include <unistd.h>
+
 #include <deal.II/base/utilities.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 
 namespace pfem
 {
@@ -243,9 +248,56 @@ namespace pfem
                            "Geometry = gmsh needs a mesh file");
         if (!mesh_file.empty() && mesh_file[0] != '/')
           mesh_file = input_directory + "/" + mesh_file;
+        if (std::filesystem::is_directory(mesh_file))
+          throw InputError(path + "/Mesh file",
+                           "'" + mesh_file +
+                             "' is a directory, not a mesh file");
         if (!std::ifstream(mesh_file))
           throw InputError(path + "/Mesh file",
                            "cannot open mesh file '" + mesh_file + "'");
+      }
+    else
+      {
+        // Refuse a lattice that cannot fit before allocating it: the count
+        // from the shape's measure and the spacing, at the memory a
+        // particle takes at the least (its state, the mesh and the FE
+        // system around it; measured 6 kB in 2D and 17 kB in 3D on
+        // unloaded single-step runs, doc/performance.md).
+        constexpr double pi      = numbers::PI;
+        const double     h       = spacing;
+        const double     lattice = dim == 2 ? 0.866 * h * h : h * h * h;
+        double           measure = 0.;
+        if (source == "rectangle" || source == "box")
+          {
+            measure = 1.;
+            for (unsigned int d = 0; d < dim; ++d)
+              measure *= corner_2[d] - corner_1[d] + h;
+          }
+        else if (source == "disk")
+          measure = pi * radius * radius;
+        else if (source == "annulus")
+          measure = pi * (radius * radius - inner_radius * inner_radius);
+        else if (source == "cylinder")
+          measure = pi * radius * radius * height;
+        else if (source == "sphere")
+          measure = 4. / 3. * pi * radius * radius * radius;
+        const double count     = measure / lattice;
+        const double per_point = dim == 2 ? 5e3 : 15e3;
+        const double available =
+          double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
+        if (count * per_point > available || count > 2e9)
+          {
+            std::ostringstream why;
+            why << std::setprecision(3) << "the spacing " << h
+                << " would make about " << count
+                << " particles, which need at least " << count * per_point / 1e9
+                << " GB (" << per_point / 1e3 << " kB a particle)"
+                << (count > 2e9 ? ", beyond pfem's 32-bit particle indices" :
+                                  "")
+                << "; this machine has " << available / 1e9
+                << " GB. Use a larger spacing";
+            throw InputError(path + "/Spacing", why.str());
+          }
       }
 
     // The material room writes "Material: entry 'NAME' = VALUE reason";
@@ -531,21 +583,27 @@ namespace pfem
     by_boundary_id                = region_text.rfind("boundary id", 0) == 0;
     if (by_boundary_id)
       {
-        const auto open  = region_text.find('(');
-        const auto close = region_text.find(')');
-        try
-          {
-            if (open == std::string::npos || close == std::string::npos ||
-                close < open)
-              throw std::invalid_argument("");
-            boundary_id =
-              std::stoi(region_text.substr(open + 1, close - open - 1));
-          }
-        catch (const std::exception &)
-          {
-            throw InputError(path + "/Region",
-                             "write a boundary id as 'boundary id(N)'");
-          }
+        const auto        open  = region_text.find('(');
+        const auto        close = region_text.find(')');
+        const std::string digits =
+          (open == std::string::npos || close == std::string::npos ||
+           close < open) ?
+            std::string() :
+            Utilities::trim(region_text.substr(open + 1, close - open - 1));
+        if (digits.empty() ||
+            digits.find_first_not_of("0123456789") != std::string::npos)
+          throw InputError(path + "/Region",
+                           "write a boundary id as 'boundary id(N)' with N "
+                           "a number >= 0");
+        if (digits.size() > 10 || std::stoll(digits) > 2147483647LL)
+          throw InputError(path + "/Region",
+                           "the boundary id " +
+                             (digits.size() > 20 ?
+                                digits.substr(0, 20) + "..." :
+                                digits) +
+                             " is out of range (0 to 2147483647, as Gmsh "
+                             "physical tags)");
+        boundary_id = std::stoi(digits);
         if (body == numbers::invalid_unsigned_int)
           throw InputError(path + "/Body",
                            "a 'boundary id' region needs the Body entry");

@@ -1,10 +1,13 @@
 #include <pfem/core/input.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 
 #include <deal.II/base/utilities.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -30,45 +33,201 @@ namespace pfem
       return parts;
     }
 
-    /// Walk an input file as ParameterHandler reads it (comments stripped,
-    /// subsections tracked) and return the first line number for which
-    /// `match(current subsection path, line)` holds; 0 if none.
-    template <typename Match>
+    /// The 1-based line of the first byte that is not UTF-8 text (a NUL, a
+    /// malformed sequence); 0 if the whole buffer is text.
     unsigned int
-      find_line(const std::string &filename, const Match &match)
+      first_non_text_line(const std::string &buffer)
     {
-      std::ifstream in(filename);
-      if (!in)
-        return 0;
-      std::vector<std::string> current;
-      std::string              line;
-      unsigned int             number = 0;
-      while (std::getline(in, line))
+      unsigned int line = 1;
+      for (std::size_t i = 0; i < buffer.size();)
         {
-          ++number;
-          const auto hash = line.find('#');
-          if (hash != std::string::npos)
-            line.erase(hash);
-          line = trim(line);
+          const auto c = static_cast<unsigned char>(buffer[i]);
+          if (c == '\n')
+            ++line;
+          if (c == 0)
+            return line;
+          unsigned int follow = 0;
+          if (c < 0x80)
+            follow = 0;
+          else if (c >= 0xC2 && c <= 0xDF)
+            follow = 1;
+          else if (c >= 0xE0 && c <= 0xEF)
+            follow = 2;
+          else if (c >= 0xF0 && c <= 0xF4)
+            follow = 3;
+          else
+            return line;
+          for (unsigned int k = 1; k <= follow; ++k)
+            if (i + k >= buffer.size() ||
+                (static_cast<unsigned char>(buffer[i + k]) & 0xC0) != 0x80)
+              return line;
+          i += 1 + follow;
+        }
+      return 0;
+    }
+
+    /// A line as ParameterHandler reads it: the comment dropped, trimmed.
+    std::string
+      stripped(std::string line)
+    {
+      const auto hash = line.find('#');
+      if (hash != std::string::npos)
+        line.erase(hash);
+      return trim(line);
+    }
+
+    /// Walk the lines as ParameterHandler reads them (subsections tracked)
+    /// and return the index of the first for which `match(current
+    /// subsection path, line)` holds; lines.size() if none.
+    template <typename Match>
+    std::size_t
+      find_line(const std::vector<std::string> &lines, const Match &match)
+    {
+      std::vector<std::string> current;
+      for (std::size_t i = 0; i < lines.size(); ++i)
+        {
+          const std::string &line = lines[i];
           if (line.rfind("subsection ", 0) == 0)
             current.push_back(trim(line.substr(11)));
           else if (line == "end" && !current.empty())
             current.pop_back();
           if (match(current, line))
-            return number;
+            return i;
         }
-      return 0;
+      return lines.size();
     }
   } // namespace
 
-  unsigned int
-    find_entry_line(const std::string &filename, const std::string &path)
+  InputFile::InputFile(const std::string &name)
+      : filename(name)
+  {
+    std::vector<std::string> stack;
+    read(name, InputOrigin{name, 0}, stack);
+  }
+
+  void
+    InputFile::read(const std::string        &file,
+                    const InputOrigin        &included_from,
+                    std::vector<std::string> &stack)
+  {
+    namespace fs            = std::filesystem;
+    const bool        top   = stack.empty();
+    const std::string which = top ? "input file" : "included file";
+    std::error_code   ec;
+    if (fs::is_directory(file, ec))
+      throw InputFileError(included_from,
+                           "'" + file + "' is a directory, not " +
+                             (top ? "an input file" : "a parameter file"));
+    std::ifstream in(file, std::ios::binary);
+    if (!in)
+      throw InputFileError(included_from,
+                           "cannot open " + which + " '" + file + "'");
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    const std::string content = buffer.str();
+
+    const std::string extension = fs::path(file).extension().string();
+    const auto        first     = content.find_first_not_of(" \t\r\n");
+    if (extension == ".json" || extension == ".xml" ||
+        (first != std::string::npos &&
+         (content[first] == '{' || content[first] == '<')))
+      throw InputFileError(included_from,
+                           "'" + file +
+                             "' looks like JSON or XML; pfem reads "
+                             "parameter files in deal.II's text format "
+                             "(subsection / set / end, as written by "
+                             "'pfem --print-parameters')");
+    if (const unsigned int bad = first_non_text_line(content))
+      throw InputFileError(InputOrigin{file, bad},
+                           "'" + file +
+                             "' is not a text parameter file (a byte that "
+                             "is not UTF-8 text, e.g. a binary file)");
+
+    const std::string canonical = fs::weakly_canonical(file, ec).string();
+    for (std::size_t k = 0; k < stack.size(); ++k)
+      if (stack[k] == canonical)
+        {
+          std::string cycle;
+          for (std::size_t j = k; j < stack.size(); ++j)
+            cycle += stack[j] + " -> ";
+          throw InputFileError(included_from,
+                               "the include forms a cycle: " + cycle +
+                                 canonical);
+        }
+    if (stack.size() > max_include_depth)
+      throw InputFileError(included_from,
+                           "includes nest deeper than " +
+                             std::to_string(max_include_depth) + " files");
+    stack.push_back(canonical);
+
+    std::istringstream lines_in(content);
+    std::string        line;
+    unsigned int       number = 0;
+    int                depth  = 0;
+    while (std::getline(lines_in, line))
+      {
+        ++number;
+        if (!line.empty() && line.back() == '\r')
+          line.pop_back();
+        const std::string s = stripped(line);
+        if (s.rfind("include ", 0) == 0 || s.rfind("INCLUDE ", 0) == 0)
+          {
+            const std::string target = trim(s.substr(8));
+            const fs::path    path(target);
+            const std::string resolved = path.is_absolute() ?
+                                           target :
+                                           (fs::path(file).parent_path() / path)
+                                             .lexically_normal()
+                                             .string();
+            read(resolved, InputOrigin{file, number}, stack);
+            continue;
+          }
+        if (s.rfind("subsection ", 0) == 0)
+          ++depth;
+        else if (s == "end")
+          {
+            if (depth == 0 && !top)
+              throw InputFileError(InputOrigin{file, number},
+                                   "'end' closes a subsection that this "
+                                   "included file did not open");
+            --depth;
+          }
+        raw.push_back(line);
+        lines.push_back(s);
+        origins.push_back(InputOrigin{file, number});
+      }
+    if (!top && depth > 0)
+      throw InputFileError(InputOrigin{file, number},
+                           "the included file leaves " + std::to_string(depth) +
+                             " subsection(s) open at its end");
+    stack.pop_back();
+  }
+
+  std::string
+    InputFile::text() const
+  {
+    std::string result;
+    for (const auto &line : raw)
+      result += line + "\n";
+    return result;
+  }
+
+  InputOrigin
+    InputFile::origin(const unsigned int expanded_line) const
+  {
+    if (expanded_line == 0 || expanded_line > origins.size())
+      return InputOrigin{filename, 0};
+    return origins[expanded_line - 1];
+  }
+
+  InputOrigin
+    InputFile::entry(const std::string &path) const
   {
     const std::vector<std::string> wanted = split_path(path);
     if (wanted.empty())
-      return 0;
-    return find_line(
-      filename,
+      return InputOrigin{filename, 0};
+    const std::size_t i = find_line(
+      lines,
       [&](const std::vector<std::string> &current, const std::string &line) {
         if (line.rfind("set ", 0) != 0 || current.size() + 1 != wanted.size() ||
             !std::equal(current.begin(), current.end(), wanted.begin()))
@@ -77,18 +236,32 @@ namespace pfem
         return eq != std::string::npos &&
                trim(line.substr(4, eq - 4)) == wanted.back();
       });
+    return i < lines.size() ? origins[i] : InputOrigin{filename, 0};
   }
 
-  DuplicateEntry
-    find_duplicate_entry(const std::string &filename)
+  InputOrigin
+    InputFile::subsection(const std::string &path) const
   {
-    std::map<std::string, unsigned int> first_line;
-    DuplicateEntry                      found;
-    unsigned int                        number = 0;
-    find_line(filename,
+    const std::vector<std::string> wanted = split_path(path);
+    const std::size_t              i =
+      find_line(lines,
+                [&](const std::vector<std::string> &current,
+                    const std::string              &line) {
+                  return line.rfind("subsection ", 0) == 0 && current == wanted;
+                });
+    return i < lines.size() ? origins[i] : InputOrigin{filename, 0};
+  }
+
+  InputFile::Duplicate
+    InputFile::duplicate_entry() const
+  {
+    std::map<std::string, std::size_t> first_index;
+    Duplicate                          found;
+    std::size_t                        index = 0;
+    find_line(lines,
               [&](const std::vector<std::string> &current,
                   const std::string              &line) {
-                ++number;
+                const std::size_t i = index++;
                 if (line.rfind("set ", 0) != 0)
                   return false;
                 const auto eq = line.find('=');
@@ -98,30 +271,67 @@ namespace pfem
                 for (const auto &s : current)
                   path += s + "/";
                 path += trim(line.substr(4, eq - 4));
-                const auto it = first_line.find(path);
-                if (it == first_line.end())
+                const auto it = first_index.find(path);
+                if (it == first_index.end())
                   {
-                    first_line[path] = number;
+                    first_index[path] = i;
                     return false;
                   }
                 found.path   = path;
-                found.first  = it->second;
-                found.second = number;
+                found.first  = origins[it->second];
+                found.second = origins[i];
                 return true;
               });
     return found;
   }
 
-  unsigned int
-    find_subsection_line(const std::string &filename, const std::string &path)
+  InputFile::BadNumber
+    InputFile::out_of_range_number() const
   {
-    const std::vector<std::string> wanted = split_path(path);
-    return find_line(filename,
-                     [&](const std::vector<std::string> &current,
-                         const std::string              &line) {
-                       return line.rfind("subsection ", 0) == 0 &&
-                              current == wanted;
-                     });
+    BadNumber   found;
+    std::size_t index = 0;
+    find_line(lines,
+              [&](const std::vector<std::string> &current,
+                  const std::string              &line) {
+                const std::size_t i = index++;
+                if (line.rfind("set ", 0) != 0)
+                  return false;
+                const auto eq = line.find('=');
+                if (eq == std::string::npos)
+                  return false;
+                std::string value = line.substr(eq + 1);
+                for (char &c : value)
+                  if (c == ',' || c == '(' || c == ')' || c == ';' || c == '\t')
+                    c = ' ';
+                std::istringstream tokens(value);
+                std::string        token;
+                while (tokens >> token)
+                  {
+                    if (token.find_first_of("0123456789") == std::string::npos)
+                      continue;
+                    errno     = 0;
+                    char *end = nullptr;
+                    std::strtod(token.c_str(), &end);
+                    if (end != token.c_str() + token.size() || errno != ERANGE)
+                      continue;
+                    for (const auto &s : current)
+                      found.path += s + "/";
+                    found.path += trim(line.substr(4, eq - 4));
+                    found.number = token;
+                    found.where  = origins[i];
+                    return true;
+                  }
+                return false;
+              });
+    return found;
+  }
+
+  std::string
+    InputFile::describe(const InputOrigin &where)
+  {
+    return where.line == 0 ?
+             where.file :
+             where.file + ", line " + std::to_string(where.line);
   }
 
   template <int dim>

@@ -119,6 +119,16 @@ namespace pfem
     linear_solver          = prm.get("Linear solver");
     linear_tolerance       = prm.get_double("Linear tolerance");
     linear_max_iterations  = prm.get_integer("Linear maximum iterations");
+    // 0 can never be reached in floating point: every step would be cut to
+    // the minimum time step before the run gives up
+    for (const auto &[entry, value] :
+         {std::make_pair("Residual tolerance", residual_tolerance),
+          std::make_pair("Displacement tolerance", displacement_tolerance),
+          std::make_pair("Linear tolerance", linear_tolerance)})
+      if (!(value > 0.))
+        throw InputError(std::string("Newton/") + entry,
+                         "must be > 0: a tolerance of 0 is never reached in "
+                         "floating point");
   }
 
   // ----------------------------------------------------------------------

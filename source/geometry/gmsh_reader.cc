@@ -27,6 +27,8 @@ namespace pfem
     /// far below any cell a mesher would produce (quality ~1e-12), far above
     /// the round-off of the volume of a good cell (~1e-16).
     constexpr double zero_volume_tolerance = 1e-12;
+    /// Two nodes closer than this times the mesh's extent are one position.
+    constexpr double coincidence_tolerance = 1e-10;
 
     /// A 2D mesh must lie in z = 0; this is the round-off allowed, relative
     /// to the extent of the mesh.
@@ -275,6 +277,8 @@ namespace pfem
       std::vector<RawElement<dim + 1>>            raw_cells;
       std::vector<RawElement<dim>>                raw_facets;
       unsigned int                                n_ignored_same_dimension = 0;
+      unsigned int first_ignored_line = 0; ///< of that kind of element
+      long long    first_ignored_type = 0;
 
       bool
         v4() const
@@ -400,8 +404,11 @@ namespace pfem
           return;
         if (!is_simplex(type))
           {
-            if (d == dim)
-              ++n_ignored_same_dimension;
+            if (d == dim && n_ignored_same_dimension++ == 0)
+              {
+                first_ignored_line = in.line_number;
+                first_ignored_type = type;
+              }
             return;
           }
         in.expect_tokens(first_node + n_nodes,
@@ -490,13 +497,22 @@ namespace pfem
         assemble()
       {
         const char *cell_name = (dim == 2) ? "triangle" : "tetrahedron";
+        // Quadrilaterals, hexahedra, prisms or pyramids beside (or instead
+        // of) the simplices: dropping them would run on part of the body.
+        if (n_ignored_same_dimension > 0)
+          in.fail_at(first_ignored_line,
+                     std::to_string(n_ignored_same_dimension) + " " +
+                       std::to_string(dim) + "D elements that are not " +
+                       (dim == 2 ? "triangles" : "tetrahedra") +
+                       " (the first of Gmsh type " +
+                       std::to_string(first_ignored_type) + " here), beside " +
+                       std::to_string(raw_cells.size()) +
+                       " that are: pfem reads simplices only. Mesh without "
+                       "recombination (Gmsh: Mesh.RecombineAll = 0, no "
+                       "Recombine / Transfinite ... Recombine)");
         if (raw_cells.empty())
           in.fail(std::string("no ") + (dim == 2 ? "triangles" : "tetrahedra") +
-                  " in the file" +
-                  (n_ignored_same_dimension > 0 ?
-                     " (only " + std::to_string(n_ignored_same_dimension) +
-                       " non-simplex elements, which are not read)" :
-                     std::string()));
+                  " in the file");
 
         // A format 2.2 file repeats an element once per physical group it
         // is in: keep the first copy.
@@ -549,6 +565,38 @@ namespace pfem
                              "z = 0");
           }
 
+        // Two nodes at one position (an unmerged seam: the elements on its
+        // two sides are not connected, or fold over each other).
+        {
+          std::vector<unsigned int> used;
+          for (unsigned int i = 0; i < node_x.size(); ++i)
+            if (new_index[i] != numbers::invalid_unsigned_int)
+              used.push_back(i);
+          std::sort(used.begin(), used.end(), [&](const auto a, const auto b) {
+            return node_x[a][0] < node_x[b][0];
+          });
+          const double tolerance =
+            coincidence_tolerance * std::max(lo.distance(hi), 1e-300);
+          for (std::size_t a = 0; a < used.size(); ++a)
+            for (std::size_t b = a + 1;
+                 b < used.size() &&
+                 node_x[used[b]][0] - node_x[used[a]][0] <= tolerance;
+                 ++b)
+              if (node_x[used[a]].distance(node_x[used[b]]) <= tolerance)
+                {
+                  const unsigned int i = std::min(used[a], used[b]),
+                                     j = std::max(used[a], used[b]);
+                  std::ostringstream where;
+                  where << node_x[i];
+                  in.fail_at(node_line[j],
+                             "nodes " + std::to_string(node_tag[i]) + " and " +
+                               std::to_string(node_tag[j]) +
+                               " are at the same position (" + where.str() +
+                               "); merge them (Gmsh: Coherence, or "
+                               "Geometry.AutoCoherence)");
+                }
+        }
+
         for (const auto *e : cells)
           {
             std::array<unsigned int, dim + 1> c;
@@ -570,6 +618,70 @@ namespace pfem
                            " (element " + std::to_string(e->id) + ")");
           }
         mesh.orient_cells();
+
+        // A facet of two elements has their other nodes on its two sides;
+        // on one side the two overlap (a folded or inverted element), and a
+        // facet of three or more elements is not a mesh of a solid.
+        {
+          std::vector<long long> tag_of(mesh.vertices.size());
+          for (unsigned int i = 0; i < node_x.size(); ++i)
+            if (new_index[i] != numbers::invalid_unsigned_int)
+              tag_of[new_index[i]] = node_tag[i];
+          std::map<std::array<unsigned int, dim>, std::vector<unsigned int>>
+            elements_of;
+          for (unsigned int k = 0; k < mesh.cells.size(); ++k)
+            for (unsigned int skip = 0; skip < dim + 1; ++skip)
+              {
+                std::array<unsigned int, dim> f;
+                for (unsigned int v = 0, n = 0; v < dim + 1; ++v)
+                  if (v != skip)
+                    f[n++] = mesh.cells[k][v];
+                std::sort(f.begin(), f.end());
+                elements_of[f].push_back(k);
+              }
+          const auto side = [&](const std::array<unsigned int, dim> &f,
+                                const unsigned int                   k) {
+            unsigned int opposite = 0;
+            for (const unsigned int v : mesh.cells[k])
+              if (std::find(f.begin(), f.end(), v) == f.end())
+                opposite = v;
+            const auto &x = mesh.vertices;
+            if constexpr (dim == 2)
+              return cross_product_2d(x[f[1]] - x[f[0]]) *
+                     (x[opposite] - x[f[0]]);
+            else
+              return cross_product_3d(x[f[1]] - x[f[0]], x[f[2]] - x[f[0]]) *
+                     (x[opposite] - x[f[0]]);
+          };
+          for (const auto &[f, elements] : elements_of)
+            {
+              if (elements.size() < 2)
+                continue;
+              std::string nodes;
+              for (const unsigned int v : f)
+                nodes +=
+                  (nodes.empty() ? "" : ", ") + std::to_string(tag_of[v]);
+              const auto *e0 = cells[elements[0]], *e1 = cells[elements[1]];
+              if (elements.size() > 2)
+                in.fail_at(cells[elements[2]]->line,
+                           std::to_string(elements.size()) + " " + cell_name +
+                             "s (elements " + std::to_string(e0->id) + ", " +
+                             std::to_string(e1->id) + ", " +
+                             std::to_string(cells[elements[2]]->id) +
+                             ") share the face of nodes " + nodes +
+                             ": the elements overlap");
+              if (side(f, elements[0]) * side(f, elements[1]) > 0.)
+                in.fail_at(e1->line,
+                           std::string(cell_name) + "s " +
+                             std::to_string(e0->id) + " and " +
+                             std::to_string(e1->id) +
+                             " lie on the same side of their common face "
+                             "(nodes " +
+                             nodes +
+                             "): the mesh folds over itself there (an "
+                             "inverted element)");
+            }
+        }
 
         std::map<std::array<unsigned int, dim>, unsigned int> seen_facets;
         for (const auto &e : raw_facets)

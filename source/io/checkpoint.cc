@@ -6,8 +6,11 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fcntl.h>
 #include <filesystem>
 #include <map>
@@ -25,8 +28,8 @@ namespace pfem
     // Every dataset is chunked with the Fletcher-32 checksum filter, so a
     // flipped byte is refused at read time like a truncated file; a chunk
     // holds at most this many rows (a few MB). The metadata is checksummed
-    // too (write_file), so that overwritten bytes anywhere in the file are
-    // refused.
+    // too (checkpoint_image), so that overwritten bytes anywhere in the file
+    // are refused.
     constexpr hsize_t chunk_rows = 65536;
 
     // The links to the datasets are kept in the root group's object header
@@ -370,9 +373,14 @@ namespace pfem
     {
       static const std::regex pattern("^checkpoint-([0-9]+)\\.h5$");
       std::smatch             match;
-      if (std::regex_match(filename, match, pattern))
-        return std::stoll(match[1]);
-      return -1;
+      if (!std::regex_match(filename, match, pattern))
+        return -1;
+      if (match[1].length() > 18)
+        throw std::runtime_error("the checkpoint file name '" + filename +
+                                 "' has a step number beyond 18 digits "
+                                 "(not written by pfem); rename or remove "
+                                 "it");
+      return std::stoll(match[1]);
     }
 
     /// step -> path of every checkpoint-<step>.h5 in a directory.
@@ -420,12 +428,71 @@ namespace pfem
       n_run_integers
     };
 
+    /// Keeps the buffer of an in-memory (core driver) HDF5 file when the
+    /// file is closed: the callbacks allocate it as HDF5 asks, and the free
+    /// at the file's close copies it into `image`.
+    struct ImageCapture
+    {
+      std::map<void *, std::size_t> sizes;
+      std::vector<char>             image;
+      H5FD_file_image_callbacks_t   callbacks;
+
+      ImageCapture()
+      {
+        callbacks.image_malloc =
+          [](size_t size, H5FD_file_image_op_t, void *udata) -> void * {
+          void *p = std::malloc(size);
+          if (p)
+            static_cast<ImageCapture *>(udata)->sizes[p] = size;
+          return p;
+        };
+        callbacks.image_memcpy = [](void       *dest,
+                                    const void *src,
+                                    size_t      size,
+                                    H5FD_file_image_op_t,
+                                    void *) -> void * {
+          return std::memcpy(dest, src, size);
+        };
+        callbacks.image_realloc = [](void  *ptr,
+                                     size_t size,
+                                     H5FD_file_image_op_t,
+                                     void *udata) -> void * {
+          auto &sizes = static_cast<ImageCapture *>(udata)->sizes;
+          void *p     = std::realloc(ptr, size);
+          if (p)
+            {
+              sizes.erase(ptr);
+              sizes[p] = size;
+            }
+          return p;
+        };
+        callbacks.image_free =
+          [](void *ptr, H5FD_file_image_op_t op, void *udata) -> herr_t {
+          auto      *capture = static_cast<ImageCapture *>(udata);
+          const auto it      = capture->sizes.find(ptr);
+          if (op == H5FD_FILE_IMAGE_OP_FILE_CLOSE && it != capture->sizes.end())
+            capture->image.assign(static_cast<char *>(ptr),
+                                  static_cast<char *>(ptr) + it->second);
+          if (it != capture->sizes.end())
+            capture->sizes.erase(it);
+          std::free(ptr);
+          return 0;
+        };
+        callbacks.udata_copy = [](void *udata) -> void * { return udata; };
+        callbacks.udata_free = [](void *) -> herr_t { return 0; };
+        callbacks.udata      = this;
+      }
+      ImageCapture(const ImageCapture &) = delete;
+      ImageCapture &
+        operator=(const ImageCapture &) = delete;
+    };
+
     template <int dim>
-    void
-      write_file(const std::string        &filename,
-                 const CheckpointLayout   &layout,
-                 const ParticleCloud<dim> &cloud,
-                 const RunState<dim>      &state)
+    std::vector<char>
+      checkpoint_image(const std::string        &filename,
+                       const CheckpointLayout   &layout,
+                       const ParticleCloud<dim> &cloud,
+                       const RunState<dim>      &state)
     {
       Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
       H5Pset_obj_track_times(fcpl.id, false);
@@ -442,6 +509,13 @@ namespace pfem
       H5Pset_libver_bounds(fapl.id, H5F_LIBVER_V110, H5F_LIBVER_V110);
       H5Pset_meta_block_size(fapl.id, 0);
       H5Pset_small_data_block_size(fapl.id, 0);
+      // The file is built in memory (the core driver, no backing store)
+      // and written by write_bytes: an HDF5 file that fails to flush to a
+      // full disk cannot be closed, and HDF5 then crashes at MPI_Finalize
+      // trying again.
+      H5Pset_fapl_core(fapl.id, 1 << 20, false);
+      ImageCapture captured;
+      H5Pset_file_image_callbacks(fapl.id, &captured.callbacks);
       Handle file(H5Fcreate(filename.c_str(), H5F_ACC_TRUNC, fcpl.id, fapl.id),
                   H5Fclose);
       if (file.id < 0)
@@ -455,6 +529,7 @@ namespace pfem
                           std::uint64_t(n_internal_variables)},
                          3);
       put(f, "layout", to_bytes(describe<dim>(layout)), 1);
+      put(f, "inputs", to_bytes(layout.inputs), 1);
 
       std::vector<double> doubles(n_run_doubles);
       doubles[d_time]             = state.time;
@@ -587,6 +662,58 @@ namespace pfem
 
       if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0)
         throw std::runtime_error("cannot flush " + filename);
+      // the closed file's bytes (status flags cleared, checksummed) reach
+      // `captured` as the core driver frees its buffer
+      if (H5Fclose(file.id) < 0)
+        throw std::runtime_error("cannot close " + filename);
+      file.id                 = -1;
+      std::vector<char> image = std::move(captured.image);
+      // the file ends at the superblock's end-of-file address (format
+      // versions 2 and 3: 8 bytes at offset 28; the buffer is longer)
+      if (image.size() < 36 || image[8] < 2)
+        throw std::runtime_error("cannot build the image of " + filename);
+      std::uint64_t end = 0;
+      for (int k = 7; k >= 0; --k)
+        end = (end << 8) | static_cast<unsigned char>(image[28 + k]);
+      if (end > image.size())
+        throw std::runtime_error("cannot build the image of " + filename);
+      image.resize(end);
+      return image;
+    }
+
+    /// Writes `bytes` to `filename` (created or truncated) and syncs it to
+    /// disk; throws with the system's reason (e.g. "No space left on
+    /// device") and removes the partial file when any call fails.
+    void
+      write_bytes(const std::string &filename, const std::vector<char> &bytes)
+    {
+      const int fd =
+        ::open(filename.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd < 0)
+        throw std::runtime_error("cannot create " + filename + ": " +
+                                 std::strerror(errno));
+      std::size_t done = 0;
+      while (done < bytes.size())
+        {
+          const ssize_t n =
+            ::write(fd, bytes.data() + done, bytes.size() - done);
+          if (n < 0 && errno == EINTR)
+            continue;
+          if (n <= 0)
+            {
+              const std::string why = std::strerror(errno);
+              ::close(fd);
+              ::unlink(filename.c_str());
+              throw std::runtime_error("cannot write " + filename + ": " + why);
+            }
+          done += n;
+        }
+      if (::fsync(fd) != 0 || ::close(fd) != 0)
+        {
+          const std::string why = std::strerror(errno);
+          ::unlink(filename.c_str());
+          throw std::runtime_error("cannot write " + filename + ": " + why);
+        }
     }
   } // namespace
 
@@ -607,9 +734,8 @@ namespace pfem
         try
           {
             H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-            write_file(tmp, layout, cloud, state);
-            // on disk before the rename makes it the newest checkpoint
-            fsync_path(tmp);
+            // on disk (synced) before the rename makes it the newest
+            write_bytes(tmp, checkpoint_image(tmp, layout, cloud, state));
             std::filesystem::rename(tmp, name);
             fsync_path(directory);
             // keep this one and the newest older one; a checkpoint of a
@@ -676,6 +802,7 @@ namespace pfem
           throw std::invalid_argument("it was written for " + written +
                                       "; the input describes " +
                                       describe<dim>(layout));
+        state.inputs = from_bytes(get<std::uint8_t>(f, "inputs", 1));
 
         const auto doubles =
           get_rows<double>(f, "run.doubles", n_run_doubles, 1);

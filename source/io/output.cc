@@ -3,8 +3,10 @@
 
 #include <deal.II/base/utilities.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -182,18 +184,49 @@ namespace pfem
       return arrays;
     }
 
+    /// Writes a file through `write(std::ostream &)` into file + ".tmp" and
+    /// renames it over `file`, so that no reader (ParaView, a PVD) ever sees
+    /// a partial file; throws with the path and the system's reason when
+    /// any write, the close or the rename fails (a full disk).
+    template <typename Writer>
+    void
+      write_atomically(const std::string &file, const Writer &write)
+    {
+      const std::string tmp = file + ".tmp";
+      errno                 = 0;
+      {
+        std::ofstream out(tmp);
+        if (out)
+          {
+            write(out);
+            out.close();
+          }
+        if (!out)
+          {
+            const std::string why =
+              errno != 0 ? std::strerror(errno) : "write error";
+            std::error_code ignored;
+            std::filesystem::remove(tmp, ignored);
+            throw std::runtime_error("cannot write the output file '" + file +
+                                     "': " + why);
+          }
+      }
+      std::error_code error;
+      std::filesystem::rename(tmp, file, error);
+      if (error)
+        throw std::runtime_error("cannot write the output file '" + file +
+                                 "': " + error.message());
+    }
+
     template <int dim>
     void
-      write_piece(const std::string                            &file,
+      write_piece(std::ostream                                 &out,
                   const ParticleCloud<dim>                     &cloud,
                   const std::vector<unsigned int>              &points,
                   const std::vector<std::vector<unsigned int>> &cells,
                   const std::vector<unsigned int>              &bodies,
                   const std::vector<std::uint8_t>              &types)
     {
-      std::ofstream out(file);
-      if (!out)
-        throw std::runtime_error("cannot write output file '" + file + "'");
       out << std::setprecision(9);
       std::vector<unsigned int> local(cloud.size(),
                                       numbers::invalid_unsigned_int);
@@ -291,60 +324,85 @@ namespace pfem
       if (used[p])
         points.push_back(p);
 
-    std::string opened;
-    if (n_ranks == 1)
-      {
-        write_piece(directory + "/" + name + ".vtu",
-                    cloud,
-                    points,
-                    my_cells,
-                    my_bodies,
-                    my_types);
-        opened = name + ".vtu";
-      }
-    else
-      {
-        const std::string piece =
-          name + "." + Utilities::int_to_string(rank, 4) + ".vtu";
-        write_piece(directory + "/" + piece,
-                    cloud,
-                    points,
-                    my_cells,
-                    my_bodies,
-                    my_types);
-        opened = name + ".pvtu";
-        if (rank == 0)
-          {
-            std::ofstream out(directory + "/" + opened);
-            out
-              << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" "
+    // Every file goes through a temporary and a rename; a failure on any
+    // rank stops every rank (collectively, below) with the path, and the
+    // PVD lists a step only once all its files are complete.
+    std::string error;
+    const auto  attempt = [&error](const auto &write) {
+      if (!error.empty())
+        return;
+      try
+        {
+          write();
+        }
+      catch (const std::exception &e)
+        {
+          error = e.what();
+        }
+    };
+    const auto piece = [&](std::ostream &out) {
+      write_piece(out, cloud, points, my_cells, my_bodies, my_types);
+    };
+    const std::string opened = name + (n_ranks == 1 ? ".vtu" : ".pvtu");
+    attempt([&]() {
+      write_atomically(directory + "/" + name +
+                         (n_ranks == 1 ?
+                            std::string(".vtu") :
+                            "." + Utilities::int_to_string(rank, 4) + ".vtu"),
+                       piece);
+    });
+    // the collection files once every piece is there
+    const auto first_error = [this](const std::string &mine) {
+      for (const auto &e : Utilities::MPI::all_gather(comm, mine))
+        if (!e.empty())
+          return e;
+      return std::string();
+    };
+    error = first_error(error);
+    if (rank == 0 && n_ranks > 1)
+      attempt([&]() {
+        write_atomically(directory + "/" + opened, [&](std::ostream &out) {
+          out << "<?xml version=\"1.0\"?>\n<VTKFile "
+                 "type=\"PUnstructuredGrid\" "
                  "version=\"0.1\" byte_order=\"LittleEndian\">\n"
               << "<PUnstructuredGrid GhostLevel=\"0\">\n"
               << "<PPoints><PDataArray type=\"Float64\" "
                  "NumberOfComponents=\"3\"/></PPoints>\n"
               << "<PCellData Scalars=\"body\"><PDataArray type=\"Int32\" "
                  "Name=\"body\"/></PCellData>\n<PPointData>\n";
-            for (const auto &array : point_arrays(cloud))
-              out << array.tag("PDataArray") << "/>\n";
-            out << "</PPointData>\n";
-            for (unsigned int r = 0; r < n_ranks; ++r)
-              out << "<Piece Source=\"" << name << "."
-                  << Utilities::int_to_string(r, 4) << ".vtu\"/>\n";
-            out << "</PUnstructuredGrid>\n</VTKFile>\n";
-          }
-      }
-    if (rank == 0)
+          for (const auto &array : point_arrays(cloud))
+            out << array.tag("PDataArray") << "/>\n";
+          out << "</PPointData>\n";
+          for (unsigned int r = 0; r < n_ranks; ++r)
+            out << "<Piece Source=\"" << name << "."
+                << Utilities::int_to_string(r, 4) << ".vtu\"/>\n";
+          out << "</PUnstructuredGrid>\n</VTKFile>\n";
+        });
+      });
+    if (rank == 0 && error.empty())
       {
         records.emplace_back(time, opened);
-        std::ofstream pvd(directory + "/" + base + ".pvd");
-        pvd << std::setprecision(12)
-            << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" "
-               "version=\"0.1\" byte_order=\"LittleEndian\">\n<Collection>\n";
-        for (const auto &r : records)
-          pvd << "<DataSet timestep=\"" << r.first
-              << "\" group=\"\" part=\"0\" file=\"" << r.second << "\"/>\n";
-        pvd << "</Collection>\n</VTKFile>\n";
+        attempt([&]() {
+          write_atomically(directory + "/" + base + ".pvd",
+                           [&](std::ostream &pvd) {
+                             pvd << std::setprecision(12)
+                                 << "<?xml version=\"1.0\"?>\n<VTKFile "
+                                    "type=\"Collection\" version=\"0.1\" "
+                                    "byte_order=\"LittleEndian\">\n"
+                                    "<Collection>\n";
+                             for (const auto &r : records)
+                               pvd << "<DataSet timestep=\"" << r.first
+                                   << "\" group=\"\" part=\"0\" file=\""
+                                   << r.second << "\"/>\n";
+                             pvd << "</Collection>\n</VTKFile>\n";
+                           });
+        });
+        if (!error.empty())
+          records.pop_back();
       }
+    error = first_error(error);
+    if (!error.empty())
+      throw std::runtime_error(error);
     return opened;
   }
 
@@ -352,11 +410,31 @@ namespace pfem
                        const std::string              &filename,
                        const std::vector<std::string> &columns,
                        const long long                 continue_after_step)
-      : active(Utilities::MPI::this_mpi_process(comm) == 0)
+      : comm(comm)
+      , active(Utilities::MPI::this_mpi_process(comm) == 0)
+      , filename(filename)
       , n_columns(columns.size())
   {
-    if (!active)
-      return;
+    std::string error;
+    if (active)
+      try
+        {
+          open(columns, continue_after_step);
+        }
+      catch (const std::exception &e)
+        {
+          error = e.what();
+        }
+    // every rank stops when rank 0 could not write
+    error = Utilities::MPI::broadcast(comm, error, 0);
+    if (!error.empty())
+      throw std::runtime_error(error);
+  }
+
+  void
+    CsvWriter::open(const std::vector<std::string> &columns,
+                    const long long                 continue_after_step)
+  {
     std::string header;
     for (std::size_t i = 0; i < columns.size(); ++i)
       header += (i ? "," : "") + columns[i];
@@ -371,9 +449,7 @@ namespace pfem
           throw std::runtime_error("cannot continue the time series '" +
                                    filename +
                                    "': its columns are not those of this run");
-        const std::string tmp = filename + ".tmp";
-        {
-          std::ofstream kept(tmp);
+        write_atomically(filename, [&](std::ostream &kept) {
           kept << header << '\n';
           while (std::getline(in, line))
             {
@@ -382,11 +458,7 @@ namespace pfem
                 break;
               kept << line << '\n';
             }
-          if (!kept)
-            throw std::runtime_error("cannot write '" + tmp + "'");
-        }
-        in.close();
-        std::filesystem::rename(tmp, filename);
+        });
         out.open(filename, std::ios::app);
       }
     else
@@ -397,20 +469,29 @@ namespace pfem
       }
     if (!out)
       throw std::runtime_error("cannot write the time series '" + filename +
-                               "'");
+                               "': " + std::strerror(errno));
     out << std::setprecision(10);
   }
 
   void
     CsvWriter::write_row(const std::vector<double> &values)
   {
-    if (!active)
-      return;
     if (values.size() != n_columns)
       throw std::logic_error("CSV row has the wrong number of columns");
-    for (std::size_t i = 0; i < values.size(); ++i)
-      out << (i ? "," : "") << values[i];
-    out << '\n' << std::flush;
+    std::string error;
+    if (active)
+      {
+        errno = 0;
+        for (std::size_t i = 0; i < values.size(); ++i)
+          out << (i ? "," : "") << values[i];
+        out << '\n' << std::flush;
+        if (!out)
+          error = "cannot write the time series '" + filename +
+                  "': " + (errno != 0 ? std::strerror(errno) : "write error");
+      }
+    error = Utilities::MPI::broadcast(comm, error, 0);
+    if (!error.empty())
+      throw std::runtime_error(error);
   }
 
   template class VtuWriter<2>;

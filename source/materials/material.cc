@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -64,10 +65,13 @@ namespace pfem
                       const std::string &reason)
     {
       std::ostringstream message;
-      message << "Material: entry '" << entry << "' = " << value << ' '
-              << reason;
+      message << std::setprecision(12) << "Material: entry '" << entry
+              << "' = " << value << ' ' << reason;
       throw std::invalid_argument(message.str());
     }
+
+    /// The largest Poisson's ratio taken: lambda/mu = 2 nu/(1 - 2 nu) = 1e4.
+    constexpr double max_poisson_ratio = 0.49995;
   } // namespace
 
   std::vector<std::string>
@@ -122,7 +126,9 @@ namespace pfem
                       "0.15",
                       Patterns::Double(),
                       "Poisson's ratio nu, dimensionless. Must lie in "
-                      "(-1, 0.5).");
+                      "(-1, 0.49995]: closer to 0.5 the displacement "
+                      "elements lock and the law is singular to "
+                      "round-off.");
     prm.declare_entry("Density",
                       "2500",
                       Patterns::Double(),
@@ -249,6 +255,15 @@ namespace pfem
     // bulk modulus non-positive: either way C is not positive definite.
     if (!(nu > -1. && nu < 0.5))
       throw_bad_entry("Poisson's ratio", nu, "must lie in (-1, 0.5)");
+    // lambda / mu = 2 nu / (1 - 2 nu) beyond 1e4: the displacement
+    // elements lock and the stiffness is singular to round-off
+    if (nu > max_poisson_ratio)
+      throw_bad_entry("Poisson's ratio",
+                      nu,
+                      "is too close to 0.5: lambda/mu = 2 nu/(1 - 2 nu) "
+                      "exceeds 1e4, where the displacement-only elements "
+                      "lock and the stiffness matrix is singular to "
+                      "round-off; nu must be <= 0.49995");
     if (!(rho > 0.))
       throw_bad_entry("Density", rho, "must be > 0 (kg/m^3)");
     if (!(a1 >= 0.))

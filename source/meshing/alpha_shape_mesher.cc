@@ -1,6 +1,7 @@
 // The PFEM mesher of §2.3: Delaunay tessellation of all particles, alpha
 // shape (Eqs. 1-2), sliver removal, Box 2 boundary refinement, and the
 // classification into body and interface elements (Fig. 8).
+#include <pfem/core/input.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
 #include <pfem/meshing/simplex_geometry.h>
 
@@ -454,6 +455,10 @@ namespace pfem
     box2_tolerance   = prm.get_double("Box 2 tolerance");
     contact_band     = prm.get_double("Contact band");
     prm.leave_subsection();
+    if (!(alpha > 0.))
+      throw InputError("Meshing/Alpha",
+                       "must be > 0: with Alpha = 0 the alpha-shape test "
+                       "keeps no element and every body vanishes");
   }
 
   template <int dim>

@@ -9,6 +9,8 @@
 #include <pfem/simulator/time_stepper.h>
 #include <pfem/transfer/transfer.h>
 
+#include <sstream>
+
 namespace pfem
 {
   // ---------------------------------------------------------------------
@@ -39,10 +41,17 @@ namespace pfem
   InputLayout
     read_input_layout(const std::string &filename)
   {
+    return read_input_layout(InputFile(filename));
+  }
+
+  InputLayout
+    read_input_layout(const InputFile &input)
+  {
     ParameterHandler prm;
     declare_layout(prm, InputLayout());
     // Skip everything else: this pass only reads the three counts.
-    prm.parse_input(filename, "", /*skip_undefined=*/true);
+    std::istringstream text(input.text());
+    prm.parse_input(text, input.name(), "", /*skip_undefined=*/true);
     InputLayout layout;
     layout.dimension    = prm.get_integer("Dimension");
     layout.n_bodies     = prm.get_integer("Number of bodies");
@@ -146,6 +155,18 @@ namespace pfem
                         "Also write a checkpoint when this much wall-clock "
                         "time has passed since the last one (or the start), "
                         "minutes; 0: off.");
+      prm.declare_entry("Resume with changed input",
+                        "false",
+                        Patterns::Bool(),
+                        "false: --resume refuses a checkpoint written by "
+                        "a run whose input differs in an entry other than "
+                        "the end time, the time step, the solver, "
+                        "checkpoint and output schedules (doc/checkpoint.md)"
+                        ", naming the first such entry. true: a staged "
+                        "analysis, resumed on purpose with other loads, "
+                        "friction or materials; the run's header names "
+                        "the first difference. The bodies, their particles "
+                        "and the step modules must still match.");
     }
     prm.leave_subsection();
     ContactParameters::declare_parameters(prm);

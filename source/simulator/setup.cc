@@ -3,6 +3,8 @@
 // shares the loop's Impl.
 #include "simulator_impl.h"
 
+#include <pfem/bodies/overlap.h>
+
 #include <algorithm>
 #include <sstream>
 
@@ -78,8 +80,9 @@ namespace pfem
                          "' holds a '/': set the folder in Output/Directory");
 
     prm.enter_subsection("Checkpoint");
-    m.checkpoint_interval  = prm.get_integer("Interval");
-    m.checkpoint_wall_time = 60. * prm.get_double("Wall time interval");
+    m.checkpoint_interval       = prm.get_integer("Interval");
+    m.checkpoint_wall_time      = 60. * prm.get_double("Wall time interval");
+    m.resume_with_changed_input = prm.get_bool("Resume with changed input");
     prm.leave_subsection();
 
     std::vector<std::string> names;
@@ -151,6 +154,7 @@ namespace pfem
     m.checkpoint_layout.body_names   = names;
     m.checkpoint_layout.n_conditions = layout.n_conditions;
     m.checkpoint_layout.remesh       = remesh;
+    m.checkpoint_layout.inputs       = run_fingerprint(prm, input_directory);
   }
 
   template <int dim>
@@ -211,6 +215,24 @@ namespace pfem
     for (const auto &module : modules)
       state.modules.emplace_back(module.first.name, CheckpointGroup());
     read_checkpoint(file, checkpoint_layout, cloud, state);
+    const std::string changed =
+      fingerprint_difference(state.inputs, checkpoint_layout.inputs);
+    if (!changed.empty() && !resume_with_changed_input)
+      throw std::runtime_error(
+        "checkpoint " + file + " was written by another run: " + changed +
+        ". At a resume only the end time, the time step, the solver, "
+        "checkpoint and output schedules may change (doc/checkpoint.md); "
+        "for a staged analysis set Checkpoint/Resume with changed input = "
+        "true");
+    if (state.time > stepper.end_time() * (1. + 1e-12))
+      {
+        std::ostringstream why;
+        why << "is " << stepper.end_time()
+            << " s, before the time of the checkpoint " << file
+            << " (t = " << state.time << " s, step " << state.step
+            << "): there is nothing to continue; set an End time beyond it";
+        throw InputError("Time/End time", why.str());
+      }
     for (unsigned int i = 0; i < modules.size(); ++i)
       try
         {
@@ -234,6 +256,10 @@ namespace pfem
       out << header_start(dim, bodies.size(), cloud.size()) << ", "
           << rank_count(comm) << ", resumed from " << file << " at step "
           << state.step << ", t = " << state.time << " s\n";
+    if (root && !changed.empty())
+      out << "  with a changed input (Checkpoint/Resume with changed input "
+             "= true): "
+          << changed << "\n";
   }
 
   template <int dim>
@@ -331,6 +357,29 @@ namespace pfem
                     "/Geometry",
                   why.str());
               }
+          }
+      }
+
+    // Particles of one body inside another's mesh: the bodies overlap and
+    // would pass through each other (contact sees only surfaces).
+    if (m.bodies.size() > 1)
+      {
+        const Interpenetration<dim> overlap =
+          find_interpenetration(cloud, m.initial_cells);
+        if (overlap.n_inside > 0)
+          {
+            std::ostringstream why;
+            why << overlap.n_inside << " particle"
+                << (overlap.n_inside == 1 ? "" : "s") << " of body '"
+                << m.bodies[overlap.inside_body].name << "' lie inside body '"
+                << m.bodies[overlap.host_body].name << "' (the deepest at ("
+                << overlap.point << "), " << overlap.depth
+                << " m from that body's nearest surface particle): the "
+                   "bodies overlap. Place them apart by about the contact "
+                   "prior gap (Contact/Prior gap times the finer spacing)";
+            throw InputError("Body " + std::to_string(overlap.inside_body + 1) +
+                               "/Geometry",
+                             why.str());
           }
       }
 

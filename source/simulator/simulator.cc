@@ -51,9 +51,18 @@ namespace pfem
     Simulator<dim>::start_run()
   {
     Impl &m = *impl;
-    if (m.root)
-      std::filesystem::create_directories(m.output_directory);
-    MPI_Barrier(m.comm);
+    // the directory is this run's while it writes there; a fresh run
+    // moves what an earlier one left out of the way (never mixes them)
+    m.lock = std::make_unique<OutputDirectoryLock>(m.comm, m.output_directory);
+    if (m.root && !m.lock->notice.empty())
+      m.out << "pfem: " << m.lock->notice << "\n";
+    if (!m.resume)
+      {
+        const std::string moved = move_earlier_run_aside(
+          m.comm, m.output_directory, m.base_name, m.checkpoint_layout.inputs);
+        if (m.root && !moved.empty())
+          m.out << "pfem: " << moved << "\n";
+      }
     m.solver = std::make_unique<MechanicsSolver<dim>>(m.comm,
                                                       m.materials,
                                                       m.conditions,

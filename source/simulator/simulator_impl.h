@@ -11,6 +11,7 @@
 #include <pfem/fem/mechanics.h>
 #include <pfem/io/checkpoint.h>
 #include <pfem/io/output.h>
+#include <pfem/io/run_files.h>
 #include <pfem/simulator/meshing_strategy.h>
 #include <pfem/simulator/simulator.h>
 #include <pfem/simulator/time_stepper.h>
@@ -64,10 +65,13 @@ namespace pfem
     // ---- output and checkpoints ----
     std::string      output_directory, base_name;
     bool             write_vtu = true, print_timings = true, progress = true;
-    unsigned int     checkpoint_interval  = 0;  ///< steps; 0: off
-    double           checkpoint_wall_time = 0.; ///< s; 0: off
-    bool             resume               = false;
+    unsigned int     checkpoint_interval       = 0;  ///< steps; 0: off
+    double           checkpoint_wall_time      = 0.; ///< s; 0: off
+    bool             resume                    = false;
+    bool             resume_with_changed_input = false;
     CheckpointLayout checkpoint_layout;
+    /// The output directory, held while the run writes there.
+    std::unique_ptr<OutputDirectoryLock> lock;
 
     /// The initial connectivity (cloud indices), for Remesh = false.
     std::vector<std::array<unsigned int, dim + 1>> initial_cells;

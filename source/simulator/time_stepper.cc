@@ -103,9 +103,11 @@ namespace pfem
   {
     // End time may differ from the interrupted run's: the loop reads this
     // input's.
-    n_steps          = step;
-    t                = time;
-    dt               = time_step;
+    n_steps = step;
+    t       = time;
+    // the checkpoint's step, or this input's Time step when smaller (a
+    // run resumed to get past a hard stretch with a smaller step)
+    dt               = std::min(time_step, dt_nominal);
     next_output_time = next_output;
   }
 

@@ -4,7 +4,8 @@
 # block (about 1 s a run); see run_checkpoint_test.cmake for the cases.
 set(_cases exact_1 exact_2 ranks_2_1 ranks_1_2 truncated corrupt incompatible
   no_checkpoint leftover_tmp mid_run_cuts mid_run_plain_fem
-  wall_time signal excavation_1 excavation_2)
+  wall_time signal excavation_1 excavation_2 another_run staged end_before
+  smaller_step)
 foreach(_case ${_cases})
   set(_extra)
   set(_prm restart_2d.prm)

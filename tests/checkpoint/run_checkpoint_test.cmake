@@ -25,6 +25,16 @@
 #                      Fletcher-32 checksums).
 #   incompatible       a checkpoint of another model (other body name) is
 #                      refused ("is incompatible").
+#   another_run        a checkpoint of the same model written by a run
+#                      with another Young's modulus (or spacing) is refused
+#                      ("was written by another run: entry ... Young's
+#                      modulus"), naming the entry, exit status 1.
+#   staged             the same with Checkpoint/Resume with changed input =
+#                      true: resumed, and the header names the difference.
+#   end_before         --resume with an End time before the checkpoint's
+#                      time: refused (exit 2, the entry and its line).
+#   smaller_step       --resume with a smaller Time step: the run continues
+#                      with it (10 more steps of half the size).
 #   leftover_tmp       a checkpoint.tmp.h5 left by a run killed while
 #                      writing is ignored: the previous checkpoint resumes
 #                      and the result is that of the uninterrupted run.
@@ -70,6 +80,13 @@ function(make_input _name _end)
   if(ARGN)
     string(REPLACE "= block" "= ${ARGN}" _text "${_text}")
   endif()
+  file(WRITE ${WORKDIR}/${_name}.prm "${_text}")
+endfunction()
+
+# write <WORKDIR>/<name>.prm: <base>.prm with the regex <from> replaced
+function(edit_input _name _base _from _to)
+  file(READ ${WORKDIR}/${_base}.prm _text)
+  string(REGEX REPLACE "${_from}" "${_to}" _text "${_text}")
   file(WRITE ${WORKDIR}/${_name}.prm "${_text}")
 endfunction()
 
@@ -258,6 +275,64 @@ elseif(CASE STREQUAL "truncated" OR CASE STREQUAL "corrupt" OR
       "${part_out}")
   endif()
   message(STATUS "refused: ${part_err}")
+elseif(CASE STREQUAL "another_run" OR CASE STREQUAL "staged")
+  make_input(half ${HALF})
+  make_input(full ${END})
+  edit_input(other_e full "Young's modulus = 1e7" "Young's modulus = 2e7")
+  if(CASE STREQUAL "staged")
+    edit_input(other_e other_e "subsection Checkpoint"
+      "subsection Checkpoint\n  set Resume with changed input = true")
+  endif()
+  run_pfem(part 0 half)
+  expect_rc(part 0)
+  run_pfem(part 0 other_e --resume)
+  if(CASE STREQUAL "another_run")
+    expect_rc(part 1)
+    set(_expected "checkpoint [^\n]*/checkpoint-5.h5 was written by another run: entry 'Body 1/Material/Young's modulus' is '1e7' there and '2e7' in this input")
+    if(NOT part_err MATCHES "${_expected}")
+      message(FATAL_ERROR "expected\n  ${_expected}\ngot:\n${part_err}")
+    endif()
+    if(part_out MATCHES "step +[0-9]")
+      message(FATAL_ERROR "a step was taken:\n${part_out}")
+    endif()
+    # and another spacing
+    edit_input(other_h full "Spacing   = 0.1" "Spacing   = 0.05")
+    run_pfem(part 0 other_h --resume)
+    expect_rc(part 1)
+    if(NOT part_err MATCHES "was written by another run: entry 'Body 1/Spacing'")
+      message(FATAL_ERROR "another spacing was not refused:\n${part_err}")
+    endif()
+  else()
+    expect_rc(part 0)
+    if(NOT part_out MATCHES "with a changed input \\(Checkpoint/Resume with changed input = true\\): entry 'Body 1/Material/Young's modulus' is '1e7' there and '2e7' in this input")
+      message(FATAL_ERROR "the staged resume did not say so:\n${part_out}")
+    endif()
+  endif()
+  message(STATUS "${part_err}${part_out}")
+elseif(CASE STREQUAL "end_before")
+  make_input(half ${HALF})
+  make_input(early 0.01)
+  run_pfem(part 0 half)
+  expect_rc(part 0)
+  run_pfem(part 0 early --resume)
+  expect_rc(part 2)
+  if(NOT part_err MATCHES "line 12: entry 'Time/End time': is 0.01 s, before the time of the checkpoint [^\n]*checkpoint-5.h5 \\(t = 0.025 s, step 5\\)")
+    message(FATAL_ERROR "End time before the checkpoint:\n${part_err}")
+  endif()
+  message(STATUS "${part_err}")
+elseif(CASE STREQUAL "smaller_step")
+  make_input(half ${HALF})
+  make_input(full ${END})
+  edit_input(fine full "Time step = 0.005" "Time step = 0.0025")
+  run_pfem(part 0 half)
+  expect_rc(part 0)
+  run_pfem(part 0 fine --resume)
+  expect_rc(part 0)
+  # 5 steps of 0.005 s, then 10 of 0.0025 s to 0.05 s
+  if(NOT part_out MATCHES "done: 15 steps to t = 0.05 s")
+    message(FATAL_ERROR "the smaller Time step was not taken:\n${part_out}")
+  endif()
+  message(STATUS "${part_out}")
 elseif(CASE STREQUAL "leftover_tmp")
   make_input(full ${END})
   make_input(half ${HALF})

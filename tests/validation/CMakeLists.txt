@@ -13,8 +13,12 @@ foreach(_file ${_tests})
   target_precompile_headers(${_target} REUSE_FROM pfem_core)
   target_compile_definitions(${_target} PRIVATE
     PFEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  # Each program runs in a folder of its own, and its tests one at a time:
+  # most write to the default Output/Directory, which pfem locks while a
+  # run writes there (two at once would overwrite each other's files).
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${_target}.d)
   gtest_discover_tests(${_target} DISCOVERY_TIMEOUT 120
     TEST_PREFIX "validation."
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    PROPERTIES LABELS validation TIMEOUT 1800)
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${_target}.d
+    PROPERTIES LABELS validation TIMEOUT 1800 RESOURCE_LOCK ${_target})
 endforeach()

@@ -268,6 +268,8 @@ namespace
       make_prm(prm);
       place_block(prm);
       set_entry(prm, "Time/End time", std::to_string(m.release + duration));
+      // a staged analysis: phase 1 glued the block and ran quasi-static
+      set_entry(prm, "Checkpoint/Resume with changed input", "true");
       // INCLINE_SET='Entry/path=value|...' overrides entries of this phase
       // (to see the test fail, e.g. 'Contact/Static friction coefficient=0|
       // Contact/Dynamic friction coefficient=0')

@@ -29,28 +29,105 @@ namespace pfem
     std::string entry;
   };
 
-  /// The line (1-based) of `set <entry> =` inside the nested subsections of
-  /// entry_path ("A/B/Entry") in an input file; 0 if the entry is not set
-  /// there (then its default was used).
-  unsigned int
-    find_entry_line(const std::string &filename, const std::string &entry_path);
-
-  /// The line (1-based) where the nested subsection path ("A/B") opens in
-  /// an input file; 0 if it does not appear.
-  unsigned int
-    find_subsection_line(const std::string &filename, const std::string &path);
-
-  /// An entry set twice in the same subsection of an input file.
-  struct DuplicateEntry
+  /// Where a line of an input came from: the file (an included one, or the
+  /// input itself) and its line there (1-based; 0: nowhere).
+  struct InputOrigin
   {
-    std::string  path; ///< "A/B/Entry"; empty when there is none
-    unsigned int first = 0, second = 0; ///< its lines
+    std::string  file;
+    unsigned int line = 0;
   };
 
-  /// The first entry an input file sets twice in one subsection
-  /// (ParameterHandler would keep the second silently).
-  DuplicateEntry
-    find_duplicate_entry(const std::string &filename);
+  /// The input file cannot be read as a parameter file at all: a directory,
+  /// unreadable, binary or not UTF-8, JSON/XML, or an include that cannot be
+  /// followed. `origin` is the file and line where it was found.
+  class InputFileError : public std::runtime_error
+  {
+  public:
+    InputFileError(const InputOrigin &where, const std::string &reason)
+        : std::runtime_error(reason)
+        , origin(where)
+    {
+    }
+    InputOrigin origin;
+  };
+
+  /**
+   * An input file with its `include` lines expanded, as ParameterHandler
+   * reads it, each line remembering its file and line. An include names a
+   * file relative to the directory of the file that includes it (or an
+   * absolute path); includes nest at most 16 deep and may not form a cycle.
+   * Every file must be UTF-8 text and open and close its own subsections.
+   */
+  class InputFile
+  {
+  public:
+    /// Reads `filename` and what it includes; throws InputFileError.
+    explicit InputFile(const std::string &filename);
+
+    const std::string &
+      name() const
+    {
+      return filename;
+    }
+
+    /// The expanded text (one line per physical line of the files).
+    std::string
+      text() const;
+
+    /// Where the n-th line (1-based) of text() came from.
+    InputOrigin
+      origin(unsigned int expanded_line) const;
+
+    /// Where `set <entry> =` of entry_path ("A/B/Entry") is; line 0 if the
+    /// entry is not set (its default is used).
+    InputOrigin
+      entry(const std::string &entry_path) const;
+
+    /// Where the nested subsection path ("A/B") opens; line 0 if nowhere.
+    InputOrigin
+      subsection(const std::string &path) const;
+
+    /// The first entry set twice in one subsection (ParameterHandler would
+    /// keep the second silently): its path, where first and where again.
+    struct Duplicate
+    {
+      std::string path; ///< empty when there is none
+      InputOrigin first, second;
+    };
+    Duplicate
+      duplicate_entry() const;
+
+    /// The first number in an entry's value that has no double-precision
+    /// value: below the smallest normal number (denormal) or above the
+    /// largest (ParameterHandler's patterns take some, and conversion then
+    /// fails far from the input).
+    struct BadNumber
+    {
+      std::string path; ///< empty when there is none
+      std::string number;
+      InputOrigin where;
+    };
+    BadNumber
+      out_of_range_number() const;
+
+    /// "file, line N" (or just "file" for line 0) for messages.
+    static std::string
+      describe(const InputOrigin &where);
+
+    /// The most deeply nested includes allowed.
+    static constexpr unsigned int max_include_depth = 16;
+
+  private:
+    void
+      read(const std::string        &file,
+           const InputOrigin        &included_from,
+           std::vector<std::string> &stack);
+
+    std::string              filename;
+    std::vector<std::string> lines;   ///< comments stripped, trimmed
+    std::vector<std::string> raw;     ///< as written
+    std::vector<InputOrigin> origins; ///< per line
+  };
 
   /// Parse "a, b[, c]" into a Tensor<1,dim>; throws InputError(entry, ...)
   /// when the count is not dim or a number is malformed.

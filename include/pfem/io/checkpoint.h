@@ -56,6 +56,9 @@ namespace pfem
     /// state (its checkpoint group). A checkpoint resumes only a run with
     /// the same modules.
     std::vector<std::pair<std::string, CheckpointGroup>> modules;
+    /// The fingerprint of the inputs of the run that wrote it
+    /// (CheckpointLayout::inputs); the caller compares.
+    std::string inputs;
   };
 
   /**
@@ -67,6 +70,9 @@ namespace pfem
     std::vector<std::string> body_names;
     unsigned int             n_conditions = 0;
     bool                     remesh       = true;
+    /// run_fingerprint() of the input, stored in the checkpoint (read back
+    /// into RunState::inputs).
+    std::string inputs;
   };
 
   /// Version of the file layout below; bump it when a dataset changes.
@@ -81,7 +87,8 @@ namespace pfem
   /// ParticleFields ("field.<name>", listed in "fields"); the state of each
   /// step module in its own group ("module.<module>.<array>", listed in
   /// "modules"): energies, reactions and released volumes moved there.
-  constexpr int checkpoint_format_version = 4;
+  /// 5: the fingerprint of the run's inputs ("inputs", run_fingerprint()).
+  constexpr int checkpoint_format_version = 5;
 
   /**
    * Write <directory>/checkpoint-<step>.h5 (rank 0 writes, collective

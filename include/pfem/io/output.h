@@ -77,7 +77,8 @@ namespace pfem
 
   /**
    * CSV time series: one header line, one row per call, flushed each time
-   * so that a running simulation can be plotted. Only rank 0 writes.
+   * so that a running simulation can be plotted. Only rank 0 writes; a
+   * failed write (a full disk) throws on every rank, with the path.
    */
   class CsvWriter
   {
@@ -96,8 +97,14 @@ namespace pfem
       write_row(const std::vector<double> &values);
 
   private:
+    void
+      open(const std::vector<std::string> &columns,
+           const long long                 continue_after_step);
+
+    MPI_Comm      comm;
     bool          active;
     std::ofstream out;
+    std::string   filename;
     std::size_t   n_columns;
   };
 } // namespace pfem

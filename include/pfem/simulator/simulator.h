@@ -2,6 +2,7 @@
 #pragma once
 
 #include <pfem/bodies/body.h>
+#include <pfem/core/input.h>
 #include <pfem/core/particle_cloud.h>
 #include <pfem/core/run_summary.h>
 #include <pfem/core/step_module.h>
@@ -23,6 +24,10 @@ namespace pfem
   /// First pass over an input file: Dimension and the list lengths.
   InputLayout
     read_input_layout(const std::string &filename);
+
+  /// The same from an input already read (includes expanded).
+  InputLayout
+    read_input_layout(const InputFile &input);
 
   template <int dim>
   class Simulator

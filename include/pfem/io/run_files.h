@@ -1,0 +1,80 @@
+// What binds an output directory to one run: a lock while the run writes
+// there, the fingerprint of the inputs that define its particles and its
+// output (stored in its checkpoints and in <base>.run), and the move of an
+// earlier run's files out of the way of a fresh run.
+#pragma once
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+#include <vector>
+
+namespace pfem
+{
+  using namespace dealii;
+
+  /**
+   * The entries of an input that a resumed run may set otherwise than the
+   * run that wrote the checkpoint ("A/B/Entry"; "A/" stands for all of
+   * subsection A): the end time and the time step, the solver settings, the
+   * checkpoint and output schedules. Every other entry must be the same.
+   */
+  const std::vector<std::string> &
+    entries_free_at_resume();
+
+  /**
+   * "path = value" lines of every entry of `prm` (set or default), in
+   * ParameterHandler's order, without those of entries_free_at_resume();
+   * each `Mesh file` entry is followed by a line with the hash of the file's
+   * content (relative names are read from input_directory).
+   */
+  std::string
+    run_fingerprint(const ParameterHandler &prm,
+                    const std::string      &input_directory);
+
+  /// The first difference between two fingerprints, as "entry 'X' is 'a'
+  /// there and 'b' in this input"; empty when they are the same.
+  std::string
+    fingerprint_difference(const std::string &theirs, const std::string &ours);
+
+  /**
+   * Holds <directory>/.pfem.lock for the lifetime of the object (rank 0; a
+   * collective constructor): creates the directory, then the lock file with
+   * the host, the process id and the start time. A lock whose process is
+   * gone (same host, no such pid) is stale and taken over; a live one makes
+   * the constructor throw on every rank, naming the owner. Every failure
+   * (a directory that cannot be created) throws on every rank.
+   */
+  class OutputDirectoryLock
+  {
+  public:
+    OutputDirectoryLock(const MPI_Comm comm, const std::string &directory);
+    ~OutputDirectoryLock();
+    OutputDirectoryLock(const OutputDirectoryLock &) = delete;
+    OutputDirectoryLock &
+      operator=(const OutputDirectoryLock &) = delete;
+
+    /// What the constructor had to say (a stale lock taken over), or empty.
+    std::string notice;
+
+  private:
+    std::string lock_file;
+    bool        held = false;
+  };
+
+  /**
+   * For a fresh run (collective): moves the files an earlier run left in
+   * `directory` (<base>.pvd, <base>.csv, <base>.run, <base>_*, checkpoint-*.h5)
+   * into <directory>/<base>.previous/, replacing what an even earlier run
+   * left there, so that the directory never mixes two runs; then writes
+   * <base>.run with this run's fingerprint. Returns a line for the run's
+   * header when the files moved were written by another input (a different
+   * fingerprint), empty otherwise.
+   */
+  std::string
+    move_earlier_run_aside(const MPI_Comm     comm,
+                           const std::string &directory,
+                           const std::string &base,
+                           const std::string &fingerprint);
+} // namespace pfem

@@ -1,0 +1,183 @@
+#include <pfem/bodies/overlap.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace pfem
+{
+  namespace
+  {
+    /// Barycentric coordinates above this count as inside an element.
+    constexpr double inside_tolerance = 1e-6;
+  } // namespace
+
+  template <int dim>
+  Interpenetration<dim>
+    find_interpenetration(
+      const ParticleCloud<dim>                             &cloud,
+      const std::vector<std::array<unsigned int, dim + 1>> &cells)
+  {
+    Interpenetration<dim> result;
+    unsigned int          n_bodies = 0;
+    for (unsigned int p = 0; p < cloud.size(); ++p)
+      n_bodies = std::max(n_bodies, cloud.body[p] + 1);
+    if (n_bodies < 2)
+      return result;
+
+    std::vector<std::vector<unsigned int>> cells_of(n_bodies);
+    for (unsigned int c = 0; c < cells.size(); ++c)
+      cells_of[cloud.body[cells[c][0]]].push_back(c);
+
+    for (unsigned int host = 0; host < n_bodies; ++host)
+      {
+        const auto &mine = cells_of[host];
+        if (mine.empty())
+          continue;
+        // the host's box, a bucket grid of its elements, its surface
+        Point<dim> lo = cloud.position[cells[mine[0]][0]], hi = lo;
+        double     edge = 0.;
+        std::map<std::array<unsigned int, dim>, unsigned int> facet_count;
+        for (const unsigned int c : mine)
+          {
+            for (unsigned int v = 0; v < dim + 1; ++v)
+              {
+                const Point<dim> &x = cloud.position[cells[c][v]];
+                for (unsigned int d = 0; d < dim; ++d)
+                  {
+                    lo[d] = std::min(lo[d], x[d]);
+                    hi[d] = std::max(hi[d], x[d]);
+                  }
+                std::array<unsigned int, dim> f;
+                for (unsigned int w = 0, n = 0; w < dim + 1; ++w)
+                  if (w != v)
+                    f[n++] = cells[c][w];
+                std::sort(f.begin(), f.end());
+                ++facet_count[f];
+              }
+            edge +=
+              cloud.position[cells[c][0]].distance(cloud.position[cells[c][1]]);
+          }
+        edge /= mine.size();
+        std::vector<unsigned int> surface;
+        for (const auto &[f, n] : facet_count)
+          if (n == 1)
+            surface.insert(surface.end(), f.begin(), f.end());
+        std::sort(surface.begin(), surface.end());
+        surface.erase(std::unique(surface.begin(), surface.end()),
+                      surface.end());
+
+        std::array<unsigned int, dim> n_buckets;
+        std::size_t                   total = 1;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            n_buckets[d] =
+              std::max(1u,
+                       std::min(512u,
+                                (unsigned int)((hi[d] - lo[d]) / (2. * edge))));
+            total *= n_buckets[d];
+          }
+        const auto bucket_index = [&](const Point<dim> &x, unsigned int d) {
+          const double t = (x[d] - lo[d]) / std::max(hi[d] - lo[d], 1e-300);
+          return std::min<unsigned int>(
+            n_buckets[d] - 1, (unsigned int)std::max(0., t * n_buckets[d]));
+        };
+        std::vector<std::vector<unsigned int>> buckets(total);
+        for (const unsigned int c : mine)
+          {
+            std::array<unsigned int, dim> a, b;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                a[d] = n_buckets[d];
+                b[d] = 0;
+                for (unsigned int v = 0; v < dim + 1; ++v)
+                  {
+                    const unsigned int i =
+                      bucket_index(cloud.position[cells[c][v]], d);
+                    a[d] = std::min(a[d], i);
+                    b[d] = std::max(b[d], i);
+                  }
+              }
+            if constexpr (dim == 2)
+              {
+                for (unsigned int i = a[0]; i <= b[0]; ++i)
+                  for (unsigned int j = a[1]; j <= b[1]; ++j)
+                    buckets[i + n_buckets[0] * j].push_back(c);
+              }
+            else
+              {
+                for (unsigned int i = a[0]; i <= b[0]; ++i)
+                  for (unsigned int j = a[1]; j <= b[1]; ++j)
+                    for (unsigned int k = a[2]; k <= b[2]; ++k)
+                      buckets[i + n_buckets[0] * (j + n_buckets[1] * k)]
+                        .push_back(c);
+              }
+          }
+
+        for (unsigned int p = 0; p < cloud.size(); ++p)
+          {
+            if (cloud.body[p] == host)
+              continue;
+            const Point<dim> &x       = cloud.position[p];
+            bool              outside = false;
+            for (unsigned int d = 0; d < dim; ++d)
+              outside = outside || x[d] <= lo[d] || x[d] >= hi[d];
+            if (outside)
+              continue;
+            std::size_t index = 0, stride = 1;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                index += stride * bucket_index(x, d);
+                stride *= n_buckets[d];
+              }
+            bool inside = false;
+            for (const unsigned int c : buckets[index])
+              {
+                const Point<dim> &x0 = cloud.position[cells[c][0]];
+                Tensor<2, dim>    J;
+                for (unsigned int v = 1; v < dim + 1; ++v)
+                  for (unsigned int d = 0; d < dim; ++d)
+                    J[d][v - 1] = cloud.position[cells[c][v]][d] - x0[d];
+                if (!(std::abs(determinant(J)) > 0.))
+                  continue;
+                const Tensor<1, dim> lambda = invert(J) * (x - x0);
+                double               rest   = 1.;
+                double               least  = 1.;
+                for (unsigned int d = 0; d < dim; ++d)
+                  {
+                    rest -= lambda[d];
+                    least = std::min(least, lambda[d]);
+                  }
+                least = std::min(least, rest);
+                if (least > inside_tolerance)
+                  {
+                    inside = true;
+                    break;
+                  }
+              }
+            if (!inside)
+              continue;
+            double depth = std::numeric_limits<double>::max();
+            for (const unsigned int s : surface)
+              depth = std::min(depth, x.distance(cloud.position[s]));
+            ++result.n_inside;
+            if (depth > result.depth)
+              {
+                result.depth       = depth;
+                result.point       = x;
+                result.inside_body = cloud.body[p];
+                result.host_body   = host;
+              }
+          }
+      }
+    return result;
+  }
+
+  template Interpenetration<2>
+    find_interpenetration(const ParticleCloud<2> &,
+                          const std::vector<std::array<unsigned int, 3>> &);
+  template Interpenetration<3>
+    find_interpenetration(const ParticleCloud<3> &,
+                          const std::vector<std::array<unsigned int, 4>> &);
+} // namespace pfem

@@ -1,0 +1,362 @@
+#include <pfem/io/run_files.h>
+
+#include <deal.II/base/mpi.templates.h>
+#include <deal.II/base/utilities.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdint>
+#include <cstring>
+#include <ctime>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace pfem
+{
+  namespace
+  {
+    namespace fs = std::filesystem;
+
+    /// FNV-1a, 64 bits, of a file's bytes, in hex; "unreadable" if it
+    /// cannot be read.
+    std::string
+      content_hash(const std::string &file)
+    {
+      std::ifstream in(file, std::ios::binary);
+      if (!in)
+        return "unreadable";
+      std::uint64_t hash = 14695981039346656037ull;
+      char          buffer[1 << 16];
+      while (in.read(buffer, sizeof(buffer)) || in.gcount() > 0)
+        {
+          for (std::streamsize i = 0; i < in.gcount(); ++i)
+            {
+              hash ^= static_cast<unsigned char>(buffer[i]);
+              hash *= 1099511628211ull;
+            }
+          if (!in)
+            break;
+        }
+      std::ostringstream s;
+      s << std::hex << std::setw(16) << std::setfill('0') << hash;
+      return s.str();
+    }
+
+    bool
+      free_at_resume(const std::string &path)
+    {
+      for (const auto &free : entries_free_at_resume())
+        if (free.back() == '/' ? path.rfind(free, 0) == 0 : path == free)
+          return true;
+      return false;
+    }
+
+    /// "path" -> "value" of a fingerprint, and the order of the paths.
+    std::vector<std::pair<std::string, std::string>>
+      parse_fingerprint(const std::string &text)
+    {
+      std::vector<std::pair<std::string, std::string>> entries;
+      std::istringstream                               in(text);
+      std::string                                      line;
+      while (std::getline(in, line))
+        {
+          const auto eq = line.find(" = ");
+          if (eq != std::string::npos)
+            entries.emplace_back(line.substr(0, eq), line.substr(eq + 3));
+        }
+      return entries;
+    }
+
+    std::string
+      host_name()
+    {
+      char name[256] = {};
+      if (gethostname(name, sizeof(name) - 1) != 0)
+        return "unknown";
+      return name;
+    }
+
+    /// The file's "key value" lines.
+    std::map<std::string, std::string>
+      read_keys(const std::string &file)
+    {
+      std::map<std::string, std::string> keys;
+      std::ifstream                      in(file);
+      std::string                        line;
+      while (std::getline(in, line))
+        {
+          const auto space = line.find(' ');
+          if (space != std::string::npos)
+            keys[line.substr(0, space)] = line.substr(space + 1);
+        }
+      return keys;
+    }
+
+    /// A file of an earlier run in an output directory.
+    bool
+      belongs_to_a_run(const std::string &name, const std::string &base)
+    {
+      // temporaries (name.tmp, checkpoint.tmp.h5) are overwritten before
+      // they are read; they are nobody's result
+      const bool temporary =
+        name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0;
+      if (name == base + ".previous" || name == ".pfem.lock" || temporary ||
+          name == "checkpoint.tmp.h5")
+        return false;
+      if (name.rfind(base, 0) == 0 && name.size() > base.size() &&
+          (name[base.size()] == '.' || name[base.size()] == '_'))
+        return true;
+      return name.rfind("checkpoint-", 0) == 0;
+    }
+
+    /// Runs `work` on rank 0; its exception, if any, is thrown on every
+    /// rank. Returns what rank 0's work returned.
+    template <typename Work>
+    std::string
+      on_root_collectively(const MPI_Comm comm, const Work &work)
+    {
+      std::string result, error;
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        try
+          {
+            result = work();
+          }
+        catch (const std::exception &e)
+          {
+            error = e.what();
+          }
+      error = Utilities::MPI::broadcast(comm, error, 0);
+      if (!error.empty())
+        throw std::runtime_error(error);
+      return Utilities::MPI::broadcast(comm, result, 0);
+    }
+  } // namespace
+
+  const std::vector<std::string> &
+    entries_free_at_resume()
+  {
+    static const std::vector<std::string> free = {"Time/End time",
+                                                  "Time/Time step",
+                                                  "Time/Minimum time step",
+                                                  "Newton/",
+                                                  "Checkpoint/",
+                                                  "Output/Directory",
+                                                  "Output/Interval",
+                                                  "Output/Time interval",
+                                                  "Output/Write VTU",
+                                                  "Output/Print timings",
+                                                  "Output/Progress"};
+    return free;
+  }
+
+  std::string
+    run_fingerprint(const ParameterHandler &prm,
+                    const std::string      &input_directory)
+  {
+    std::ostringstream printed;
+    prm.print_parameters(printed, ParameterHandler::ShortPRM);
+    std::istringstream       in(printed.str());
+    std::vector<std::string> path;
+    std::string              line, result;
+    while (std::getline(in, line))
+      {
+        line = Utilities::trim(line);
+        if (line.rfind("subsection ", 0) == 0)
+          path.push_back(Utilities::trim(line.substr(11)));
+        else if (line == "end" && !path.empty())
+          path.pop_back();
+        else if (line.rfind("set ", 0) == 0)
+          {
+            const auto eq = line.find('=');
+            if (eq == std::string::npos)
+              continue;
+            std::string entry;
+            for (const auto &p : path)
+              entry += p + "/";
+            const std::string name = Utilities::trim(line.substr(4, eq - 4));
+            entry += name;
+            if (free_at_resume(entry))
+              continue;
+            const std::string value = Utilities::trim(line.substr(eq + 1));
+            result += entry + " = " + value + "\n";
+            if (name == "Mesh file" && !value.empty())
+              {
+                const std::string file =
+                  value[0] == '/' ? value : input_directory + "/" + value;
+                result += entry + " (content) = " + content_hash(file) + "\n";
+              }
+          }
+      }
+    return result;
+  }
+
+  std::string
+    fingerprint_difference(const std::string &theirs, const std::string &ours)
+  {
+    const auto                         a = parse_fingerprint(theirs);
+    const auto                         b = parse_fingerprint(ours);
+    std::map<std::string, std::string> mine(b.begin(), b.end());
+    std::map<std::string, std::string> other(a.begin(), a.end());
+    const auto shown = [](const std::string &v) { return "'" + v + "'"; };
+    for (const auto &[entry, value] : a)
+      {
+        const auto it = mine.find(entry);
+        if (it == mine.end())
+          return "entry '" + entry + "' is " + shown(value) +
+                 " there and not in this input";
+        if (it->second != value)
+          return "entry '" + entry + "' is " + shown(value) + " there and " +
+                 shown(it->second) + " in this input";
+      }
+    for (const auto &[entry, value] : b)
+      if (other.find(entry) == other.end())
+        return "entry '" + entry + "' is " + shown(value) +
+               " in this input and not there";
+    return "";
+  }
+
+  OutputDirectoryLock::OutputDirectoryLock(const MPI_Comm     comm,
+                                           const std::string &directory)
+      : lock_file(directory + "/.pfem.lock")
+  {
+    notice = on_root_collectively(comm, [&]() -> std::string {
+      std::error_code error;
+      fs::create_directories(directory, error);
+      if (error || !fs::is_directory(directory))
+        throw std::runtime_error(
+          "cannot create the output directory '" + directory +
+          "': " + (error ? error.message() : "a file of that name exists"));
+      std::string said;
+      for (int attempt = 0; attempt < 2; ++attempt)
+        {
+          const int fd =
+            ::open(lock_file.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+          if (fd >= 0)
+            {
+              std::ostringstream content;
+              const std::time_t  now = std::time(nullptr);
+              char               when[64];
+              std::strftime(when,
+                            sizeof(when),
+                            "%Y-%m-%d %H:%M:%S UTC",
+                            std::gmtime(&now));
+              content << "host " << host_name() << "\npid " << getpid()
+                      << "\nstarted " << when << "\n";
+              const std::string text = content.str();
+              const bool        ok =
+                ::write(fd, text.data(), text.size()) == ssize_t(text.size());
+              ::close(fd);
+              if (!ok)
+                {
+                  ::unlink(lock_file.c_str());
+                  throw std::runtime_error("cannot write the lock file '" +
+                                           lock_file +
+                                           "': " + std::strerror(errno));
+                }
+              return said;
+            }
+          if (errno != EEXIST)
+            throw std::runtime_error("cannot create the lock file '" +
+                                     lock_file + "': " + std::strerror(errno));
+          // someone holds it: alive, or a run that was killed?
+          auto              keys = read_keys(lock_file);
+          const std::string host = keys["host"], pid_text = keys["pid"];
+          long              pid = 0;
+          try
+            {
+              pid = std::stol(pid_text);
+            }
+          catch (const std::exception &)
+            {
+              pid = 0;
+            }
+          const bool here  = host == host_name();
+          const bool stale = here && pid > 0 && pid != getpid() &&
+                             ::kill(pid_t(pid), 0) != 0 && errno == ESRCH;
+          if (!stale)
+            throw std::runtime_error(
+              "the output directory '" + directory +
+              "' is in use by another pfem run (process " + pid_text +
+              " on host " + host + ", started " + keys["started"] +
+              "): two runs in one directory would overwrite each other's "
+              "files. Set another Output/Directory, or, if that run is "
+              "gone, delete " +
+              lock_file);
+          said = "took over the stale lock " + lock_file + " of process " +
+                 pid_text + ", which no longer runs";
+          ::unlink(lock_file.c_str());
+        }
+      throw std::runtime_error("cannot take the lock file '" + lock_file + "'");
+    });
+    held   = Utilities::MPI::this_mpi_process(comm) == 0;
+  }
+
+  OutputDirectoryLock::~OutputDirectoryLock()
+  {
+    if (held)
+      ::unlink(lock_file.c_str());
+  }
+
+  std::string
+    move_earlier_run_aside(const MPI_Comm     comm,
+                           const std::string &directory,
+                           const std::string &base,
+                           const std::string &fingerprint)
+  {
+    return on_root_collectively(comm, [&]() -> std::string {
+      const fs::path previous = fs::path(directory) / (base + ".previous");
+      std::vector<fs::path> earlier;
+      std::error_code       error;
+      for (const auto &entry : fs::directory_iterator(directory, error))
+        if (belongs_to_a_run(entry.path().filename().string(), base))
+          earlier.push_back(entry.path());
+      std::string said;
+      if (!earlier.empty())
+        {
+          std::string theirs;
+          {
+            std::ifstream      in(fs::path(directory) / (base + ".run"));
+            std::ostringstream text;
+            text << in.rdbuf();
+            theirs = text.str();
+          }
+          fs::remove_all(previous, error);
+          fs::create_directory(previous, error);
+          if (error)
+            throw std::runtime_error(
+              "cannot create '" + previous.string() +
+              "' for the files of the earlier run: " + error.message());
+          for (const auto &file : earlier)
+            {
+              fs::rename(file, previous / file.filename(), error);
+              if (error)
+                throw std::runtime_error("cannot move '" + file.string() +
+                                         "' to '" + previous.string() +
+                                         "': " + error.message());
+            }
+          if (theirs != fingerprint)
+            said =
+              "moved the " + std::to_string(earlier.size()) +
+              " files of an earlier run with another input (" +
+              (theirs.empty() ? std::string("not recorded") :
+                                fingerprint_difference(theirs, fingerprint)) +
+              ") to " + previous.string() + "/";
+        }
+      // this run's inputs, beside its outputs
+      const std::string run_file = directory + "/" + base + ".run";
+      std::ofstream     out(run_file);
+      out << fingerprint;
+      out.close();
+      if (!out)
+        throw std::runtime_error("cannot write '" + run_file +
+                                 "': " + std::strerror(errno));
+      return said;
+    });
+  }
+} // namespace pfem
