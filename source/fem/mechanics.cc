@@ -447,7 +447,10 @@ namespace pfem
       std::vector<unsigned int>            component, node;
 
       // the iterate and what its assembly gave
-      Vector<double>                       du, full_residual;
+      Vector<double> du, full_residual;
+      /// The boundary condition whose reaction each DoF counts in (-1:
+      /// not constrained).
+      std::vector<int>                     reaction_owner;
       std::vector<MaterialPointState<dim>> new_states;
       std::vector<SymmetricTensor<2, dim>> strain_increment;
       double kinetic = 0., strain = 0., pe = 0., mass = 0.;
@@ -504,6 +507,7 @@ namespace pfem
       StepSystem<dim>::setup_conditions()
     {
       s.prescribed.assign(n_dofs, false);
+      reaction_owner.assign(n_dofs, -1);
       s.prescribed_value.assign(n_dofs, 0.);
       s.loads.reinit(n_dofs);
       loads_old.reinit(n_dofs);
@@ -551,6 +555,9 @@ namespace pfem
                           target = 0.; // prescribed acceleration: zero
                         s.prescribed[dof]       = true;
                         s.prescribed_value[dof] = target;
+                        // the condition whose value the DoF takes (the
+                        // last that constrains it) owns its reaction
+                        reaction_owner[dof] = b;
                       }
                 }
             }
@@ -922,12 +929,15 @@ namespace pfem
           for (unsigned int i = 0; i < dim * (dim + 1); ++i)
             {
               const auto row = dofs[i];
-              if (!space.locally_owned_dofs.is_element(row) ||
-                  s.prescribed[row])
+              if (!space.locally_owned_dofs.is_element(row))
                 continue;
               const double R = r.force[i / dim][i % dim];
-              s.rhs[row] -= R;
+              // a constrained particle's contact force is part of what its
+              // constraint exerts (the reaction), not of the system
               full_residual[row] += R;
+              if (s.prescribed[row])
+                continue;
+              s.rhs[row] -= R;
               // (the initial state solves with the mass matrix alone)
               if (with_matrix && !kind.initial)
                 for (unsigned int j = 0; j < dim * (dim + 1); ++j)
@@ -1117,12 +1127,16 @@ namespace pfem
                                                  result.acceleration[p]);
               }
           }
-      for (unsigned int b = 0; b < conditions.size(); ++b)
-        for (unsigned int p = 0; p < cloud.size(); ++p)
-          if (in_mesh(p) && in_set[b][p])
-            for (unsigned int d = 0; d < dim; ++d)
-              result.reactions[b][d] +=
-                full_residual[space.particle_dofs[p][d]];
+      // each constrained DoF counted once, for the condition that owns it:
+      // the total force the constraints exert (contact included)
+      for (unsigned int p = 0; p < cloud.size(); ++p)
+        if (in_mesh(p))
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const auto dof = space.particle_dofs[p][d];
+              if (reaction_owner[dof] >= 0)
+                result.reactions[reaction_owner[dof]][d] += full_residual[dof];
+            }
       double power = 0., work = 0.;
       for (unsigned int p = 0; p < cloud.size(); ++p)
         if (in_mesh(p))
