@@ -19,13 +19,18 @@ namespace pfem
 {
   template <int dim>
   double
-    von_mises(const SymmetricTensor<2, dim> &s)
+    von_mises(const SymmetricTensor<2, dim> &s, const double s_zz)
   {
     if constexpr (dim == 2)
-      return std::sqrt(s[0][0] * s[0][0] - s[0][0] * s[1][1] +
-                       s[1][1] * s[1][1] + 3. * s[0][1] * s[0][1]);
+      {
+        const double a = s[0][0] - s[1][1], b = s[1][1] - s_zz,
+                     c = s_zz - s[0][0];
+        return std::sqrt(0.5 * (a * a + b * b + c * c) +
+                         3. * s[0][1] * s[0][1]);
+      }
     else
       {
+        (void)s_zz;
         const SymmetricTensor<2, dim> d = deviator(s);
         return std::sqrt(1.5 * (d * d));
       }
@@ -105,22 +110,32 @@ namespace pfem
       vector("velocity", cloud.velocity);
       vector("acceleration", cloud.acceleration);
       vector("normal", cloud.normal);
-      arrays.push_back(
-        {"stress",
-         "Float64",
-         9,
-         [&cloud](std::ostream &out, const unsigned int p) {
-           for (unsigned int i = 0; i < 3; ++i)
-             for (unsigned int j = 0; j < 3; ++j)
-               out << ((i < dim && j < dim) ? cloud.stress[p][i][j] : 0.)
-                   << ' ';
-           out << '\n';
-         }});
-      scalar("von_mises", "Float64", [&cloud](unsigned int p) {
-        return von_mises(cloud.stress[p]);
+      // plane strain: sigma_zz (the "plane strain stress" module's field)
+      const std::vector<double> *szz =
+        (dim == 2 && cloud.fields.has("stress_zz")) ?
+          &cloud.fields.template get<double>("stress_zz") :
+          nullptr;
+      const auto zz = [szz](const unsigned int p) {
+        return szz != nullptr ? (*szz)[p] : 0.;
+      };
+      arrays.push_back({"stress",
+                        "Float64",
+                        9,
+                        [&cloud, zz](std::ostream &out, const unsigned int p) {
+                          for (unsigned int i = 0; i < 3; ++i)
+                            for (unsigned int j = 0; j < 3; ++j)
+                              out << ((i < dim && j < dim) ?
+                                        cloud.stress[p][i][j] :
+                                      (i == 2 && j == 2) ? zz(p) :
+                                                           0.)
+                                  << ' ';
+                          out << '\n';
+                        }});
+      scalar("von_mises", "Float64", [&cloud, zz](unsigned int p) {
+        return von_mises(cloud.stress[p], zz(p));
       });
-      scalar("pressure", "Float64", [&cloud](unsigned int p) {
-        return -trace(cloud.stress[p]) / dim;
+      scalar("pressure", "Float64", [&cloud, zz](unsigned int p) {
+        return -(trace(cloud.stress[p]) + zz(p)) / 3.;
       });
       scalar("body", "Int32", [&cloud](unsigned int p) {
         return cloud.body[p];
@@ -497,7 +512,7 @@ namespace pfem
   template class VtuWriter<2>;
   template class VtuWriter<3>;
   template double
-    von_mises(const SymmetricTensor<2, 2> &);
+    von_mises(const SymmetricTensor<2, 2> &, const double);
   template double
-    von_mises(const SymmetricTensor<2, 3> &);
+    von_mises(const SymmetricTensor<2, 3> &, const double);
 } // namespace pfem

@@ -107,6 +107,17 @@ namespace pfem
   }
 
   template <int dim>
+  double
+    NeoHookean<dim>::out_of_plane_stress(const SymmetricTensor<2, dim> &,
+                                         const Tensor<2, dim> &F) const
+  {
+    const double J = determinant(F);
+    if (!(J > 0.))
+      throw_inverted("det F", J);
+    return lambda * std::log(J) / J;
+  }
+
+  template <int dim>
   std::string
     NeoHookean<dim>::name() const
   {

@@ -69,11 +69,12 @@ namespace pfem
     std::vector<std::pair<double, std::string>> records;
   };
 
-  /// von Mises equivalent stress; in 2D of the in-plane components
-  /// (sigma_zz, unknown in plane strain, taken as zero).
+  /// von Mises equivalent stress sqrt(3/2 s:s), s the deviator; in 2D with
+  /// the out-of-plane stress s_zz (plane strain: the "plane_strain"
+  /// module's stress_zz; 0 gives the plane-stress value). Unused in 3D.
   template <int dim>
   double
-    von_mises(const SymmetricTensor<2, dim> &s);
+    von_mises(const SymmetricTensor<2, dim> &s, const double s_zz = 0.);
 
   /**
    * CSV time series: one header line, one row per call, flushed each time

@@ -144,6 +144,22 @@ namespace pfem
     virtual std::string
       name() const = 0;
 
+    /**
+     * Plane strain (2D, eps_zz = 0): the out-of-plane stress sigma_zz of a
+     * state with in-plane Cauchy stress `stress` and deformation gradient
+     * F, Pa. This default, nu (sigma_xx + sigma_yy), is exact for isotropic
+     * linear elasticity and for a scalar damage of it (both parts scale by
+     * 1 - d), and holds to first order in the strain for the incremental
+     * (updated-Lagrangian) linear law. The Neo-Hookean law overrides it.
+     */
+    virtual double
+      out_of_plane_stress(const SymmetricTensor<2, dim> &stress,
+                          const Tensor<2, dim>          &F) const
+    {
+      (void)F;
+      return props.poisson_ratio * (stress[0][0] + stress[1][1]);
+    }
+
     /// True for the laws that carry damage in the InternalVariable slots
     /// (their particles are released at Release damage, §4.3).
     virtual bool

@@ -48,6 +48,12 @@ namespace pfem
     std::string
       name() const override;
 
+    /// sigma_zz = lambda ln J / J with F_zz = 1 (the zz part of
+    /// (mu (b - I) + lambda ln J I) / J, b_zz = 1).
+    double
+      out_of_plane_stress(const SymmetricTensor<2, dim> &stress,
+                          const Tensor<2, dim>          &F) const override;
+
   private:
     const double lambda;
     const double mu;
