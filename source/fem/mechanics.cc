@@ -24,11 +24,23 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 namespace pfem
 {
+  namespace
+  {
+    /// The round-off floor of the Newton residual and of its correction,
+    /// in units of eps times their scale: the sum over the elements of a
+    /// node and the solve's own error fit well within it (measured: the
+    /// residual of a converged linear step sits at 1-30 eps of the element
+    /// forces).
+    constexpr double round_off_margin = 1e3;
+  } // namespace
+
   void
     TimeIntegrationParameters::declare_parameters(ParameterHandler &prm)
   {
@@ -85,7 +97,13 @@ namespace pfem
                       Patterns::Double(0.),
                       "Converged when |residual| <= this * reference, the "
                       "reference being the larger of the first residual of "
-                      "the step and the norm of the external forces.");
+                      "the step and the norm of the external forces, or "
+                      "when the residual reaches its round-off floor, 1e3 "
+                      "eps times the norm of the element forces before "
+                      "they cancel (a stiff body under a small load, a "
+                      "body at rest, a fine mesh), or the correction is "
+                      "1e3 eps of the step's displacement. So the test "
+                      "holds at any scale of E and the loads.");
     prm.declare_entry("Displacement tolerance",
                       "1e-8",
                       Patterns::Double(0.),
@@ -460,6 +478,10 @@ namespace pfem
       unsigned int              contact_changes = 0;
       double                    contact_energy  = 0.;
       double                    correction      = 0.;
+      /// Sum of the squares of the element force contributions to the free
+      /// DoFs at the last assembly (this rank's): their magnitude before
+      /// they cancel in the assembled residual.
+      double force_scale = 0.;
     };
 
     // ---- geometry of the configuration at t (fixed during Newton) ----
@@ -772,6 +794,7 @@ namespace pfem
         s.matrix = 0.;
       s.rhs         = 0.;
       full_residual = 0.;
+      force_scale   = 0.;
       kinetic = strain = pe = mass   = 0.;
       constexpr unsigned int n_nodes = dim + 1;
       const unsigned int     n_local = dim * n_nodes;
@@ -827,6 +850,9 @@ namespace pfem
             }
           cell.F      = Tensor<2, dim>(unit_symmetric_tensor<dim>()) + grad_du;
           cell.grad_v = grad_v;
+          // the digits of a small step strain (MaterialPointState)
+          old_with_size[c].step_gradient     = grad_du;
+          old_with_size[c].has_step_gradient = true;
           if (!(determinant(cell.F) > 0.))
             {
               ok        = false;
@@ -854,6 +880,8 @@ namespace pfem
             {
               cell_rhs(i) = -out.residual[i];
               full_residual[dofs[i]] += out.residual[i];
+              if (!s.prescribed[dofs[i]])
+                force_scale += out.residual[i] * out.residual[i];
             }
           mass += cell.density * cell.volume;
           kinetic += out.kinetic_energy;
@@ -1013,7 +1041,7 @@ namespace pfem
       const double external_norm = std::sqrt(Utilities::MPI::sum(local, comm));
 
       std::string  why;
-      double       reference = 0.;
+      double       reference = 0., floor = 0.;
       bool         converged = false;
       unsigned int it        = 0;
       for (; it <= newton.max_iterations; ++it)
@@ -1029,6 +1057,13 @@ namespace pfem
           if (it == 0)
             reference = std::max(residual, external_norm);
           const double tol = newton.residual_tolerance * reference;
+          // The residual cannot fall below the round-off of summing the
+          // element forces: about eps times their magnitude (times a
+          // margin for the sum over the elements of a node and the linear
+          // solve). A body at rest, a stiff body under a small load or a
+          // fine mesh reach it before the relative tolerance.
+          floor = round_off_margin * std::numeric_limits<double>::epsilon() *
+                  std::sqrt(Utilities::MPI::sum(force_scale, comm));
           if (contact_changes > 0 && it > 0)
             ++result.active_set_iterations;
           // Box 4 step 5h: the contact active set must be stable, unless
@@ -1036,11 +1071,19 @@ namespace pfem
           const bool active_set_ok =
             contact_changes == 0 || it == 0 ||
             result.active_set_iterations >= active_set_iterations;
-          if (!kind.initial && residual <= tol && active_set_ok)
+          // a correction at machine precision: nothing left to gain
+          const bool correction_at_round_off =
+            it > 0 && correction <= round_off_margin *
+                                      std::numeric_limits<double>::epsilon() *
+                                      du.l2_norm();
+          if (!kind.initial &&
+              (residual <= std::max(tol, floor) || correction_at_round_off) &&
+              active_set_ok)
             {
               result.active_set_changes  = (it == 0) ? 0 : contact_changes;
               result.active_set_unstable = (it > 0 && contact_changes > 0);
-              if (it == 0 || residual <= 1e-3 * tol ||
+              if (it == 0 || residual <= std::max(1e-3 * tol, floor) ||
+                  correction_at_round_off ||
                   correction <= newton.displacement_tolerance * du.l2_norm())
                 {
                   converged = true;
@@ -1049,11 +1092,22 @@ namespace pfem
             }
           if (it == newton.max_iterations)
             {
-              why = "Newton did not converge in " +
-                    std::to_string(newton.max_iterations) +
-                    " iterations (relative residual " +
-                    std::to_string(residual / std::max(reference, 1e-300)) +
-                    ")";
+              std::ostringstream message;
+              message << std::setprecision(3) << "Newton did not converge in "
+                      << newton.max_iterations << " iterations: the residual "
+                      << residual << " is "
+                      << residual / std::max(std::max(tol, floor), 1e-300)
+                      << " times its tolerance " << std::max(tol, floor) << " ("
+                      << (floor > tol ? "the round-off floor; relative "
+                                        "tolerance " :
+                                        "relative tolerance x reference; "
+                                        "round-off floor ")
+                      << (floor > tol ? tol : floor)
+                      << "), the last correction "
+                      << correction / std::max(du.l2_norm(), 1e-300)
+                      << " of the step's displacement (tolerance "
+                      << newton.displacement_tolerance << ")";
+              why = message.str();
               break;
             }
           if (it > 0 && residual > 1e6 * reference)

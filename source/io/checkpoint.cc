@@ -457,13 +457,16 @@ namespace pfem
                                      size_t size,
                                      H5FD_file_image_op_t,
                                      void *udata) -> void * {
-          auto &sizes = static_cast<ImageCapture *>(udata)->sizes;
-          void *p     = std::realloc(ptr, size);
+          auto      &sizes = static_cast<ImageCapture *>(udata)->sizes;
+          const auto it    = sizes.find(ptr);
+          const auto old   = it != sizes.end() ? it->second : std::size_t(0);
+          if (it != sizes.end())
+            sizes.erase(it);
+          void *p = std::realloc(ptr, size);
           if (p)
-            {
-              sizes.erase(ptr);
-              sizes[p] = size;
-            }
+            sizes[p] = size;
+          else if (ptr != nullptr)
+            sizes[ptr] = old; // realloc failed: the old buffer stays
           return p;
         };
         callbacks.image_free =

@@ -39,8 +39,14 @@ namespace pfem
     // Green-Lagrange strain of the step relative to the configuration at t;
     // zero for a rigid rotation, which is what makes the law objective.
     const SymmetricTensor<2, dim> I = unit_symmetric_tensor<dim>();
+    // From the displacement gradient H = f - I when the mechanics gives
+    // it: 0.5 (f^T f - I) = sym H + H^T H / 2, without the cancellation of
+    // f^T f - I.
+    const Tensor<2, dim>          H = old_state.has_step_gradient ?
+                                        old_state.step_gradient :
+                                        f - Tensor<2, dim>(unit_symmetric_tensor<dim>());
     const SymmetricTensor<2, dim> E_rel =
-      0.5 * (symmetrize(transpose(f) * f) - I);
+      symmetrize(H) + 0.5 * symmetrize(transpose(H) * H);
 
     // Second Piola-Kirchhoff stress relative to t: at f = I it is sigma_t
     // (Cauchy and PK2 coincide on their own reference), Eq. (5) with d = 0

@@ -100,6 +100,14 @@ namespace pfem
     /// keeps its damage of t (no growth). Set by the mechanics before each
     /// evaluation; not stored on particles.
     bool freeze_damage = false;
+    /// grad_{x_t}(Delta u) of the step (f = I + it), when the mechanics has
+    /// set it before the evaluation (has_step_gradient; not stored on
+    /// particles). The incremental law forms the step's strain
+    /// sym(H) + H^T H / 2 from it: f - I has lost the digits of a small
+    /// strain (of a strain of 1e-12 it keeps 4 of 16), and the residual of a
+    /// stiff body would stall there, far above the Newton tolerance.
+    Tensor<2, dim> step_gradient;
+    bool           has_step_gradient = false;
   };
 
   /// Characteristic length of a simplex of volume V: sqrt(2 V) in 2D,
