@@ -181,3 +181,113 @@ namespace pfem
     find_interpenetration(const ParticleCloud<3> &,
                           const std::vector<std::array<unsigned int, 4>> &);
 } // namespace pfem
+
+#include <pfem/bodies/body.h>
+
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/lapack_full_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <sstream>
+
+namespace pfem
+{
+  template <int dim>
+  std::string
+    free_rigid_motion(const ParticleCloud<dim>                  &cloud,
+                      const std::vector<BoundaryCondition<dim>> &conditions,
+                      const unsigned int                         body)
+  {
+    constexpr unsigned int n_rotations = dim == 2 ? 1 : 3;
+    constexpr unsigned int n_modes     = dim + n_rotations;
+    // centroid and size of the body: rotations in units of its size
+    Point<dim>   centre;
+    unsigned int n = 0;
+    for (unsigned int p = 0; p < cloud.size(); ++p)
+      if (cloud.body[p] == body)
+        {
+          centre += cloud.position[p];
+          ++n;
+        }
+    if (n == 0)
+      return "";
+    centre /= n;
+    double size = 0.;
+    for (unsigned int p = 0; p < cloud.size(); ++p)
+      if (cloud.body[p] == body)
+        size = std::max(size, cloud.position[p].distance(centre));
+    size = std::max(size, 1e-300);
+
+    LAPACKFullMatrix<double> gram(n_modes, n_modes);
+    for (unsigned int p = 0; p < cloud.size(); ++p)
+      {
+        if (cloud.body[p] != body)
+          continue;
+        std::array<bool, dim> held{};
+        for (const auto &c : conditions)
+          if (c.is_constraint() && c.selects(cloud, p))
+            for (unsigned int d = 0; d < dim; ++d)
+              held[d] = held[d] || c.components[d];
+        const Tensor<1, dim> r = (cloud.position[p] - centre) / size;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            if (!held[d])
+              continue;
+            // component d of every mode at p
+            std::array<double, n_modes> row{};
+            row[d] = 1.;
+            if constexpr (dim == 2)
+              row[2] = d == 0 ? -r[1] : r[0];
+            else
+              for (unsigned int k = 0; k < 3; ++k)
+                {
+                  // (e_k x r)_d
+                  Tensor<1, 3> e;
+                  e[k]       = 1.;
+                  row[3 + k] = cross_product_3d(e, Tensor<1, 3>(r))[d];
+                }
+            for (unsigned int a = 0; a < n_modes; ++a)
+              for (unsigned int b = 0; b < n_modes; ++b)
+                gram(a, b) += row[a] * row[b];
+          }
+      }
+    double largest = 0.;
+    for (unsigned int a = 0; a < n_modes; ++a)
+      largest = std::max(largest, gram(a, a));
+    if (largest == 0.)
+      return "every rigid-body motion (it has no constrained particle)";
+    gram.set_property(LAPACKSupport::symmetric);
+    Vector<double>     values;
+    FullMatrix<double> vectors;
+    gram.compute_eigenvalues_symmetric(
+      -1., 2. * n_modes * largest * n, 0., values, vectors);
+    for (unsigned int k = 0; k < values.size(); ++k)
+      if (values[k] <= 1e-10 * largest)
+        {
+          // name the mode by its largest part
+          unsigned int big = 0;
+          for (unsigned int a = 1; a < n_modes; ++a)
+            if (std::abs(vectors(a, k)) > std::abs(vectors(big, k)))
+              big = a;
+          std::ostringstream s;
+          const char        *axis[] = {"x", "y", "z"};
+          if (big < dim)
+            s << "a translation along " << axis[big];
+          else
+            s << "a rotation about "
+              << (dim == 2 ? std::string("z") : axis[big - dim])
+              << " (about its centroid (" << centre << "))";
+          return s.str();
+        }
+    return "";
+  }
+
+  template std::string
+    free_rigid_motion(const ParticleCloud<2> &,
+                      const std::vector<BoundaryCondition<2>> &,
+                      unsigned int);
+  template std::string
+    free_rigid_motion(const ParticleCloud<3> &,
+                      const std::vector<BoundaryCondition<3>> &,
+                      unsigned int);
+} // namespace pfem

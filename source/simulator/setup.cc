@@ -399,6 +399,26 @@ namespace pfem
                              "/Region",
                            "the region selects no particle");
       }
+
+    // Quasi-static: a body that nothing holds makes the system singular
+    // (Newton would fail and the step be cut to the minimum time step). A
+    // body that may touch another is left alone: contact may hold it.
+    const bool contact_may_hold =
+      m.contact_parameters.enabled && m.bodies.size() > 1;
+    if (m.time_parameters.quasi_static && !contact_may_hold)
+      for (unsigned int b = 0; b < m.bodies.size(); ++b)
+        {
+          const std::string free = free_rigid_motion(cloud, m.conditions, b);
+          if (!free.empty())
+            throw InputError(
+              "Time integration/Quasi-static",
+              "body '" + m.bodies[b].name +
+                "' is not held: its constraints leave " + free +
+                " free, and a quasi-static system with a free rigid-body "
+                "motion is singular. Add a support (a fixed, displacement, "
+                "velocity or rigid motion condition on enough of its "
+                "particles) or run dynamic (Quasi-static = false)");
+        }
   }
 
 #define PFEM_INSTANTIATE(d)                                               \

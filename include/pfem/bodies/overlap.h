@@ -6,6 +6,7 @@
 #include <pfem/core/particle_cloud.h>
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace pfem
@@ -32,4 +33,26 @@ namespace pfem
     find_interpenetration(
       const ParticleCloud<dim>                             &cloud,
       const std::vector<std::array<unsigned int, dim + 1>> &cells);
+} // namespace pfem
+
+namespace pfem
+{
+  template <int dim>
+  struct BoundaryCondition;
+
+  /**
+   * A rigid-body motion of `body` that its constraints leave free: the
+   * displacement modes (dim translations, dim (dim - 1) / 2 rotations about
+   * its centroid) are evaluated at every constrained component of its
+   * particles; a mode with a zero there (a zero eigenvalue of their Gram
+   * matrix, relative 1e-10 of the largest) is free, and a quasi-static
+   * system with it is singular. Returns its description ("a translation
+   * along (1, 0)", "a rotation about z") or an empty string when the body
+   * is held.
+   */
+  template <int dim>
+  std::string
+    free_rigid_motion(const ParticleCloud<dim>                  &cloud,
+                      const std::vector<BoundaryCondition<dim>> &conditions,
+                      const unsigned int                         body);
 } // namespace pfem
