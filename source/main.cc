@@ -5,7 +5,8 @@
 // strictly, and runs Simulator<2> or Simulator<3>. Any error in the input
 // stops the run before any computation with the file, the line, the entry
 // and the reason, and exit status 2; a failure during the run exits with 1.
-// SIGTERM / SIGINT write a checkpoint and exit with 3; --resume continues
+// SIGTERM / SIGINT / SIGUSR1 / SIGUSR2 write a checkpoint and exit with 3
+// (under mpirun: SIGUSR1, which mpirun forwards); --resume continues
 // from the newest checkpoint in the output directory.
 #include <pfem/core/input.h>
 #include <pfem/core/step_module.h>

@@ -1047,6 +1047,10 @@ namespace pfem
     action.sa_flags = SA_RESTART; // let interrupted I/O calls continue
     sigaction(SIGTERM, &action, nullptr);
     sigaction(SIGINT, &action, nullptr);
+    // mpirun forwards SIGUSR1 / SIGUSR2 to the ranks and then exits with
+    // their status (3); SIGTERM it answers by killing the job (status 1)
+    sigaction(SIGUSR1, &action, nullptr);
+    sigaction(SIGUSR2, &action, nullptr);
   }
 
   int

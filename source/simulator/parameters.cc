@@ -147,8 +147,10 @@ namespace pfem
                         "this many steps, and at the end of the run; 0: "
                         "off. The two newest checkpoints are kept. "
                         "'pfem input.prm --resume' continues from the "
-                        "newest. SIGTERM / SIGINT always write one and "
-                        "stop (exit status 3).");
+                        "newest. SIGTERM / SIGINT / SIGUSR1 / SIGUSR2 "
+                        "always write one and stop (exit status 3); under "
+                        "mpirun send SIGUSR1, which mpirun forwards "
+                        "(doc/checkpoint.md).");
       prm.declare_entry("Wall time interval",
                         "0",
                         Patterns::Double(0.),

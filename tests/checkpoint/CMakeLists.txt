@@ -5,7 +5,7 @@
 set(_cases exact_1 exact_2 ranks_2_1 ranks_1_2 truncated corrupt incompatible
   no_checkpoint leftover_tmp mid_run_cuts mid_run_plain_fem
   wall_time signal excavation_1 excavation_2 another_run staged end_before
-  smaller_step)
+  smaller_step signal_mpi)
 foreach(_case ${_cases})
   set(_extra)
   set(_prm restart_2d.prm)
@@ -18,7 +18,7 @@ foreach(_case ${_cases})
   elseif(_case MATCHES "^excavation")
     set(_prm pick_groove_2d.prm)
     set(_extra -DEND=0.05 -DHALF=0.02 -DLAST_STEP=20)
-  elseif(_case STREQUAL "signal")
+  elseif(_case STREQUAL "signal" OR _case STREQUAL "signal_mpi")
     # long enough (100 steps) that the signal arrives during the run
     set(_extra -DEND=0.5)
   endif()

@@ -50,6 +50,7 @@
 #                      newest (steps 9 and 10) are kept.
 #   signal             SIGTERM during the run: a checkpoint, exit status 3,
 #                      and the resumed run ends as the uninterrupted one.
+#   signal_mpi         the same on 2 ranks, with SIGUSR1 sent to mpirun.
 #   excavation_1, excavation_2  on 1 (2) ranks, pick_groove_2d.prm
 #                      (LAST_STEP steps): the run stops where particles
 #                      are flagged for removal (the wear and excavation
@@ -402,6 +403,32 @@ elseif(CASE STREQUAL "signal")
       "stdout:\n${_out}")
   endif()
   run_pfem(part 0 full --resume)
+  expect_rc(part 0)
+  check_equivalence(TRUE 100)
+elseif(CASE STREQUAL "signal_mpi")
+  # Under mpirun: SIGUSR1 to mpirun, which forwards it to the ranks and
+  # exits with their status (SIGTERM makes Open MPI's mpirun abort the job
+  # with status 1 although the ranks checkpoint): exit 3, and the resumed
+  # run (on 2 ranks) ends as the uninterrupted one.
+  make_input(full ${END})
+  run_pfem(full 2 full)
+  expect_rc(full 0)
+  file(MAKE_DIRECTORY ${WORKDIR}/part)
+  execute_process(COMMAND sh -c
+    "'${MPIEXEC}' -np 2 '${PFEM}' '${WORKDIR}/full.prm' > stdout.txt 2> stderr.txt & pid=$!
+     n=0
+     while [ $(cat results/solution.csv 2>/dev/null | wc -l) -lt 3 ]; do
+       sleep 0.05; n=$((n+1)); [ $n -gt 600 ] && break
+     done
+     kill -USR1 $pid; wait $pid; echo $?"
+    WORKING_DIRECTORY ${WORKDIR}/part OUTPUT_VARIABLE _rc TIMEOUT 60)
+  string(STRIP "${_rc}" _rc)
+  file(READ ${WORKDIR}/part/stdout.txt _out)
+  if(NOT _rc STREQUAL "3" OR NOT _out MATCHES "pfem: stopped by signal 10")
+    message(FATAL_ERROR "SIGUSR1 to mpirun: exit status '${_rc}', expected "
+      "3; stdout:\n${_out}")
+  endif()
+  run_pfem(part 2 full --resume)
   expect_rc(part 0)
   check_equivalence(TRUE 100)
 else()
