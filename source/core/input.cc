@@ -96,6 +96,30 @@ namespace pfem
         }
       return lines.size();
     }
+
+    /// Walk the `set` lines: visit(index, "A/B/Entry", value text) for each
+    /// in order until it returns true; returns that index, or lines.size().
+    template <typename Visit>
+    std::size_t
+      find_set_line(const std::vector<std::string> &lines, const Visit &visit)
+    {
+      std::size_t index = 0;
+      return find_line(lines,
+                       [&](const std::vector<std::string> &current,
+                           const std::string              &line) {
+                         const std::size_t i = index++;
+                         if (line.rfind("set ", 0) != 0)
+                           return false;
+                         const auto eq = line.find('=');
+                         if (eq == std::string::npos)
+                           return false;
+                         std::string path;
+                         for (const auto &s : current)
+                           path += s + "/";
+                         path += trim(line.substr(4, eq - 4));
+                         return visit(i, path, line.substr(eq + 1));
+                       });
+    }
   } // namespace
 
   InputFile::InputFile(const std::string &name)
@@ -223,20 +247,15 @@ namespace pfem
   InputOrigin
     InputFile::entry(const std::string &path) const
   {
-    const std::vector<std::string> wanted = split_path(path);
-    if (wanted.empty())
-      return InputOrigin{filename, 0};
-    const std::size_t i = find_line(
-      lines,
-      [&](const std::vector<std::string> &current, const std::string &line) {
-        if (line.rfind("set ", 0) != 0 || current.size() + 1 != wanted.size() ||
-            !std::equal(current.begin(), current.end(), wanted.begin()))
-          return false;
-        const auto eq = line.find('=');
-        return eq != std::string::npos &&
-               trim(line.substr(4, eq - 4)) == wanted.back();
+    std::string wanted;
+    for (const auto &part : split_path(path))
+      wanted += (wanted.empty() ? "" : "/") + part;
+    const std::size_t i = find_set_line(
+      lines, [&](std::size_t, const std::string &p, const std::string &) {
+        return p == wanted;
       });
-    return i < lines.size() ? origins[i] : InputOrigin{filename, 0};
+    return (!wanted.empty() && i < lines.size()) ? origins[i] :
+                                                   InputOrigin{filename, 0};
   }
 
   InputOrigin
@@ -257,72 +276,49 @@ namespace pfem
   {
     std::map<std::string, std::size_t> first_index;
     Duplicate                          found;
-    std::size_t                        index = 0;
-    find_line(lines,
-              [&](const std::vector<std::string> &current,
-                  const std::string              &line) {
-                const std::size_t i = index++;
-                if (line.rfind("set ", 0) != 0)
-                  return false;
-                const auto eq = line.find('=');
-                if (eq == std::string::npos)
-                  return false;
-                std::string path;
-                for (const auto &s : current)
-                  path += s + "/";
-                path += trim(line.substr(4, eq - 4));
-                const auto it = first_index.find(path);
-                if (it == first_index.end())
-                  {
-                    first_index[path] = i;
-                    return false;
-                  }
-                found.path   = path;
-                found.first  = origins[it->second];
-                found.second = origins[i];
-                return true;
-              });
+    find_set_line(lines,
+                  [&](const std::size_t  i,
+                      const std::string &path,
+                      const std::string &) {
+                    const auto [it, first] = first_index.emplace(path, i);
+                    if (first)
+                      return false;
+                    found.path   = path;
+                    found.first  = origins[it->second];
+                    found.second = origins[i];
+                    return true;
+                  });
     return found;
   }
 
   InputFile::BadNumber
     InputFile::out_of_range_number() const
   {
-    BadNumber   found;
-    std::size_t index = 0;
-    find_line(lines,
-              [&](const std::vector<std::string> &current,
-                  const std::string              &line) {
-                const std::size_t i = index++;
-                if (line.rfind("set ", 0) != 0)
-                  return false;
-                const auto eq = line.find('=');
-                if (eq == std::string::npos)
-                  return false;
-                std::string value = line.substr(eq + 1);
-                for (char &c : value)
-                  if (c == ',' || c == '(' || c == ')' || c == ';' || c == '\t')
-                    c = ' ';
-                std::istringstream tokens(value);
-                std::string        token;
-                while (tokens >> token)
-                  {
-                    if (token.find_first_of("0123456789") == std::string::npos)
-                      continue;
-                    errno     = 0;
-                    char *end = nullptr;
-                    std::strtod(token.c_str(), &end);
-                    if (end != token.c_str() + token.size() || errno != ERANGE)
-                      continue;
-                    for (const auto &s : current)
-                      found.path += s + "/";
-                    found.path += trim(line.substr(4, eq - 4));
-                    found.number = token;
-                    found.where  = origins[i];
-                    return true;
-                  }
-                return false;
-              });
+    BadNumber found;
+    find_set_line(
+      lines,
+      [&](const std::size_t i, const std::string &path, std::string value) {
+        for (char &c : value)
+          if (c == ',' || c == '(' || c == ')' || c == ';' || c == '\t')
+            c = ' ';
+        std::istringstream tokens(value);
+        std::string        token;
+        while (tokens >> token)
+          {
+            if (token.find_first_of("0123456789") == std::string::npos)
+              continue;
+            errno     = 0;
+            char *end = nullptr;
+            std::strtod(token.c_str(), &end);
+            if (end != token.c_str() + token.size() || errno != ERANGE)
+              continue;
+            found.path   = path;
+            found.number = token;
+            found.where  = origins[i];
+            return true;
+          }
+        return false;
+      });
     return found;
   }
 

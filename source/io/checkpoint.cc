@@ -1,4 +1,5 @@
 #include <pfem/io/checkpoint.h>
+#include <pfem/io/collective.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/mpi.templates.h>
@@ -731,36 +732,32 @@ namespace pfem
     const std::string tmp = directory + "/checkpoint.tmp.h5";
     const std::string name =
       directory + "/checkpoint-" + std::to_string(state.step) + ".h5";
-    std::string error;
-    if (Utilities::MPI::this_mpi_process(comm) == 0)
-      {
-        try
-          {
-            H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-            // on disk (synced) before the rename makes it the newest
-            write_bytes(tmp, checkpoint_image(tmp, layout, cloud, state));
-            std::filesystem::rename(tmp, name);
-            fsync_path(directory);
-            // keep this one and the newest older one; a checkpoint of a
-            // later step belongs to an abandoned run and goes too
-            const auto all  = list_checkpoints(directory);
-            long long  keep = -1;
-            for (const auto &c : all)
-              if (c.first < (long long)state.step)
-                keep = c.first;
-            for (const auto &c : all)
-              if (c.first != (long long)state.step && c.first != keep)
-                std::filesystem::remove(c.second);
-          }
-        catch (const std::exception &e)
-          {
-            error = "cannot write the checkpoint " + name + ": " + e.what();
-          }
-      }
     // every rank stops when rank 0 could not write
-    error = Utilities::MPI::broadcast(comm, error, 0);
-    if (!error.empty())
-      throw std::runtime_error(error);
+    run_on_root(comm, [&]() {
+      try
+        {
+          H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+          // on disk (synced) before the rename makes it the newest
+          write_bytes(tmp, checkpoint_image(tmp, layout, cloud, state));
+          std::filesystem::rename(tmp, name);
+          fsync_path(directory);
+          // keep this one and the newest older one; a checkpoint of a
+          // later step belongs to an abandoned run and goes too
+          const auto all  = list_checkpoints(directory);
+          long long  keep = -1;
+          for (const auto &c : all)
+            if (c.first < (long long)state.step)
+              keep = c.first;
+          for (const auto &c : all)
+            if (c.first != (long long)state.step && c.first != keep)
+              std::filesystem::remove(c.second);
+        }
+      catch (const std::exception &e)
+        {
+          throw std::runtime_error("cannot write the checkpoint " + name +
+                                   ": " + e.what());
+        }
+    });
     return name;
   }
 

@@ -1,3 +1,4 @@
+#include <pfem/io/collective.h>
 #include <pfem/io/output.h>
 #include <pfem/materials/material.h>
 
@@ -426,24 +427,11 @@ namespace pfem
                        const std::vector<std::string> &columns,
                        const long long                 continue_after_step)
       : comm(comm)
-      , active(Utilities::MPI::this_mpi_process(comm) == 0)
       , filename(filename)
       , n_columns(columns.size())
   {
-    std::string error;
-    if (active)
-      try
-        {
-          open(columns, continue_after_step);
-        }
-      catch (const std::exception &e)
-        {
-          error = e.what();
-        }
     // every rank stops when rank 0 could not write
-    error = Utilities::MPI::broadcast(comm, error, 0);
-    if (!error.empty())
-      throw std::runtime_error(error);
+    run_on_root(comm, [&]() { open(columns, continue_after_step); });
   }
 
   void
@@ -493,20 +481,16 @@ namespace pfem
   {
     if (values.size() != n_columns)
       throw std::logic_error("CSV row has the wrong number of columns");
-    std::string error;
-    if (active)
-      {
-        errno = 0;
-        for (std::size_t i = 0; i < values.size(); ++i)
-          out << (i ? "," : "") << values[i];
-        out << '\n' << std::flush;
-        if (!out)
-          error = "cannot write the time series '" + filename +
-                  "': " + (errno != 0 ? std::strerror(errno) : "write error");
-      }
-    error = Utilities::MPI::broadcast(comm, error, 0);
-    if (!error.empty())
-      throw std::runtime_error(error);
+    run_on_root(comm, [&]() {
+      errno = 0;
+      for (std::size_t i = 0; i < values.size(); ++i)
+        out << (i ? "," : "") << values[i];
+      out << '\n' << std::flush;
+      if (!out)
+        throw std::runtime_error(
+          "cannot write the time series '" + filename +
+          "': " + (errno != 0 ? std::strerror(errno) : "write error"));
+    });
   }
 
   template class VtuWriter<2>;

@@ -1,3 +1,4 @@
+#include <pfem/io/collective.h>
 #include <pfem/io/run_files.h>
 
 #include <deal.II/base/mpi.templates.h>
@@ -113,28 +114,6 @@ namespace pfem
           (name[base.size()] == '.' || name[base.size()] == '_'))
         return true;
       return name.rfind("checkpoint-", 0) == 0;
-    }
-
-    /// Runs `work` on rank 0; its exception, if any, is thrown on every
-    /// rank. Returns what rank 0's work returned.
-    template <typename Work>
-    std::string
-      on_root_collectively(const MPI_Comm comm, const Work &work)
-    {
-      std::string result, error;
-      if (Utilities::MPI::this_mpi_process(comm) == 0)
-        try
-          {
-            result = work();
-          }
-        catch (const std::exception &e)
-          {
-            error = e.what();
-          }
-      error = Utilities::MPI::broadcast(comm, error, 0);
-      if (!error.empty())
-        throw std::runtime_error(error);
-      return Utilities::MPI::broadcast(comm, result, 0);
     }
   } // namespace
 

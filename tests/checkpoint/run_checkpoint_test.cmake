@@ -381,54 +381,45 @@ elseif(CASE STREQUAL "wall_time")
       "kept, got ${_n} written and kept: ${_kept}\n${full_out}")
   endif()
   message(STATUS "${_n} checkpoints written, kept: ${_kept}")
-elseif(CASE STREQUAL "signal")
+elseif(CASE STREQUAL "signal" OR CASE STREQUAL "signal_mpi")
+  # signal: SIGTERM to pfem. signal_mpi: SIGUSR1 to mpirun on 2 ranks,
+  # which forwards it to the ranks and exits with their status (SIGTERM
+  # makes Open MPI's mpirun abort the job with status 1 although the ranks
+  # checkpoint). Either way: a checkpoint, exit status 3, and the resumed
+  # run ends as the uninterrupted one.
+  if(CASE STREQUAL "signal")
+    set(_np 0)
+    set(_launch "'${PFEM}'")
+    set(_signal TERM)
+    set(_number 15)
+  else()
+    set(_np 2)
+    set(_launch "'${MPIEXEC}' -np 2 '${PFEM}'")
+    set(_signal USR1)
+    set(_number 10)
+  endif()
   make_input(full ${END})
-  run_pfem(full 0 full)
+  run_pfem(full ${_np} full)
   expect_rc(full 0)
-  # stop the run by SIGTERM once it has taken two steps (the CSV has a
-  # header and two rows): it must checkpoint and exit with 3
+  # stop the run once it has taken two steps (the CSV has a header and two
+  # rows)
   file(MAKE_DIRECTORY ${WORKDIR}/part)
   execute_process(COMMAND sh -c
-    "'${PFEM}' '${WORKDIR}/full.prm' > stdout.txt 2> stderr.txt & pid=$!
+    "${_launch} '${WORKDIR}/full.prm' > stdout.txt 2> stderr.txt & pid=$!
      n=0
      while [ $(cat results/solution.csv 2>/dev/null | wc -l) -lt 3 ]; do
        sleep 0.05; n=$((n+1)); [ $n -gt 600 ] && break
      done
-     kill -TERM $pid; wait $pid; echo $?"
+     kill -${_signal} $pid; wait $pid; echo $?"
     WORKING_DIRECTORY ${WORKDIR}/part OUTPUT_VARIABLE _rc TIMEOUT 60)
   string(STRIP "${_rc}" _rc)
   file(READ ${WORKDIR}/part/stdout.txt _out)
-  if(NOT _rc STREQUAL "3" OR NOT _out MATCHES "pfem: stopped by signal 15")
-    message(FATAL_ERROR "SIGTERM: exit status '${_rc}', expected 3; "
+  if(NOT _rc STREQUAL "3" OR
+     NOT _out MATCHES "pfem: stopped by signal ${_number}")
+    message(FATAL_ERROR "SIG${_signal}: exit status '${_rc}', expected 3; "
       "stdout:\n${_out}")
   endif()
-  run_pfem(part 0 full --resume)
-  expect_rc(part 0)
-  check_equivalence(TRUE 100)
-elseif(CASE STREQUAL "signal_mpi")
-  # Under mpirun: SIGUSR1 to mpirun, which forwards it to the ranks and
-  # exits with their status (SIGTERM makes Open MPI's mpirun abort the job
-  # with status 1 although the ranks checkpoint): exit 3, and the resumed
-  # run (on 2 ranks) ends as the uninterrupted one.
-  make_input(full ${END})
-  run_pfem(full 2 full)
-  expect_rc(full 0)
-  file(MAKE_DIRECTORY ${WORKDIR}/part)
-  execute_process(COMMAND sh -c
-    "'${MPIEXEC}' -np 2 '${PFEM}' '${WORKDIR}/full.prm' > stdout.txt 2> stderr.txt & pid=$!
-     n=0
-     while [ $(cat results/solution.csv 2>/dev/null | wc -l) -lt 3 ]; do
-       sleep 0.05; n=$((n+1)); [ $n -gt 600 ] && break
-     done
-     kill -USR1 $pid; wait $pid; echo $?"
-    WORKING_DIRECTORY ${WORKDIR}/part OUTPUT_VARIABLE _rc TIMEOUT 60)
-  string(STRIP "${_rc}" _rc)
-  file(READ ${WORKDIR}/part/stdout.txt _out)
-  if(NOT _rc STREQUAL "3" OR NOT _out MATCHES "pfem: stopped by signal 10")
-    message(FATAL_ERROR "SIGUSR1 to mpirun: exit status '${_rc}', expected "
-      "3; stdout:\n${_out}")
-  endif()
-  run_pfem(part 2 full --resume)
+  run_pfem(part ${_np} full --resume)
   expect_rc(part 0)
   check_equivalence(TRUE 100)
 else()

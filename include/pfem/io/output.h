@@ -103,7 +103,6 @@ namespace pfem
            const long long                 continue_after_step);
 
     MPI_Comm      comm;
-    bool          active;
     std::ofstream out;
     std::string   filename;
     std::size_t   n_columns;
