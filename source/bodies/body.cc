@@ -472,13 +472,17 @@ namespace pfem
       "Type",
       "fixed",
       Patterns::Selection(
-        "fixed|displacement|velocity|traction|point load|rigid motion"),
+        "fixed|displacement|velocity|traction|pressure|point load|"
+        "rigid motion"),
       "fixed: the selected Components do not move; "
       "displacement: total displacement Value (m) of the "
       "selected particles; velocity: their velocity Value "
       "(m/s); traction: surface traction Value (Pa) on the "
-      "free-surface facets whose nodes are all selected; "
-      "point load: total force Value (N) shared equally by "
+      "free-surface facets whose nodes are all selected (a dead "
+      "load: fixed in direction and magnitude per unit current area); "
+      "pressure: a normal Pressure (Pa) on the same facets that "
+      "follows the deformed surface (a follower load, with its "
+      "tangent in Newton); point load: total force Value (N) shared equally by "
       "the selected particles (a dead load); rigid motion: the "
       "selected particles move as one rigid body, turning at "
       "Angular velocity about Rotation axis through a centre that "
@@ -511,6 +515,15 @@ namespace pfem
                       Patterns::Anything(),
                       "Vector value: m (displacement), m/s (velocity), Pa "
                       "(traction) or N (point load). Ignored for fixed.");
+    prm.declare_entry("Pressure",
+                      "0",
+                      Patterns::Double(),
+                      "Pressure: the pressure on the selected free-surface "
+                      "facets, Pa. Positive pushes into the body (internal "
+                      "pressure, face support, a lining load); negative "
+                      "pulls. It acts along the normal of the deformed "
+                      "facet on its current area at every Newton "
+                      "iteration, and ramps with Ramp time.");
     prm.declare_entry("Ramp time",
                       "0",
                       Patterns::Double(0.),
@@ -566,6 +579,7 @@ namespace pfem
                                   kind == "displacement" ? ConditionType::displacement :
                                   kind == "velocity" ? ConditionType::velocity :
                                   kind == "traction" ? ConditionType::traction :
+                                  kind == "pressure" ? ConditionType::pressure :
                                   kind == "point load" ? ConditionType::point_load :
                                                          ConditionType::rigid_motion;
     const std::string body_text = Utilities::trim(prm.get("Body"));
@@ -640,6 +654,9 @@ namespace pfem
       throw InputError(path + "/Components", "no component is selected");
     value     = parse_vector<dim>(prm.get("Value"), path + "/Value");
     ramp_time = prm.get_double("Ramp time");
+    pressure  = 0.;
+    if (type == ConditionType::pressure)
+      pressure = prm.get_double("Pressure");
 
     angular_velocity = 0.;
     rotation_axis    = Tensor<1, 3>({0., 0., 1.});

@@ -446,7 +446,7 @@ namespace pfem
       e.on_side_b = side_b;
       e.normal    = n;
       e.gap0      = g0;
-      e.area      = volume * std::abs(d);
+      e.area      = volume * std::abs(d) * parameters.thickness;
       // The shares are the barycentric coordinates of the foot of the
       // normal, which may lie outside a side's facet or edge (a 2 + 2
       // tetrahedron whose edges do not cross as seen along n): such an

@@ -1,5 +1,6 @@
 #include <pfem/core/input.h>
 #include <pfem/fem/mechanics.h>
+#include <pfem/meshing/simplex_geometry.h>
 
 #include <deal.II/base/utilities.h>
 
@@ -382,7 +383,8 @@ namespace pfem
         const std::vector<ContactElement<dim>>                    &contact,
         const double                                               time,
         const double                                               dt,
-        const StepKind                                            &kind)
+        const StepKind                                            &kind,
+        const double                                               thickness)
           : comm(comm)
           , materials(materials)
           , conditions(conditions)
@@ -397,6 +399,7 @@ namespace pfem
           , dt(dt)
           , t_new(time + (kind.initial ? 0. : dt))
           , kind(kind)
+          , thickness(thickness)
           , n_cells(space.triangulation.n_active_cells())
           , n_dofs(space.n_dofs())
       {
@@ -426,6 +429,15 @@ namespace pfem
         assemble(const bool with_matrix, std::string &why);
       void
         assemble_contact(const bool with_matrix);
+      void
+        assemble_pressure(const bool with_matrix);
+      /// The nodal forces -p A / dim of the pressure facets at the
+      /// configuration x_t + u (u per DoF; none: at t) under the pressures
+      /// at time t_eval, added to f (all DoFs).
+      void
+        add_pressure_forces(const double          t_eval,
+                            const Vector<double> *u,
+                            Vector<double>       &f) const;
       bool
         solve_linear(std::string &why);
       void
@@ -441,8 +453,10 @@ namespace pfem
       const FESpace<dim>                                        &space;
       const std::vector<MaterialPointState<dim>>                &old_states;
       const std::vector<ContactElement<dim>>                    &contact;
-      const double                  time, dt, t_new;
-      const StepKind                kind;
+      const double   time, dt, t_new;
+      const StepKind kind;
+      /// 2D: the slab's thickness (1 in 3D), m
+      const double                  thickness;
       const unsigned int            n_cells;
       const types::global_dof_index n_dofs;
 
@@ -453,6 +467,14 @@ namespace pfem
       /// Which particles each condition selects, decided once per step and
       /// shared by the constraints, the loads and the reactions.
       std::vector<std::vector<bool>> in_set;
+      /// The free-surface facets a pressure condition acts on this step,
+      /// and the condition of each.
+      std::vector<std::array<unsigned int, dim>> pressure_faces;
+      std::vector<unsigned int>                  pressure_condition;
+      /// The pressures' nodal forces at the last assembly (at the iterate,
+      /// under the pressures at t + dt), and at the start of the iterate
+      /// (du = 0) under the same pressures: the reference of the residual.
+      Vector<double> follower, follower_start;
       /// The prescribed increments through the linear system (first
       /// iteration of a step with prescribed motion).
       AffineConstraints<double> lifting;
@@ -601,6 +623,19 @@ namespace pfem
                     loads_old[space.particle_dofs[p][d]] += f_old[d];
                   }
             }
+          else if (bc.type == ConditionType::pressure)
+            {
+              for (const auto &face : topology.boundary_faces)
+                if (std::all_of(face.begin(),
+                                face.end(),
+                                [&](const unsigned int p) {
+                                  return in_set[b][p];
+                                }))
+                  {
+                    pressure_faces.push_back(face);
+                    pressure_condition.push_back(b);
+                  }
+            }
           else if (bc.type == ConditionType::traction)
             {
               const Tensor<1, dim> t     = bc.value_at(t_new);
@@ -617,7 +652,7 @@ namespace pfem
                   if (!all)
                     continue;
                   // P1: a constant traction gives each node 1/dim of it.
-                  const double share = face_measure<dim>(x) / dim;
+                  const double share = thickness * face_measure<dim>(x) / dim;
                   for (unsigned int k = 0; k < dim; ++k)
                     for (unsigned int d = 0; d < dim; ++d)
                       {
@@ -627,6 +662,39 @@ namespace pfem
                       }
                 }
             }
+        }
+      // the pressures at t on the configuration at t (the work of the
+      // step), and at t + dt on it (the scale of the external forces)
+      follower.reinit(n_dofs);
+      follower_start.reinit(n_dofs);
+      add_pressure_forces(time, nullptr, loads_old);
+      add_pressure_forces(t_new, nullptr, follower_start);
+    }
+
+    template <int dim>
+    void
+      StepSystem<dim>::add_pressure_forces(const double          t_eval,
+                                           const Vector<double> *u,
+                                           Vector<double>       &f) const
+    {
+      for (unsigned int k = 0; k < pressure_faces.size(); ++k)
+        {
+          const double p =
+            conditions[pressure_condition[k]].pressure_at(t_eval);
+          std::array<Point<dim>, dim> y;
+          for (unsigned int m = 0; m < dim; ++m)
+            {
+              y[m] = cloud.position[pressure_faces[k][m]];
+              if (u != nullptr)
+                for (unsigned int a = 0; a < dim; ++a)
+                  y[m][a] += (*u)[space.particle_dofs[pressure_faces[k][m]][a]];
+            }
+          std::array<Tensor<2, dim>, dim> dA;
+          const Tensor<1, dim>            force =
+            (-p * thickness / dim) * simplex::facet_area_vector<dim>(y, dA);
+          for (unsigned int m = 0; m < dim; ++m)
+            for (unsigned int a = 0; a < dim; ++a)
+              f[space.particle_dofs[pressure_faces[k][m]][a]] += force[a];
         }
     }
 
@@ -699,6 +767,21 @@ namespace pfem
                   s.prescribed[row])
                 continue;
               for (const unsigned int q : e.nodes)
+                for (unsigned int b = 0; b < dim; ++b)
+                  if (!s.prescribed[space.particle_dofs[q][b]])
+                    dsp.add(row, space.particle_dofs[q][b]);
+            }
+      // a pressure facet couples its nodes (a facet of a dropped sliver
+      // at the surface belongs to no body element)
+      for (const auto &face : pressure_faces)
+        for (const unsigned int p : face)
+          for (unsigned int a = 0; a < dim; ++a)
+            {
+              const auto row = space.particle_dofs[p][a];
+              if (!space.locally_owned_dofs.is_element(row) ||
+                  s.prescribed[row])
+                continue;
+              for (const unsigned int q : face)
                 for (unsigned int b = 0; b < dim; ++b)
                   if (!s.prescribed[space.particle_dofs[q][b]])
                     dsp.add(row, space.particle_dofs[q][b]);
@@ -813,7 +896,7 @@ namespace pfem
           const ElementGeometry<dim> &g    = s.geometry[c];
           const auto                 &dofs = s.cell_dofs[c];
           cell.grad                        = g.grad;
-          cell.volume                      = g.volume;
+          cell.volume                      = g.volume * thickness;
           cell.centroid                    = g.centroid;
           cell.material                    = materials[cell_material[c]].get();
           cell.elasticity                  = &elasticity[cell_material[c]];
@@ -906,6 +989,8 @@ namespace pfem
       contact_energy  = 0.;
       if (ok)
         assemble_contact(with_matrix);
+      if (ok)
+        assemble_pressure(with_matrix);
       // point loads and tractions, added once (by the owner of the DoF)
       if (ok)
         for (const auto dof : space.locally_owned_dofs)
@@ -975,6 +1060,53 @@ namespace pfem
         }
     }
 
+    // pressure facets (follower loads): every rank evaluates all of them at
+    // the iterate and adds the rows it owns; R = -f_p, so the tangent is
+    // dR/du = (p / dim) dA/du (not symmetric)
+    template <int dim>
+    void
+      StepSystem<dim>::assemble_pressure(const bool with_matrix)
+    {
+      follower = 0.;
+      for (unsigned int k = 0; k < pressure_faces.size(); ++k)
+        {
+          const auto  &face = pressure_faces[k];
+          const double p = conditions[pressure_condition[k]].pressure_at(t_new);
+          std::array<Point<dim>, dim>                    y;
+          std::array<types::global_dof_index, dim * dim> dofs;
+          for (unsigned int m = 0; m < dim; ++m)
+            {
+              y[m] = cloud.position[face[m]];
+              for (unsigned int a = 0; a < dim; ++a)
+                {
+                  dofs[m * dim + a] = space.particle_dofs[face[m]][a];
+                  y[m][a] += du[dofs[m * dim + a]];
+                }
+            }
+          std::array<Tensor<2, dim>, dim> dA;
+          const Tensor<1, dim>            force =
+            (-p * thickness / dim) * simplex::facet_area_vector<dim>(y, dA);
+          for (unsigned int i = 0; i < dim * dim; ++i)
+            {
+              const auto row = dofs[i];
+              follower[row] += force[i % dim];
+              if (!space.locally_owned_dofs.is_element(row))
+                continue;
+              full_residual[row] -= force[i % dim];
+              if (s.prescribed[row])
+                continue;
+              s.rhs[row] += force[i % dim];
+              if (with_matrix && !kind.initial)
+                for (unsigned int j = 0; j < dim * dim; ++j)
+                  if (!s.prescribed[dofs[j]])
+                    s.matrix.add(row,
+                                 dofs[j],
+                                 (p * thickness / dim) *
+                                   dA[j / dim][i % dim][j % dim]);
+            }
+        }
+    }
+
     /// The linear solve of one Newton iteration. A failure may be reported
     /// on some ranks only (the distributed direct solver): every rank
     /// leaves the iteration together.
@@ -1037,7 +1169,8 @@ namespace pfem
       double local = 0.;
       for (const auto dof : space.locally_owned_dofs)
         if (!s.prescribed[dof])
-          local += s.loads[dof] * s.loads[dof];
+          local += (s.loads[dof] + follower_start[dof]) *
+                   (s.loads[dof] + follower_start[dof]);
       const double external_norm = std::sqrt(Utilities::MPI::sum(local, comm));
 
       std::string  why;
@@ -1196,10 +1329,10 @@ namespace pfem
         if (in_mesh(p))
           for (unsigned int d = 0; d < dim; ++d)
             {
-              const auto dof = space.particle_dofs[p][d];
-              power += s.loads[dof] * result.velocity[p][d];
-              work +=
-                0.5 * (loads_old[dof] + s.loads[dof]) * result.delta_u[p][d];
+              const auto   dof = space.particle_dofs[p][d];
+              const double f   = s.loads[dof] + follower[dof];
+              power += f * result.velocity[p][d];
+              work += 0.5 * (loads_old[dof] + f) * result.delta_u[p][d];
             }
       result.external_power          = power;
       result.external_work_increment = work;
@@ -1245,7 +1378,8 @@ namespace pfem
                            contact,
                            time,
                            dt,
-                           kind);
+                           kind,
+                           dim == 2 ? thickness : 1.);
     system.setup_geometry();
     system.setup_conditions();
     system.setup_constraints();

@@ -176,16 +176,27 @@ namespace pfem
   }
 
   std::string
-    fingerprint_difference(const std::string &theirs, const std::string &ours)
+    fingerprint_difference(const std::string &theirs,
+                           const std::string &ours,
+                           const std::string &defaults)
   {
     const auto                         a = parse_fingerprint(theirs);
     const auto                         b = parse_fingerprint(ours);
+    const auto                         d = parse_fingerprint(defaults);
     std::map<std::string, std::string> mine(b.begin(), b.end());
     std::map<std::string, std::string> other(a.begin(), a.end());
-    const auto shown = [](const std::string &v) { return "'" + v + "'"; };
+    std::map<std::string, std::string> default_of(d.begin(), d.end());
+    const auto shown      = [](const std::string &v) { return "'" + v + "'"; };
+    const auto at_default = [&](const std::string &entry,
+                                const std::string &value) {
+      const auto it = default_of.find(entry);
+      return it != default_of.end() && it->second == value;
+    };
     for (const auto &[entry, value] : a)
       {
         const auto it = mine.find(entry);
+        if (it == mine.end() && at_default(entry, value))
+          continue;
         if (it == mine.end())
           return "entry '" + entry + "' is " + shown(value) +
                  " there and not in this input";
@@ -194,7 +205,7 @@ namespace pfem
                  shown(it->second) + " in this input";
       }
     for (const auto &[entry, value] : b)
-      if (other.find(entry) == other.end())
+      if (other.find(entry) == other.end() && !at_default(entry, value))
         return "entry '" + entry + "' is " + shown(value) +
                " in this input and not there";
     return "";
@@ -286,7 +297,8 @@ namespace pfem
     move_earlier_run_aside(const MPI_Comm     comm,
                            const std::string &directory,
                            const std::string &base,
-                           const std::string &fingerprint)
+                           const std::string &fingerprint,
+                           const std::string &defaults)
   {
     return on_root_collectively(comm, [&]() -> std::string {
       const fs::path previous = fs::path(directory) / (base + ".previous");
@@ -319,13 +331,14 @@ namespace pfem
                                          "' to '" + previous.string() +
                                          "': " + error.message());
             }
-          if (theirs != fingerprint)
-            said =
-              "moved the " + std::to_string(earlier.size()) +
-              " files of an earlier run with another input (" +
-              (theirs.empty() ? std::string("not recorded") :
-                                fingerprint_difference(theirs, fingerprint)) +
-              ") to " + previous.string() + "/";
+          const std::string difference =
+            theirs.empty() ?
+              std::string("not recorded") :
+              fingerprint_difference(theirs, fingerprint, defaults);
+          if (!difference.empty())
+            said = "moved the " + std::to_string(earlier.size()) +
+                   " files of an earlier run with another input (" +
+                   difference + ") to " + previous.string() + "/";
         }
       // this run's inputs, beside its outputs
       const std::string run_file = directory + "/" + base + ".run";

@@ -344,14 +344,16 @@ namespace pfem
       const SymmetricTensor<2, dim> &E,
       SymmetricTensor<2, dim>       &derivative) const
   {
-    // Effective stress in 3D: in 2D plane strain S_bar_zz = lambda tr E.
+    // Effective stress in 3D: in 2D plane strain S_bar_zz = lambda tr E,
+    // in plane stress S_bar_zz = 0 (and lambda is lambda*).
+    const bool            plane_stress = dim == 2 && this->props.plane_stress;
     const double          lam = this->lambda, m = this->mu;
     const double          trE = trace(E);
     SymmetricTensor<2, 3> S3;
     for (unsigned int i = 0; i < dim; ++i)
       for (unsigned int j = i; j < dim; ++j)
         S3[i][j] = 2. * m * E[i][j] + (i == j ? lam * trE : 0.);
-    if (dim == 2)
+    if (dim == 2 && !plane_stress)
       S3[2][2] = lam * trE;
     const double                I1   = trace(S3);
     const SymmetricTensor<2, 3> s    = deviator(S3);
@@ -364,12 +366,20 @@ namespace pfem
     // d tau/dE = C : d tau/dS_bar = 3 K alpha I + mu s / sqrt(J2), taken on
     // the in-plane components in 2D (the zz row of C : X is what the
     // out-of-plane S_bar_zz contributes through lambda tr E).
-    const double K = lam + 2. * m / 3.;
-    derivative     = SymmetricTensor<2, dim>();
+    // Plane stress: C : X on the plane with lambda* and no zz row, X =
+    // alpha I + s / (2 sqrt(J2)), whose in-plane trace is 2 alpha - s_zz /
+    // (2 sqrt(J2)).
+    const bool   has_s    = sqJ2 > 1e-14 * (std::abs(I1) + 1.);
+    const double K        = lam + 2. * m / 3.;
+    const double diagonal = plane_stress ?
+                              (2. * m + 2. * lam) * alpha -
+                                (has_s ? lam * s[2][2] / (2. * sqJ2) : 0.) :
+                              3. * K * alpha;
+    derivative            = SymmetricTensor<2, dim>();
     for (unsigned int i = 0; i < dim; ++i)
       {
-        derivative[i][i] += 3. * K * alpha / scale;
-        if (sqJ2 > 1e-14 * (std::abs(I1) + 1.))
+        derivative[i][i] += diagonal / scale;
+        if (has_s)
           for (unsigned int j = i; j < dim; ++j)
             derivative[i][j] += m * s[i][j] / (sqJ2 * scale);
       }

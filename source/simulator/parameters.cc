@@ -24,8 +24,8 @@ namespace pfem
       prm.declare_entry("Dimension",
                         std::to_string(layout.dimension),
                         Patterns::Integer(2, 3),
-                        "Space dimension: 2 (plane strain, thickness 1 m) "
-                        "or 3.");
+                        "Space dimension: 2 (plane strain or plane stress, "
+                        "see Plane model and Thickness) or 3.");
       prm.declare_entry("Number of bodies",
                         std::to_string(layout.n_bodies),
                         Patterns::Integer(1, 64),
@@ -68,6 +68,32 @@ namespace pfem
                       Patterns::Anything(),
                       "Gravitational acceleration vector, m/s^2 (e.g. "
                       "'0, -9.81').");
+    if (layout.dimension == 2)
+      {
+        prm.declare_entry(
+          "Plane model",
+          "plane strain",
+          Patterns::Selection("plane strain|plane stress"),
+          "2D only. plane strain: eps_zz = 0 (a long body: a tunnel "
+          "section, a cut in a thick rock block), the output's stress zz "
+          "is the sigma_zz that holds it; plane stress: sigma_zz = 0 (a "
+          "thin plate loaded in its plane). Plane stress takes the "
+          "in-plane law with lambda* = E nu / (1 - nu^2), exact for the "
+          "small-strain laws (linear elastic, Simo-Ju and "
+          "Drucker-Prager damage); the Neo-Hookean law is refused with "
+          "it.");
+        prm.declare_entry(
+          "Thickness",
+          "1",
+          Patterns::Double(0.),
+          "2D only: the thickness of the slab the 2D model stands for, "
+          "m. Masses, body forces, surface loads (traction, pressure) and "
+          "contact forces act on the whole thickness, so reactions, "
+          "contact forces, torques and energies are those of the slab "
+          "(per metre of thickness with the default 1); a point load is "
+          "the force on the whole thickness. Displacements and stresses "
+          "do not depend on it except through point loads.");
+      }
     prm.enter_subsection("Time");
     TimeStepper::declare_parameters(prm);
     prm.leave_subsection();

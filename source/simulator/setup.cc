@@ -4,6 +4,7 @@
 #include "simulator_impl.h"
 
 #include <pfem/bodies/overlap.h>
+#include <pfem/materials/neo_hookean.h>
 
 #include <algorithm>
 #include <sstream>
@@ -43,6 +44,15 @@ namespace pfem
     Impl                &m = *impl;
     const Tensor<1, dim> gravity =
       parse_vector<dim>(prm.get("Gravity"), "Gravity");
+    bool   plane_stress = false;
+    double thickness    = 1.;
+    if (dim == 2)
+      {
+        plane_stress = prm.get("Plane model") == "plane stress";
+        thickness    = prm.get_double("Thickness");
+        if (!(thickness > 0.))
+          throw InputError("Thickness", "must be > 0 m");
+      }
     prm.enter_subsection("Time");
     m.stepper.parse_parameters(prm);
     prm.leave_subsection();
@@ -110,6 +120,19 @@ namespace pfem
                                std::to_string(a + 1) +
                                ": every body needs a name of its own");
         names.push_back(body.name);
+        body.material.plane_stress        = plane_stress;
+        body.region_material.plane_stress = plane_stress;
+        for (const auto *props : {&body.material, &body.region_material})
+          if (plane_stress && props->model == NeoHookean<dim>::model_name &&
+              (props == &body.material || body.has_material_region))
+            throw InputError(
+              "Plane model",
+              "plane stress is the small-strain reduction (lambda* = E nu "
+              "/ (1 - nu^2)); body '" +
+                body.name +
+                "' uses the Neo-Hookean law, whose plane stress needs the "
+                "thickness stretch solved at every point. Use plane "
+                "strain or 3D for it, or a small-strain law");
         // materials 2 b and 2 b + 1 (BodyDescription::material_index)
         m.materials.push_back(create_material<dim>(body.material));
         m.materials.push_back(create_material<dim>(body.region_material));
@@ -138,23 +161,42 @@ namespace pfem
                        "contact is detected from the new mesh of every "
                        "step and needs Meshing/Remesh = true (or set "
                        "Enabled = false)");
+    m.contact_parameters.thickness = thickness;
     m.contact.set_parameters(m.contact_parameters);
     m.model.n_bodies     = m.bodies.size();
     m.model.gravity      = gravity;
     m.model.quasi_static = m.time_parameters.quasi_static;
     m.model.remesh       = remesh;
+    m.model.plane_stress = plane_stress;
+    m.model.thickness    = thickness;
 
     // the step modules the input enables
     for (auto &[info, module] : create_step_modules<dim>())
       {
         module->parse_parameters(prm, m.model);
         if (module->enabled())
-          m.modules.emplace_back(info, std::move(module));
+          {
+            // the wear and excavation books count volumes of particles
+            // per unit thickness
+            if (info.name == "excavation" && thickness != 1.)
+              throw InputError(
+                "Thickness",
+                "the wear and excavation laws (" + info.name +
+                  ") work per metre of thickness: with them the thickness "
+                  "must be 1 (scale the results afterwards)");
+            m.modules.emplace_back(info, std::move(module));
+          }
       }
     m.checkpoint_layout.body_names   = names;
     m.checkpoint_layout.n_conditions = layout.n_conditions;
     m.checkpoint_layout.remesh       = remesh;
     m.checkpoint_layout.inputs       = run_fingerprint(prm, input_directory);
+    {
+      ParameterHandler unread;
+      declare_all_parameters(unread, layout);
+      m.checkpoint_layout.default_inputs =
+        run_fingerprint(unread, input_directory);
+    }
   }
 
   template <int dim>
@@ -216,7 +258,9 @@ namespace pfem
       state.modules.emplace_back(module.first.name, CheckpointGroup());
     read_checkpoint(file, checkpoint_layout, cloud, state);
     const std::string changed =
-      fingerprint_difference(state.inputs, checkpoint_layout.inputs);
+      fingerprint_difference(state.inputs,
+                             checkpoint_layout.inputs,
+                             checkpoint_layout.default_inputs);
     if (!changed.empty() && !resume_with_changed_input)
       throw std::runtime_error(
         "checkpoint " + file + " was written by another run: " + changed +
@@ -280,6 +324,9 @@ namespace pfem
     out << header_start(dim, bodies.size(), cloud.size()) << ", "
         << topology.cells.size() << " elements, " << space.n_dofs() << " DoFs, "
         << rank_count(comm) << "\n";
+    if (dim == 2 && (model.plane_stress || model.thickness != 1.))
+      out << "  " << (model.plane_stress ? "plane stress" : "plane strain")
+          << ", thickness " << model.thickness << " m\n";
     for (unsigned int b = 0; b < bodies.size(); ++b)
       out << "  body " << b + 1 << " '" << bodies[b].name
           << "': " << materials[2 * b]->name()
@@ -398,6 +445,34 @@ namespace pfem
           throw InputError("Boundary condition " + std::to_string(c + 1) +
                              "/Region",
                            "the region selects no particle");
+        // a surface load acts on the free-surface facets whose nodes are
+        // all selected: a set without one would load nothing
+        if (bc.type == ConditionType::traction ||
+            bc.type == ConditionType::pressure)
+          {
+            const auto &faces = m.initial_topology.boundary_faces;
+            const bool  any =
+              std::any_of(faces.begin(), faces.end(), [&](const auto &face) {
+                return std::all_of(face.begin(),
+                                   face.end(),
+                                   [&](const unsigned int p) {
+                                     return bc.selects(cloud, p);
+                                   });
+              });
+            if (!any)
+              throw InputError(
+                "Boundary condition " + std::to_string(c + 1) + "/Region",
+                "the region selects " + std::to_string(n) + " particle" +
+                  (n == 1 ? "" : "s") + " but no free-surface facet (a " +
+                  (dim == 2 ? "segment" : "triangle") +
+                  " of the body's surface all of whose nodes it selects), "
+                  "so the " +
+                  (bc.type == ConditionType::pressure ? "pressure" :
+                                                        "traction") +
+                  " would act on nothing. Select a whole side (e.g. "
+                  "'boundary id(N)' or a box around it), or use 'point "
+                  "load' for single particles");
+          }
       }
 
     // Quasi-static: a body that nothing holds makes the system singular

@@ -58,8 +58,12 @@ namespace pfem
       m.out << "pfem: " << m.lock->notice << "\n";
     if (!m.resume)
       {
-        const std::string moved = move_earlier_run_aside(
-          m.comm, m.output_directory, m.base_name, m.checkpoint_layout.inputs);
+        const std::string moved =
+          move_earlier_run_aside(m.comm,
+                                 m.output_directory,
+                                 m.base_name,
+                                 m.checkpoint_layout.inputs,
+                                 m.checkpoint_layout.default_inputs);
         if (m.root && !moved.empty())
           m.out << "pfem: " << moved << "\n";
       }
@@ -69,6 +73,7 @@ namespace pfem
                                                       m.time_parameters,
                                                       m.newton,
                                                       m.model.gravity);
+    m.solver->set_thickness(m.model.thickness);
     m.vtu =
       std::make_unique<VtuWriter<dim>>(m.comm, m.output_directory, m.base_name);
     bool track_damage = false;

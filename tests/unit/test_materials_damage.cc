@@ -85,10 +85,14 @@ namespace
 
   template <int dim>
   void
-    check_tangent(const std::string &model, const bool tension_only)
+    check_tangent(const std::string &model,
+                  const bool         tension_only,
+                  const bool         plane_stress = false)
   {
-    const auto   law = create_material<dim>(properties(model, tension_only));
-    std::mt19937 rng(7);
+    MaterialProperties props = properties(model, tension_only);
+    props.plane_stress       = plane_stress;
+    const auto                             law = create_material<dim>(props);
+    std::mt19937                           rng(7);
     std::uniform_real_distribution<double> u(-1., 1.);
     for (unsigned int trial = 0; trial < 6; ++trial)
       {
@@ -178,6 +182,16 @@ TEST(MaterialsDamage, TangentSimoJuEnergy3D)
 TEST(MaterialsDamage, TangentDruckerPrager2D)
 {
   check_tangent<2>("Drucker-Prager damage", false);
+}
+// Plane stress (sigma_zz = 0, lambda*): the damage laws' tangents with
+// their plane-stress equivalent strains.
+TEST(MaterialsDamage, TangentSimoJuPlaneStress)
+{
+  check_tangent<2>("Simo-Ju damage", false, true);
+}
+TEST(MaterialsDamage, TangentDruckerPragerPlaneStress)
+{
+  check_tangent<2>("Drucker-Prager damage", false, true);
 }
 TEST(MaterialsDamage, TangentDruckerPrager3D)
 {

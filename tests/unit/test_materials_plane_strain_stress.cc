@@ -101,3 +101,42 @@ TEST(PlaneStrainStress, DamageLawInItsElasticRange)
   EXPECT_GT(std::abs(r[1]), 1e-3 * r[2]);
   EXPECT_NEAR(r[0], r[1], 1e-4 * r[2]);
 }
+
+// Plane stress (MaterialProperties::plane_stress, the model's Plane model):
+// the 2D law under the strain of uniaxial stress, eps_xx = e, eps_yy =
+// -nu e, gives sigma_xx = E e and sigma_yy = 0 (an independent statement:
+// Hooke's law with sigma_zz = sigma_yy = 0); sigma_zz is 0. To first order
+// in the strain for the incremental law: e = 1e-6, tolerance 1e-5 of E e.
+// The same strain in plane strain gives sigma_xx = (lambda (1 - nu) + 2 mu)
+// e, 2.8 % above E e at nu = 0.15: the plane-strain law fails the test.
+TEST(PlaneStressLaw, UniaxialStressStateOfTheSmallStrainLaws)
+{
+  for (const std::string model : {"linear elastic", "Simo-Ju damage"})
+    {
+      MaterialProperties props  = properties(model);
+      props.plane_stress        = true;
+      const auto            law = create_material<2>(props);
+      MaterialPointState<2> old_state, new_state;
+      old_state.element_size = 0.01;
+      const double e         = 1e-6; // below the damage threshold
+      Tensor<2, 2> P;
+      Tensor<4, 2> A;
+      Tensor<2, 2> g;
+      g[0][0] = 1. + e;
+      g[1][1] = 1. - props.poisson_ratio * e;
+      law->evaluate(g, old_state, P, A, new_state);
+      const double E = props.youngs_modulus;
+      EXPECT_NEAR(new_state.stress[0][0], E * e, 1e-5 * E * e) << model;
+      EXPECT_NEAR(new_state.stress[1][1], 0., 1e-5 * E * e) << model;
+      EXPECT_EQ(law->out_of_plane_stress(new_state.stress,
+                                         new_state.deformation_gradient),
+                0.)
+        << model;
+      // plane strain: (lambda (1 - nu) + 2 mu) e, 2.8 % above E e
+      props.plane_stress               = false;
+      const auto            strain_law = create_material<2>(props);
+      MaterialPointState<2> s2;
+      strain_law->evaluate(g, old_state, P, A, s2);
+      EXPECT_GT(std::abs(s2.stress[0][0] / (E * e) - 1.), 1e-2) << model;
+    }
+}

@@ -25,7 +25,8 @@ namespace pfem_test
   };
 
   /// Runs input_file on MPI_COMM_WORLD into (a fresh) directory, without
-  /// VTU, progress or timings, with the entries of overrides ("A/B/Entry"
+  /// VTU, progress or timings (relative mesh files beside the input), with
+  /// the entries of overrides ("A/B/Entry"
   /// -> value) set; reads <directory>/<csv_name>.
   template <int dim>
   InputRun<dim>
@@ -45,8 +46,16 @@ namespace pfem_test
     set_entry(prm, "Output/Print timings", "false");
     for (const auto &[path, value] : overrides)
       set_entry(prm, path, value);
-    std::ostringstream   log;
-    pfem::Simulator<dim> simulator(MPI_COMM_WORLD, prm, layout, ".", log);
+    std::ostringstream log;
+    // relative mesh files are found beside the input, as ./pfem does
+    const std::string input_directory =
+      std::filesystem::path(input_file).parent_path().string();
+    pfem::Simulator<dim> simulator(MPI_COMM_WORLD,
+                                   prm,
+                                   layout,
+                                   input_directory.empty() ? "." :
+                                                             input_directory,
+                                   log);
     simulator.setup();
     InputRun<dim> r;
     r.summary = simulator.run();

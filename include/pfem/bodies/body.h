@@ -108,7 +108,9 @@ namespace pfem
     velocity,     ///< prescribed velocity v(t), m/s
     traction,     ///< surface traction on free-surface facets, Pa
     point_load,   ///< total force split equally among the particles, N
-    rigid_motion  ///< imposed rotation about a moving centre plus translation
+    rigid_motion, ///< imposed rotation about a moving centre plus translation
+    pressure      ///< normal pressure on free-surface facets that follows
+                  ///< the deformed surface (a follower load), Pa
   };
 
   /**
@@ -128,7 +130,10 @@ namespace pfem
     std::array<bool, dim> components{};
     Tensor<1, dim>        value;
     double                ramp_time = 0.; ///< value ramps linearly from 0, s
-    int                   tag_bit = -1; ///< bit in boundary_mask (boundary id)
+    /// Pressure: the pressure on the selected facets, Pa; positive pushes
+    /// into the body (along the inward normal of the deformed facet).
+    double pressure = 0.;
+    int    tag_bit  = -1; ///< bit in boundary_mask (boundary id)
 
     /// Rigid motion: angular velocity about the axis after the ramp, rad/s
     /// (the input is in rpm; positive is counter-clockwise seen from the tip
@@ -156,6 +161,13 @@ namespace pfem
     /// Value at time t (ramped).
     Tensor<1, dim>
       value_at(const double t) const;
+
+    /// Pressure at time t (ramped), Pa.
+    double
+      pressure_at(const double t) const
+    {
+      return pressure * ramp_factor(t);
+    }
 
     /// Ramp factor min(t / Ramp time, 1) (1 without a ramp, 0 for t < 0).
     double

@@ -112,6 +112,9 @@ namespace pfem
     double dynamic_friction   = 0.;  ///< mu_d of every pair not listed
     /// v_c of the static-to-dynamic transition, m/s (0: Coulomb's jump)
     double friction_decay_velocity = 0.;
+    /// 2D: the model's thickness (the top-level Thickness, not a Contact
+    /// entry): the contact areas and forces are those of the slab, m.
+    double thickness = 1.;
     /// Body pairs (0-based, first <= second) with their own mu_s, mu_d.
     std::vector<std::array<unsigned int, 2>> friction_pairs;
     std::vector<std::array<double, 2>>       friction_values;

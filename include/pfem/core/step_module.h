@@ -78,6 +78,12 @@ namespace pfem
     bool                quasi_static = false;
     /// Meshing/Remesh: false for plain FEM on the initial connectivity.
     bool remesh = true;
+    /// 2D: plane stress (Plane model) instead of plane strain.
+    bool plane_stress = false;
+    /// 2D: the thickness of the slab the model stands for, m (1 in 3D):
+    /// the body forces, loads, contact forces, masses and energies of the
+    /// mechanics are those of the whole thickness.
+    double thickness = 1.;
   };
 
   /**

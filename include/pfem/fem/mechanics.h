@@ -90,7 +90,16 @@ namespace pfem
                     const double                                time,
                     const std::vector<ContactElement<dim>> &contact = {}) const;
 
+    /// 2D: the thickness of the slab, m (default 1): element masses and
+    /// forces and the surface loads are those of the whole thickness.
+    void
+      set_thickness(const double t)
+    {
+      thickness = t;
+    }
+
   private:
+    double thickness = 1.;
     StepResult<dim>
       do_solve(const ParticleCloud<dim>                   &cloud,
                const MeshTopology<dim>                    &topology,

@@ -73,6 +73,10 @@ namespace pfem
     /// run_fingerprint() of the input, stored in the checkpoint (read back
     /// into RunState::inputs).
     std::string inputs;
+    /// run_fingerprint() of an unread input of the same layout: the
+    /// defaults, which an entry another pfem version lacks is compared
+    /// with (not stored).
+    std::string default_inputs;
   };
 
   /// Version of the file layout below; bump it when a dataset changes.

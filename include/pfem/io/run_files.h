@@ -34,9 +34,14 @@ namespace pfem
                     const std::string      &input_directory);
 
   /// The first difference between two fingerprints, as "entry 'X' is 'a'
-  /// there and 'b' in this input"; empty when they are the same.
+  /// there and 'b' in this input"; empty when they are the same. An entry
+  /// that one of them lacks (an entry added or removed by another version
+  /// of pfem) counts as the same when the other holds it at its default,
+  /// the value it has in `defaults` (the fingerprint of an unread input).
   std::string
-    fingerprint_difference(const std::string &theirs, const std::string &ours);
+    fingerprint_difference(const std::string &theirs,
+                           const std::string &ours,
+                           const std::string &defaults = "");
 
   /**
    * Holds <directory>/.pfem.lock for the lifetime of the object (rank 0; a
@@ -69,12 +74,13 @@ namespace pfem
    * into <directory>/<base>.previous/, replacing what an even earlier run
    * left there, so that the directory never mixes two runs; then writes
    * <base>.run with this run's fingerprint. Returns a line for the run's
-   * header when the files moved were written by another input (a different
-   * fingerprint), empty otherwise.
+   * header when the files moved were written by another input (a
+   * fingerprint_difference with `defaults`), empty otherwise.
    */
   std::string
     move_earlier_run_aside(const MPI_Comm     comm,
                            const std::string &directory,
                            const std::string &base,
-                           const std::string &fingerprint);
+                           const std::string &fingerprint,
+                           const std::string &defaults = "");
 } // namespace pfem

@@ -16,7 +16,8 @@
 
 namespace pfem
 {
-  /// Parameters of one material (SI units). 2D is plane strain.
+  /// Parameters of one material (SI units). 2D is plane strain, or plane
+  /// stress when plane_stress is set (the model's Plane model).
   struct MaterialProperties
   {
     std::string model          = "linear elastic"; ///< registered law name
@@ -46,9 +47,20 @@ namespace pfem
     /// Penetration hardness H, Pa.
     double hardness = 0.;
 
+    /// 2D plane stress (sigma_zz = 0) instead of plane strain: the in-plane
+    /// laws see lambda* = 2 lambda mu / (lambda + 2 mu) = E nu / (1 - nu^2)
+    /// (eps_zz = -lambda / (lambda + 2 mu) tr eps eliminated), exact for
+    /// the small-strain laws. Set by the simulator from Plane model.
+    bool plane_stress = false;
+
+    /// Lame's first parameter of the in-plane law (plane strain and 3D:
+    /// lambda; plane stress: lambda*), Pa.
     double
       lambda() const
     {
+      if (plane_stress)
+        return youngs_modulus * poisson_ratio /
+               (1. - poisson_ratio * poisson_ratio);
       return youngs_modulus * poisson_ratio /
              ((1. + poisson_ratio) * (1. - 2. * poisson_ratio));
     }
@@ -165,6 +177,8 @@ namespace pfem
                           const Tensor<2, dim>          &F) const
     {
       (void)F;
+      if (props.plane_stress)
+        return 0.;
       return props.poisson_ratio * (stress[0][0] + stress[1][1]);
     }
 

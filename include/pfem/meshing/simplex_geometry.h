@@ -153,5 +153,52 @@ namespace pfem
     {
       return cross_product_3d(y[1] - y[0], y[2] - y[0]);
     }
+    /// Area vector of a facet: its outward measure times its unit normal
+    /// (2D: the segment's length times the right-hand normal; 3D: the
+    /// triangle's area times it), and in dA[m] its derivative with respect
+    /// to the position of node m: dA_i / dy_m,j = dA[m][i][j]. A uniform
+    /// pressure p gives each node the force -p A / dim (P1), whose
+    /// derivative is the follower load's tangent.
+    template <int dim>
+    Tensor<1, dim>
+      facet_area_vector(const std::array<Point<dim>, dim> &y,
+                        std::array<Tensor<2, dim>, dim>   &dA);
+
+    template <>
+    inline Tensor<1, 2>
+      facet_area_vector<2>(const std::array<Point<2>, 2> &y,
+                           std::array<Tensor<2, 2>, 2>   &dA)
+    {
+      // A = (t_1, -t_0), t = y_1 - y_0: dA / dy_1 = J, dA / dy_0 = -J
+      Tensor<2, 2> J;
+      J[0][1] = 1.;
+      J[1][0] = -1.;
+      dA[1]   = J;
+      dA[0]   = -J;
+      return facet_normal<2>(y);
+    }
+
+    template <>
+    inline Tensor<1, 3>
+      facet_area_vector<3>(const std::array<Point<3>, 3> &y,
+                           std::array<Tensor<2, 3>, 3>   &dA)
+    {
+      // A = (y_0 x y_1 + y_1 x y_2 + y_2 x y_0) / 2: dA / dy_0 = [y_2 -
+      // y_1]_x / 2, and cyclically, with [v]_x w = v x w
+      auto cross_matrix = [](const Tensor<1, 3> &v) {
+        Tensor<2, 3> m;
+        m[0][1] = -v[2];
+        m[0][2] = v[1];
+        m[1][0] = v[2];
+        m[1][2] = -v[0];
+        m[2][0] = -v[1];
+        m[2][1] = v[0];
+        return 0.5 * m;
+      };
+      dA[0] = cross_matrix(y[2] - y[1]);
+      dA[1] = cross_matrix(y[0] - y[2]);
+      dA[2] = cross_matrix(y[1] - y[0]);
+      return 0.5 * facet_normal<3>(y);
+    }
   } // namespace simplex
 } // namespace pfem
