@@ -384,7 +384,8 @@ namespace pfem
         const double                                               time,
         const double                                               dt,
         const StepKind                                            &kind,
-        const double                                               thickness)
+        const double                                               thickness,
+        const std::function<bool()>                               &stop_check)
           : comm(comm)
           , materials(materials)
           , conditions(conditions)
@@ -400,6 +401,7 @@ namespace pfem
           , t_new(time + (kind.initial ? 0. : dt))
           , kind(kind)
           , thickness(thickness)
+          , stop_check(stop_check)
           , n_cells(space.triangulation.n_active_cells())
           , n_dofs(space.n_dofs())
       {
@@ -457,6 +459,7 @@ namespace pfem
       const StepKind kind;
       /// 2D: the slab's thickness (1 in 3D), m
       const double                  thickness;
+      const std::function<bool()>  &stop_check;
       const unsigned int            n_cells;
       const types::global_dof_index n_dofs;
 
@@ -1179,6 +1182,12 @@ namespace pfem
       unsigned int it        = 0;
       for (; it <= newton.max_iterations; ++it)
         {
+          if (!kind.initial && stop_check && stop_check())
+            {
+              result.abandoned = true;
+              why              = "abandoned at a stop signal";
+              break;
+            }
           if (!assemble(/*with_matrix=*/true, why))
             break;
           const double residual = s.rhs.l2_norm();
@@ -1379,7 +1388,8 @@ namespace pfem
                            time,
                            dt,
                            kind,
-                           dim == 2 ? thickness : 1.);
+                           dim == 2 ? thickness : 1.,
+                           stop_check);
     system.setup_geometry();
     system.setup_conditions();
     system.setup_constraints();

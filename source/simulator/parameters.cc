@@ -174,15 +174,28 @@ namespace pfem
                         "off. The two newest checkpoints are kept. "
                         "'pfem input.prm --resume' continues from the "
                         "newest. SIGTERM / SIGINT / SIGUSR1 / SIGUSR2 "
-                        "always write one and stop (exit status 3); under "
-                        "mpirun send SIGUSR1, which mpirun forwards "
-                        "(doc/checkpoint.md).");
+                        "always write one and stop (exit status 3, see "
+                        "Stop at a signal); under MPI launch with "
+                        "scripts/pfem-mpirun and signal it, or send "
+                        "SIGUSR1 to mpirun (doc/checkpoint.md).");
       prm.declare_entry("Wall time interval",
                         "0",
                         Patterns::Double(0.),
                         "Also write a checkpoint when this much wall-clock "
                         "time has passed since the last one (or the start), "
                         "minutes; 0: off.");
+      prm.declare_entry(
+        "Stop at a signal",
+        "at once",
+        Patterns::Selection("at once|after the step"),
+        "What a stop signal (SIGTERM, SIGINT, SIGUSR1, SIGUSR2) does "
+        "during a step. at once: the step in progress is abandoned at the "
+        "next Newton iteration (or after its remesh) and the checkpoint is "
+        "that of the last accepted step, written at once; the resumed run "
+        "takes the abandoned step again. The state a step starts from is "
+        "kept in memory for that (a copy of the particles). after the "
+        "step: the step is finished first (a 3D step can take minutes, "
+        "longer than a batch scheduler waits before SIGKILL).");
       prm.declare_entry("Resume with changed input",
                         "false",
                         Patterns::Bool(),

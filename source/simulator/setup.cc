@@ -93,6 +93,7 @@ namespace pfem
     m.checkpoint_interval       = prm.get_integer("Interval");
     m.checkpoint_wall_time      = 60. * prm.get_double("Wall time interval");
     m.resume_with_changed_input = prm.get_bool("Resume with changed input");
+    m.stop_at_once              = prm.get("Stop at a signal") == "at once";
     prm.leave_subsection();
 
     std::vector<std::string> names;

@@ -31,9 +31,19 @@ namespace pfem
     int interrupted = 0;
     while (!impl->stepper.done())
       {
+        if (impl->stop_at_once)
+          {
+            // what a signal during the step checkpoints
+            *impl->snapshot_cloud = cloud;
+            impl->snapshot_state  = impl->run_state();
+          }
         start_step();
         remesh();
-        solve_with_cuts();
+        if (!solve_with_cuts())
+          {
+            interrupted = checkpoint_abandoned_step();
+            break;
+          }
         update_particles();
         postprocess();
         interrupted = maybe_checkpoint();
@@ -74,6 +84,11 @@ namespace pfem
                                                       m.newton,
                                                       m.model.gravity);
     m.solver->set_thickness(m.model.thickness);
+    if (m.stop_at_once)
+      {
+        m.snapshot_cloud = std::make_unique<ParticleCloud<dim>>();
+        m.solver->set_stop_check([&m]() { return m.stop_requested() != 0; });
+      }
     m.vtu =
       std::make_unique<VtuWriter<dim>>(m.comm, m.output_directory, m.base_name);
     bool track_damage = false;
@@ -140,11 +155,14 @@ namespace pfem
   }
 
   template <int dim>
-  void
+  bool
     Simulator<dim>::solve_with_cuts()
   {
     Impl &m = *impl;
     auto &s = m.step;
+    // a signal during the remesh: before the first Newton iteration
+    if (m.stop_at_once && m.stop_requested() != 0)
+      return false;
     while (true)
       {
         s.result =
@@ -158,6 +176,8 @@ namespace pfem
                                m.contact_parameters.active_set_iterations);
         s.timings.build += s.result.timings.build;
         s.timings.solve += s.result.timings.solve;
+        if (s.result.abandoned)
+          return false;
         if (s.result.converged)
           break;
         const double failed = s.dt;
@@ -189,6 +209,7 @@ namespace pfem
     m.call([](StepModule<dim> &module, StepContext<dim> &c) {
       module.after_solve(c);
     });
+    return true;
   }
 
   template <int dim>
@@ -318,23 +339,9 @@ namespace pfem
                      stop_and_clock[1] != 0 || (checkpointing && last);
     if (due || stop_and_clock[0] != 0)
       {
-        const auto    start = Impl::Clock::now();
-        RunState<dim> state;
-        state.step                    = m.stepper.step();
-        state.time                    = m.stepper.time();
-        state.dt                      = m.stepper.current_time_step();
-        state.next_output_time        = m.stepper.next_output();
-        state.step_cuts               = m.step_cuts;
-        state.total_newton_iterations = m.newton_iterations;
-        state.vtu_counter             = m.vtu->next_number();
-        state.vtu_records             = m.vtu->pvd_records();
-        m.meshing->save(state);
-        for (const auto &module : m.modules)
-          {
-            state.modules.emplace_back(module.first.name, CheckpointGroup());
-            module.second->save(state.modules.back().second);
-          }
-        const std::string file = write_checkpoint(
+        const auto          start = Impl::Clock::now();
+        const RunState<dim> state = m.run_state();
+        const std::string   file  = write_checkpoint(
           m.comm, m.output_directory, m.checkpoint_layout, cloud, state);
         m.last_checkpoint_wall = Impl::Clock::now();
         if (m.root)
@@ -354,6 +361,35 @@ namespace pfem
   }
 
   template <int dim>
+  int
+    Simulator<dim>::checkpoint_abandoned_step()
+  {
+    Impl             &m      = *impl;
+    const int         signal = m.stop_requested();
+    const auto       &state  = m.snapshot_state;
+    const auto        start  = Impl::Clock::now();
+    const std::string file   = write_checkpoint(m.comm,
+                                              m.output_directory,
+                                              m.checkpoint_layout,
+                                              *m.snapshot_cloud,
+                                              state);
+    m.abandoned              = true;
+    if (m.root)
+      {
+        m.out << "checkpoint: step " << state.step << ", t = " << state.time
+              << " s, " << file << " (step " << state.step + 1
+              << " abandoned at signal " << signal << ")";
+        if (m.print_timings)
+          m.out
+            << " (" << std::setprecision(3)
+            << std::chrono::duration<double>(Impl::Clock::now() - start).count()
+            << " s)" << std::setprecision(6);
+        m.out << "\n" << std::flush;
+      }
+    return signal;
+  }
+
+  template <int dim>
   RunSummary<dim>
     Simulator<dim>::finish_run(const int interrupted)
   {
@@ -365,8 +401,10 @@ namespace pfem
     summary.total_newton_iterations = m.newton_iterations;
     summary.interrupted             = interrupted;
     const StepContext<dim> c        = m.context();
-    for (const auto &module : m.modules)
-      module.second->fill_summary(c, summary);
+    // (an abandoned step leaves the modules mid-step: no report of theirs)
+    if (!m.abandoned)
+      for (const auto &module : m.modules)
+        module.second->fill_summary(c, summary);
     if (!m.root)
       return summary;
     if (interrupted)

@@ -63,12 +63,20 @@ namespace pfem
       modules;
 
     // ---- output and checkpoints ----
-    std::string      output_directory, base_name;
-    bool             write_vtu = true, print_timings = true, progress = true;
-    unsigned int     checkpoint_interval       = 0;  ///< steps; 0: off
-    double           checkpoint_wall_time      = 0.; ///< s; 0: off
-    bool             resume                    = false;
-    bool             resume_with_changed_input = false;
+    std::string  output_directory, base_name;
+    bool         write_vtu = true, print_timings = true, progress = true;
+    unsigned int checkpoint_interval       = 0;  ///< steps; 0: off
+    double       checkpoint_wall_time      = 0.; ///< s; 0: off
+    bool         resume                    = false;
+    bool         resume_with_changed_input = false;
+    /// Checkpoint/Stop at a signal = at once: abandon a step at a signal.
+    bool stop_at_once = true;
+    /// The state the step in progress started from (stop_at_once): what
+    /// a signal during the step checkpoints.
+    std::unique_ptr<ParticleCloud<dim>> snapshot_cloud;
+    RunState<dim>                       snapshot_state;
+    /// True once a step has been abandoned at a signal.
+    bool             abandoned = false;
     CheckpointLayout checkpoint_layout;
     /// The output directory, held while the run writes there.
     std::unique_ptr<OutputDirectoryLock> lock;
@@ -106,6 +114,39 @@ namespace pfem
       ContactStatistics                    contact_statistics;
       bool                                 solved = false;
     } step;
+
+    /// The run state between two steps, as a checkpoint stores it (with
+    /// the modules' and the meshing strategy's own state).
+    RunState<dim>
+      run_state()
+    {
+      RunState<dim> state;
+      state.step                    = stepper.step();
+      state.time                    = stepper.time();
+      state.dt                      = stepper.current_time_step();
+      state.next_output_time        = stepper.next_output();
+      state.step_cuts               = step_cuts;
+      state.total_newton_iterations = newton_iterations;
+      state.vtu_counter             = vtu->next_number();
+      state.vtu_records             = vtu->pvd_records();
+      meshing->save(state);
+      for (const auto &module : modules)
+        {
+          state.modules.emplace_back(module.first.name, CheckpointGroup());
+          module.second->save(state.modules.back().second);
+        }
+      return state;
+    }
+
+    /// A stop signal on any rank (the same on all; collective): its number,
+    /// 0 for none.
+    int
+      stop_requested() const
+    {
+      int signal = stop_signal_received();
+      MPI_Allreduce(MPI_IN_PLACE, &signal, 1, MPI_INT, MPI_MAX, comm);
+      return signal;
+    }
 
     /// What the hooks see now.
     StepContext<dim>

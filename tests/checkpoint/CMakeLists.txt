@@ -5,7 +5,7 @@
 set(_cases exact_1 exact_2 ranks_2_1 ranks_1_2 truncated corrupt incompatible
   no_checkpoint leftover_tmp mid_run_cuts mid_run_plain_fem
   wall_time signal excavation_1 excavation_2 another_run staged end_before
-  smaller_step signal_mpi)
+  smaller_step signal_mpi signal_mpi_term signal_mid_step signal_after_step)
 foreach(_case ${_cases})
   set(_extra)
   set(_prm restart_2d.prm)
@@ -18,14 +18,18 @@ foreach(_case ${_cases})
   elseif(_case MATCHES "^excavation")
     set(_prm pick_groove_2d.prm)
     set(_extra -DEND=0.05 -DHALF=0.02 -DLAST_STEP=20)
-  elseif(_case STREQUAL "signal" OR _case STREQUAL "signal_mpi")
+  elseif(_case MATCHES "^signal(_mpi|_mpi_term)?$")
     # long enough (100 steps) that the signal arrives during the run
     set(_extra -DEND=0.5)
+  elseif(_case MATCHES "^signal_.*_step$")
+    # two steps of a 20301-particle block
+    set(_extra -DEND=0.01)
   endif()
   add_test(NAME checkpoint/${_case}
     COMMAND ${CMAKE_COMMAND}
       -DPFEM=$<TARGET_FILE:pfem>
       -DMPIEXEC=${DEAL_II_MPIEXEC}
+      -DPFEM_MPIRUN=${CMAKE_SOURCE_DIR}/scripts/pfem-mpirun
       -DNUMDIFF=${PFEM_NUMDIFF_REAL}
       -DPRM=${CMAKE_CURRENT_SOURCE_DIR}/${_prm}
       -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${_case}

@@ -51,6 +51,15 @@
 #   signal             SIGTERM during the run: a checkpoint, exit status 3,
 #                      and the resumed run ends as the uninterrupted one.
 #   signal_mpi         the same on 2 ranks, with SIGUSR1 sent to mpirun.
+#   signal_mpi_term    the same with SIGTERM sent to scripts/pfem-mpirun
+#                      (-DPFEM_MPIRUN), which forwards it to mpirun as
+#                      SIGUSR1: exit status 3.
+#   signal_mid_step    SIGTERM during the first step of a slow run: the
+#                      step is abandoned and step 0 checkpointed at once
+#                      (Stop at a signal = at once); resumed, the run ends
+#                      as the uninterrupted one (byte-identical).
+#   signal_after_step  the same with Stop at a signal = after the step:
+#                      step 1 is finished and checkpointed.
 #   excavation_1, excavation_2  on 1 (2) ranks, pick_groove_2d.prm
 #                      (LAST_STEP steps): the run stops where particles
 #                      are flagged for removal (the wear and excavation
@@ -381,7 +390,8 @@ elseif(CASE STREQUAL "wall_time")
       "kept, got ${_n} written and kept: ${_kept}\n${full_out}")
   endif()
   message(STATUS "${_n} checkpoints written, kept: ${_kept}")
-elseif(CASE STREQUAL "signal" OR CASE STREQUAL "signal_mpi")
+elseif(CASE STREQUAL "signal" OR CASE STREQUAL "signal_mpi" OR
+       CASE STREQUAL "signal_mpi_term")
   # signal: SIGTERM to pfem. signal_mpi: SIGUSR1 to mpirun on 2 ranks,
   # which forwards it to the ranks and exits with their status (SIGTERM
   # makes Open MPI's mpirun abort the job with status 1 although the ranks
@@ -392,6 +402,12 @@ elseif(CASE STREQUAL "signal" OR CASE STREQUAL "signal_mpi")
     set(_launch "'${PFEM}'")
     set(_signal TERM)
     set(_number 15)
+  elseif(CASE STREQUAL "signal_mpi_term")
+    # SIGTERM to scripts/pfem-mpirun, which sends SIGUSR1 to mpirun
+    set(_np 2)
+    set(_launch "MPIEXEC='${MPIEXEC}' '${PFEM_MPIRUN}' -np 2 '${PFEM}'")
+    set(_signal TERM)
+    set(_number 10)
   else()
     set(_np 2)
     set(_launch "'${MPIEXEC}' -np 2 '${PFEM}'")
@@ -422,6 +438,45 @@ elseif(CASE STREQUAL "signal" OR CASE STREQUAL "signal_mpi")
   run_pfem(part ${_np} full --resume)
   expect_rc(part 0)
   check_equivalence(TRUE 100)
+elseif(CASE STREQUAL "signal_mid_step" OR CASE STREQUAL "signal_after_step")
+  # A block of 20301 particles (spacing 0.01: about 2.5 s a step here), two
+  # steps. SIGTERM once the run has started (its <base>.run is written just
+  # before the first step), so that it arrives during step 1 however slow
+  # the machine: mid_step (Stop at a signal = at once, the default)
+  # abandons step 1 and checkpoints step 0 at once; after_step finishes
+  # step 1 and checkpoints it. Both resume to the uninterrupted run.
+  make_input(full ${END})
+  edit_input(full full "Spacing   = 0.1" "Spacing   = 0.01")
+  if(CASE STREQUAL "signal_after_step")
+    edit_input(full full "subsection Checkpoint"
+      "subsection Checkpoint\n  set Stop at a signal = after the step")
+    set(_expected "checkpoint: step 1, t = 0.005 s")
+  else()
+    set(_expected "checkpoint: step 0, t = 0 s, [^\n]* \\(step 1 abandoned at signal 15\\)")
+  endif()
+  run_pfem(full 0 full)
+  expect_rc(full 0)
+  file(MAKE_DIRECTORY ${WORKDIR}/part)
+  execute_process(COMMAND sh -c
+    "'${PFEM}' '${WORKDIR}/full.prm' > stdout.txt 2> stderr.txt & pid=$!
+     n=0
+     while [ ! -f results/solution.run ]; do
+       sleep 0.02; n=$((n+1)); [ $n -gt 1500 ] && break
+     done
+     kill -TERM $pid; wait $pid; echo $?"
+    WORKING_DIRECTORY ${WORKDIR}/part OUTPUT_VARIABLE _rc TIMEOUT 60)
+  string(STRIP "${_rc}" _rc)
+  file(READ ${WORKDIR}/part/stdout.txt _out)
+  if(NOT _rc STREQUAL "3" OR NOT _out MATCHES "${_expected}")
+    message(FATAL_ERROR "SIGTERM: exit status '${_rc}', expected 3, and "
+      "stdout should match '${_expected}'; stdout:\n${_out}")
+  endif()
+  if(CASE STREQUAL "signal_after_step" AND _out MATCHES "abandoned")
+    message(FATAL_ERROR "after the step: a step was abandoned:\n${_out}")
+  endif()
+  run_pfem(part 0 full --resume)
+  expect_rc(part 0)
+  check_equivalence(TRUE 2)
 else()
   message(FATAL_ERROR "unknown CASE '${CASE}'")
 endif()

@@ -16,6 +16,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -98,8 +99,18 @@ namespace pfem
       thickness = t;
     }
 
+    /// Called (on every rank together) before each Newton iteration of a
+    /// step; when it returns true the step stops with result.abandoned.
+    /// It must return the same on every rank.
+    void
+      set_stop_check(std::function<bool()> check)
+    {
+      stop_check = std::move(check);
+    }
+
   private:
-    double thickness = 1.;
+    double                thickness = 1.;
+    std::function<bool()> stop_check;
     StepResult<dim>
       do_solve(const ParticleCloud<dim>                   &cloud,
                const MeshTopology<dim>                    &topology,

@@ -16,8 +16,11 @@ namespace pfem
   template <int dim>
   struct StepResult
   {
-    bool         converged = false;
-    std::string  failure; ///< why not
+    bool        converged = false;
+    std::string failure; ///< why not
+    /// Newton stopped at a stop signal (MechanicsSolver::set_stop_check):
+    /// not a failure, the step is to be abandoned, not cut.
+    bool         abandoned         = false;
     unsigned int newton_iterations = 0;
     /// Per particle (zero for particles not in the mesh).
     std::vector<Tensor<1, dim>> delta_u, velocity, acceleration;

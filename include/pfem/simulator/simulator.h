@@ -79,8 +79,9 @@ namespace pfem
     void
       remesh();
     /// Box 4 step 5: Newton/Newmark, halving the time step on failure;
-    /// modules' after_solve.
-    void
+    /// modules' after_solve. False when a stop signal came during the step
+    /// (Checkpoint/Stop at a signal = at once): the step is abandoned.
+    bool
       solve_with_cuts();
     /// Box 4 step 6: Box 1 increments to the particles, x += du; the clock
     /// advances; modules' after_update.
@@ -94,6 +95,10 @@ namespace pfem
     /// by any rank, the same on all), 0 to go on.
     int
       maybe_checkpoint();
+    /// A step abandoned at a stop signal: the checkpoint of the state the
+    /// step started from (the last accepted step); returns the signal.
+    int
+      checkpoint_abandoned_step();
     /// The report at the end and what run() returns.
     RunSummary<dim>
       finish_run(const int interrupted);
