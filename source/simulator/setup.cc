@@ -481,6 +481,11 @@ namespace pfem
     // body that may touch another is left alone: contact may hold it.
     const bool contact_may_hold =
       m.contact_parameters.enabled && m.bodies.size() > 1;
+    // Then each step checks that contact holds it (Impl::free_motion).
+    m.free_motion.clear();
+    if (m.time_parameters.quasi_static && contact_may_hold)
+      for (unsigned int b = 0; b < m.bodies.size(); ++b)
+        m.free_motion.push_back(free_rigid_motion(cloud, m.conditions, b));
     if (m.time_parameters.quasi_static && !contact_may_hold)
       for (unsigned int b = 0; b < m.bodies.size(); ++b)
         {

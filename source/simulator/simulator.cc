@@ -163,6 +163,29 @@ namespace pfem
     // a signal during the remesh: before the first Newton iteration
     if (m.stop_at_once && m.stop_requested() != 0)
       return false;
+    // A quasi-static body that only contact can hold and that touches
+    // nothing: the tangent is singular, and it does not depend on the time
+    // step (no inertia): no cut can help.
+    if (!m.free_motion.empty())
+      {
+        const auto [body, motion] = m.unheld_body(s.contact_elements);
+        if (body >= 0)
+          {
+            std::ostringstream why;
+            why << "step " << m.stepper.step() + 1
+                << " from t = " << m.stepper.time() << " s: body '"
+                << m.bodies[body].name
+                << "' is not held: its constraints leave " << motion
+                << " free and no contact holds it (it touches no other "
+                   "body at the start of the step). A quasi-static system "
+                   "with a free rigid-body motion is singular whatever the "
+                   "time step, so the step is not cut: place the body on "
+                   "its support (contact acts within the prior gap), add a "
+                   "support, or run dynamic (Time integration/Quasi-static "
+                   "= false)";
+            throw std::runtime_error(why.str());
+          }
+      }
     while (true)
       {
         s.result =

@@ -76,8 +76,12 @@ namespace pfem
     std::unique_ptr<ParticleCloud<dim>> snapshot_cloud;
     RunState<dim>                       snapshot_state;
     /// True once a step has been abandoned at a signal.
-    bool             abandoned = false;
-    CheckpointLayout checkpoint_layout;
+    bool abandoned = false;
+    /// Quasi-static with contact between bodies: per body, the rigid-body
+    /// motion its constraints leave free ("" when they hold it), which only
+    /// contact can hold; empty otherwise.
+    std::vector<std::string> free_motion;
+    CheckpointLayout         checkpoint_layout;
     /// The output directory, held while the run writes there.
     std::unique_ptr<OutputDirectoryLock> lock;
 
@@ -146,6 +150,24 @@ namespace pfem
       int signal = stop_signal_received();
       MPI_Allreduce(MPI_IN_PLACE, &signal, 1, MPI_INT, MPI_MAX, comm);
       return signal;
+    }
+
+    /// Quasi-static: the first body whose constraints leave a rigid-body
+    /// motion free and that no contact element in compression (at the
+    /// start of the step) touches, with that motion; -1 when all are held.
+    std::pair<int, std::string>
+      unheld_body(const std::vector<ContactElement<dim>> &elements) const
+    {
+      std::vector<bool>                         touched(bodies.size(), false);
+      const std::array<Tensor<1, dim>, dim + 1> at_rest{};
+      for (const auto &e : elements)
+        if (Contact<dim>::evaluate(e, at_rest, false).pressure > 0.)
+          for (const unsigned int p : e.nodes)
+            touched[cloud.body[p]] = true;
+      for (unsigned int b = 0; b < free_motion.size(); ++b)
+        if (!free_motion[b].empty() && !touched[b])
+          return {static_cast<int>(b), free_motion[b]};
+      return {-1, ""};
     }
 
     /// What the hooks see now.
