@@ -11,6 +11,10 @@
 # input run by that binary, alternating with this build's in the same run,
 # so that a change can be timed before/after side by side.
 #
+# PFEM_SOLVERS="direct mumps cg-amg gmres-amg" replaces the modes by PFEM
+# with each of these Newton/Linear solver values (pfem-<solver>),
+# alternating in the same run: the solver comparison of doc/performance.md.
+#
 # Needs a Release build in build/ (scripts/pfem-setup run).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -20,13 +24,14 @@ runs=${2:-3}
 work=$(mktemp -d /tmp/pfem-bench.XXXX)
 cmake --build "$build" --target pfem remesh_bench -j "${PFEM_JOBS:-2}" >/dev/null
 
-make_prm() { # size remesh file
+make_prm() { # size remesh file [solver]
   local size=$1 remesh=$2 file=$3 dim corner2 h solver steps dt load mon
   case $size in
     2d16k)  dim=2; corner2="2, 1";          h=0.0159; solver=direct; load="0, -1e6"; mon="2, 0.5" ;;
     3d160k) dim=3; corner2="1, 0.4, 0.4";   h=0.0148; solver=cg-amg; load="0, 0, -1e6"; mon="1, 0.2, 0.2" ;;
     3d400k) dim=3; corner2="1, 0.5, 0.5";   h=0.0125; solver=cg-amg; load="0, 0, -1e6"; mon="1, 0.25, 0.25" ;;
   esac
+  [ -n "${4:-}" ] && solver=$4
   local zero="0, 0"; [ $dim = 3 ] && zero="0, 0, 0"
   cat > "$file" <<PRM
 set Dimension = $dim
@@ -85,24 +90,30 @@ median_col() { # column file...
 
 modes="pfem fem"
 [ -n "${PFEM_BASELINE:-}" ] && modes="pfem pfem-base fem"
-printf "%-7s %-9s %8s %6s %8s %8s %8s %8s\n" size mode DoFs iters build solver mesh total
+if [ -n "${PFEM_SOLVERS:-}" ]; then
+  modes=""
+  for s in $PFEM_SOLVERS; do modes="$modes pfem-$s"; done
+fi
+printf "%-7s %-15s %8s %6s %8s %8s %8s %8s\n" size mode DoFs iters build solver mesh total
 for size in $sizes; do
   for r in $(seq 1 "$runs"); do
     for mode in $modes; do
       remesh=true; [ $mode = fem ] && remesh=false
       binary="$build/pfem"; [ $mode = pfem-base ] && binary="$PFEM_BASELINE"
-      make_prm "$size" $remesh "$work/$size-$mode-$r.prm"
+      solver=""; [ -n "${PFEM_SOLVERS:-}" ] && solver=${mode#pfem-}
+      make_prm "$size" $remesh "$work/$size-$mode-$r.prm" $solver
       "$binary" "$work/$size-$mode-$r.prm" > "$work/$size-$mode-$r.log"
     done
   done
   for mode in $modes; do
     csvs=$(ls "$work"/out-$size-$mode-[0-9]*/solution.csv)
     dofs=$(grep -o "[0-9]* DoFs" "$work/$size-$mode-1.log" | cut -d' ' -f1)
-    printf "%-7s %-9s %8s %6s %8.3f %8.3f %8.3f %8.3f\n" "$size" "$mode" "$dofs" \
+    printf "%-7s %-15s %8s %6s %8.3f %8.3f %8.3f %8.3f\n" "$size" "$mode" "$dofs" \
       "$(median_col newton_iterations $csvs)" "$(median_col build_time $csvs)" \
       "$(median_col solver_time $csvs)" "$(median_col mesh_time $csvs)" \
       "$(median_col total_time $csvs)"
   done
+  [ -n "${PFEM_SOLVERS:-}" ] && continue
   p=$(median_col total_time "$work"/out-$size-pfem-[0-9]*/solution.csv)
   if [ -n "${PFEM_BASELINE:-}" ]; then
     b=$(median_col total_time "$work"/out-$size-pfem-base-*/solution.csv)

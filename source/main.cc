@@ -262,6 +262,24 @@ int
                            "it)\n";
             return 2;
           }
+      // A relative mesh file is found beside the file that names it: an
+      // included file's mesh beside that file, as its includes are.
+      for (unsigned int b = 1; b <= layout.n_bodies; ++b)
+        {
+          const std::string section = "Body " + std::to_string(b);
+          const auto        where   = input->entry(section + "/Mesh file");
+          prm.enter_subsection(section);
+          const std::string mesh = prm.get("Mesh file");
+          if (where.line > 0 && !mesh.empty() &&
+              std::filesystem::path(mesh).is_relative() &&
+              std::filesystem::absolute(where.file).parent_path() !=
+                std::filesystem::absolute(filename).parent_path())
+            prm.set("Mesh file",
+                    (std::filesystem::absolute(where.file).parent_path() / mesh)
+                      .lexically_normal()
+                      .string());
+          prm.leave_subsection();
+        }
     }
   catch (const std::exception &e)
     {

@@ -135,9 +135,10 @@ namespace pfem
     prm.declare_entry("Mesh file",
                       "",
                       Patterns::Anything(),
-                      "Gmsh mesh (ASCII format 2.2 or 4.1), relative to "
-                      "the input file's directory. Used when Geometry = "
-                      "gmsh.");
+                      "Gmsh mesh (ASCII format 2.2 or 4.1); a relative "
+                      "path is taken from the directory of the file that "
+                      "sets it (the input, or the included file). Used "
+                      "when Geometry = gmsh.");
     prm.declare_entry("Translation",
                       zero_vector<dim>(),
                       Patterns::Anything(),

@@ -12,6 +12,7 @@
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_solver.h>
@@ -113,11 +114,17 @@ namespace pfem
                       "its tolerance is accepted without this test.");
     prm.declare_entry("Linear solver",
                       "direct",
-                      Patterns::Selection("direct|cg-amg"),
+                      Patterns::Selection("direct|mumps|cg-amg|gmres-amg"),
                       "direct: sparse LU (Trilinos Amesos KLU), robust; "
+                      "mumps: sparse LU by MUMPS (Amesos), distributed "
+                      "over the MPI ranks; "
                       "cg-amg: conjugate gradients preconditioned by "
                       "Trilinos ML algebraic multigrid with the rigid-body "
-                      "modes as near-null space, for large 3D problems.");
+                      "modes as near-null space, for large 3D problems "
+                      "(the tangent with friction or pressure is not "
+                      "symmetric, which CG assumes); gmres-amg: the same "
+                      "preconditioner with GMRES, which does not assume "
+                      "symmetry (doc/performance.md compares them).");
     prm.declare_entry("Linear tolerance",
                       "1e-10",
                       Patterns::Double(0.),
@@ -264,13 +271,14 @@ namespace pfem
                           TrilinosWrappers::MPI::Vector       &x,
                           const TrilinosWrappers::MPI::Vector &b)
     {
-      if (newton.linear_solver == "direct")
+      if (newton.linear_solver == "direct" || newton.linear_solver == "mumps")
         {
           SolverControl                  control(1, 0);
           TrilinosWrappers::SolverDirect solver(
             control,
-            TrilinosWrappers::SolverDirect::AdditionalData(false,
-                                                           "Amesos_Klu"));
+            TrilinosWrappers::SolverDirect::AdditionalData(
+              false,
+              newton.linear_solver == "mumps" ? "Amesos_Mumps" : "Amesos_Klu"));
           solver.solve(matrix, x, b);
         }
       else
@@ -288,9 +296,23 @@ namespace pfem
           amg.initialize(matrix, list);
           SolverControl control(newton.linear_max_iterations,
                                 newton.linear_tolerance * b.l2_norm());
-          SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
           x = 0.;
-          cg.solve(matrix, x, b, amg);
+          if (newton.linear_solver == "gmres-amg")
+            {
+              // right preconditioning: the convergence test sees the
+              // true residual (with left preconditioning it would see the
+              // preconditioned one, about 1/E of it, and stop at once)
+              SolverGMRES<TrilinosWrappers::MPI::Vector> gmres(
+                control,
+                SolverGMRES<TrilinosWrappers::MPI::Vector>::AdditionalData(
+                  50, /*right_preconditioning=*/true));
+              gmres.solve(matrix, x, b, amg);
+            }
+          else
+            {
+              SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+              cg.solve(matrix, x, b, amg);
+            }
         }
     }
   } // namespace

@@ -1,0 +1,83 @@
+// The Newton/Linear solver choices give the same answer: Lame's thick
+// cylinder (prm/thick_cylinder_2d.prm: 2398 DoFs, a pressure load, whose
+// tangent is not symmetric) and the 3D Neo-Hookean block under pressure
+// (tests/validation/pressure_block_3d.prm, without remeshing) with
+// direct (KLU), mumps, cg-amg and gmres-amg. Each must converge without a
+// time-step cut, and its monitored displacements must equal the direct
+// solver's to 1e-7 relative: the iterative solves stop at a relative
+// residual of 1e-10 and Newton at its own tolerance (1e-8 of the residual),
+// so the answers agree to about 1e-8 (measured: 8e-16, Newton takes each
+// to round-off). gmres-amg preconditions from the right: preconditioned
+// from the left its test saw about 1/E of the residual and stopped at
+// once (4e-3 off the direct solution; the test caught it).
+#include <gtest/gtest.h>
+
+#include "validation_run.h"
+
+using namespace pfem_test;
+
+namespace
+{
+  template <int dim>
+  std::vector<dealii::Tensor<1, dim>>
+    monitors(const std::string                 &input,
+             const std::string                 &solver,
+             const std::string                 &csv,
+             std::map<std::string, std::string> overrides)
+  {
+    overrides["Newton/Linear solver"] = solver;
+    const auto r =
+      run_input<dim>(input, "linear_solver_" + solver, csv, overrides);
+    EXPECT_EQ(r.summary.step_cuts, 0u) << solver;
+    return r.summary.monitor_displacement;
+  }
+
+  template <int dim>
+  void
+    same_answer(const std::string                        &input,
+                const std::string                        &csv,
+                const std::map<std::string, std::string> &overrides)
+  {
+    const auto reference = monitors<dim>(input, "direct", csv, overrides);
+    ASSERT_FALSE(reference.empty());
+    for (const std::string solver : {"mumps", "cg-amg", "gmres-amg"})
+      {
+        const auto u = monitors<dim>(input, solver, csv, overrides);
+        ASSERT_EQ(u.size(), reference.size()) << solver;
+        double worst = 0.;
+        for (unsigned int k = 0; k < u.size(); ++k)
+          {
+            EXPECT_LE((u[k] - reference[k]).norm(), 1e-7 * reference[k].norm())
+              << solver << ", monitor " << k + 1;
+            worst =
+              std::max(worst,
+                       (u[k] - reference[k]).norm() / reference[k].norm());
+          }
+        std::cout << solver << ": largest relative difference " << worst
+                  << std::endl;
+      }
+  }
+} // namespace
+
+TEST(LinearSolvers, SameAnswerOnTheThickCylinder)
+{
+  same_answer<2>(std::string(PFEM_SOURCE_DIR) + "/prm/thick_cylinder_2d.prm",
+                 "thick_cylinder_2d.csv",
+                 {});
+}
+
+TEST(LinearSolvers, SameAnswerOnThe3dBlockUnderPressure)
+{
+  same_answer<3>(std::string(PFEM_SOURCE_DIR) +
+                   "/tests/validation/pressure_block_3d.prm",
+                 "solution.csv",
+                 {{"Meshing/Remesh", "false"}});
+}
+
+int
+  main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
