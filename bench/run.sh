@@ -15,6 +15,10 @@
 # with each of these Newton/Linear solver values (pfem-<solver>),
 # alternating in the same run: the solver comparison of doc/performance.md.
 #
+# Every run is timed by /usr/bin/time: the table's last column is the peak
+# resident memory of the run (the largest rank's under PFEM_RANKS), in
+# bytes per DoF. PFEM_RANKS=2 runs every mode under mpirun -np 2.
+#
 # Needs a Release build in build/ (scripts/pfem-setup run).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -94,7 +98,7 @@ if [ -n "${PFEM_SOLVERS:-}" ]; then
   modes=""
   for s in $PFEM_SOLVERS; do modes="$modes pfem-$s"; done
 fi
-printf "%-7s %-15s %8s %6s %8s %8s %8s %8s\n" size mode DoFs iters build solver mesh total
+printf "%-7s %-15s %8s %6s %8s %8s %8s %8s %9s\n" size mode DoFs iters build solver mesh total "B/DoF"
 for size in $sizes; do
   for r in $(seq 1 "$runs"); do
     for mode in $modes; do
@@ -102,16 +106,23 @@ for size in $sizes; do
       binary="$build/pfem"; [ $mode = pfem-base ] && binary="$PFEM_BASELINE"
       solver=""; [ -n "${PFEM_SOLVERS:-}" ] && solver=${mode#pfem-}
       make_prm "$size" $remesh "$work/$size-$mode-$r.prm" $solver
-      "$binary" "$work/$size-$mode-$r.prm" > "$work/$size-$mode-$r.log"
+      launch=""
+      [ -n "${PFEM_RANKS:-}" ] && launch="mpirun -np $PFEM_RANKS"
+      /usr/bin/time -f "peak_rss_kb %M" -o "$work/$size-$mode-$r.mem" \
+        $launch "$binary" "$work/$size-$mode-$r.prm" > "$work/$size-$mode-$r.log"
     done
   done
   for mode in $modes; do
     csvs=$(ls "$work"/out-$size-$mode-[0-9]*/solution.csv)
     dofs=$(grep -o "[0-9]* DoFs" "$work/$size-$mode-1.log" | cut -d' ' -f1)
-    printf "%-7s %-15s %8s %6s %8.3f %8.3f %8.3f %8.3f\n" "$size" "$mode" "$dofs" \
+    # peak RSS: under mpirun, /usr/bin/time sees mpirun itself; the ranks'
+    # peaks come from the kernel's accounting of the children (%M is the
+    # largest of the process and its waited-for children)
+    rss=$(cat "$work"/$size-$mode-[0-9]*.mem | awk '/peak_rss_kb/{print $2}' | sort -g | tail -1)
+    printf "%-7s %-15s %8s %6s %8.3f %8.3f %8.3f %8.3f %9.0f\n" "$size" "$mode" "$dofs" \
       "$(median_col newton_iterations $csvs)" "$(median_col build_time $csvs)" \
       "$(median_col solver_time $csvs)" "$(median_col mesh_time $csvs)" \
-      "$(median_col total_time $csvs)"
+      "$(median_col total_time $csvs)" "$(awk -v k=$rss -v n=$dofs 'BEGIN{print 1024*k/n}')"
   done
   [ -n "${PFEM_SOLVERS:-}" ] && continue
   p=$(median_col total_time "$work"/out-$size-pfem-[0-9]*/solution.csv)
