@@ -455,9 +455,19 @@ namespace pfem
         assemble_contact(const bool with_matrix);
       void
         assemble_pressure(const bool with_matrix);
-      /// The nodal forces -p A / dim of the pressure facets at the
-      /// configuration x_t + u (u per DoF; none: at t) under the pressures
-      /// at time t_eval, added to f (all DoFs).
+      /// The nodal force -p t A / dim of pressure facet k at the
+      /// configuration x_t + u (u per DoF; none: at t) under its pressure at
+      /// time t_eval; its DoFs (node-major) and the derivative dA of the
+      /// facet's area vector.
+      Tensor<1, dim>
+        pressure_facet_force(
+          const unsigned int                              k,
+          const double                                    t_eval,
+          const Vector<double>                           *u,
+          std::array<types::global_dof_index, dim * dim> &dofs,
+          std::array<Tensor<2, dim>, dim>                &dA) const;
+      /// The nodal forces of all pressure facets (pressure_facet_force),
+      /// added to f (all DoFs).
       void
         add_pressure_forces(const double          t_eval,
                             const Vector<double> *u,
@@ -702,25 +712,40 @@ namespace pfem
                                            const Vector<double> *u,
                                            Vector<double>       &f) const
     {
+      std::array<types::global_dof_index, dim * dim> dofs;
+      std::array<Tensor<2, dim>, dim>                dA;
       for (unsigned int k = 0; k < pressure_faces.size(); ++k)
         {
-          const double p =
-            conditions[pressure_condition[k]].pressure_at(t_eval);
-          std::array<Point<dim>, dim> y;
-          for (unsigned int m = 0; m < dim; ++m)
-            {
-              y[m] = cloud.position[pressure_faces[k][m]];
-              if (u != nullptr)
-                for (unsigned int a = 0; a < dim; ++a)
-                  y[m][a] += (*u)[space.particle_dofs[pressure_faces[k][m]][a]];
-            }
-          std::array<Tensor<2, dim>, dim> dA;
-          const Tensor<1, dim>            force =
-            (-p * thickness / dim) * simplex::facet_area_vector<dim>(y, dA);
-          for (unsigned int m = 0; m < dim; ++m)
-            for (unsigned int a = 0; a < dim; ++a)
-              f[space.particle_dofs[pressure_faces[k][m]][a]] += force[a];
+          const Tensor<1, dim> force =
+            pressure_facet_force(k, t_eval, u, dofs, dA);
+          for (unsigned int i = 0; i < dim * dim; ++i)
+            f[dofs[i]] += force[i % dim];
         }
+    }
+
+    template <int dim>
+    Tensor<1, dim>
+      StepSystem<dim>::pressure_facet_force(
+        const unsigned int                              k,
+        const double                                    t_eval,
+        const Vector<double>                           *u,
+        std::array<types::global_dof_index, dim * dim> &dofs,
+        std::array<Tensor<2, dim>, dim>                &dA) const
+    {
+      const auto                 &face = pressure_faces[k];
+      std::array<Point<dim>, dim> y;
+      for (unsigned int m = 0; m < dim; ++m)
+        {
+          y[m] = cloud.position[face[m]];
+          for (unsigned int a = 0; a < dim; ++a)
+            {
+              dofs[m * dim + a] = space.particle_dofs[face[m]][a];
+              if (u != nullptr)
+                y[m][a] += (*u)[dofs[m * dim + a]];
+            }
+        }
+      const double p = conditions[pressure_condition[k]].pressure_at(t_eval);
+      return (-p * thickness / dim) * simplex::facet_area_vector<dim>(y, dA);
     }
 
     template <int dim>
@@ -1093,24 +1118,16 @@ namespace pfem
       StepSystem<dim>::assemble_pressure(const bool with_matrix)
     {
       follower = 0.;
+      std::array<types::global_dof_index, dim * dim> dofs;
+      std::array<Tensor<2, dim>, dim>                dA;
       for (unsigned int k = 0; k < pressure_faces.size(); ++k)
         {
-          const auto  &face = pressure_faces[k];
-          const double p = conditions[pressure_condition[k]].pressure_at(t_new);
-          std::array<Point<dim>, dim>                    y;
-          std::array<types::global_dof_index, dim * dim> dofs;
-          for (unsigned int m = 0; m < dim; ++m)
-            {
-              y[m] = cloud.position[face[m]];
-              for (unsigned int a = 0; a < dim; ++a)
-                {
-                  dofs[m * dim + a] = space.particle_dofs[face[m]][a];
-                  y[m][a] += du[dofs[m * dim + a]];
-                }
-            }
-          std::array<Tensor<2, dim>, dim> dA;
-          const Tensor<1, dim>            force =
-            (-p * thickness / dim) * simplex::facet_area_vector<dim>(y, dA);
+          const Tensor<1, dim> force =
+            pressure_facet_force(k, t_new, &du, dofs, dA);
+          // dR/du = -df/du = (p t / dim) dA/du
+          const double stiffness =
+            conditions[pressure_condition[k]].pressure_at(t_new) * thickness /
+            dim;
           for (unsigned int i = 0; i < dim * dim; ++i)
             {
               const auto row = dofs[i];
@@ -1126,8 +1143,7 @@ namespace pfem
                   if (!s.prescribed[dofs[j]])
                     s.matrix.add(row,
                                  dofs[j],
-                                 (p * thickness / dim) *
-                                   dA[j / dim][i % dim][j % dim]);
+                                 stiffness * dA[j / dim][i % dim][j % dim]);
             }
         }
     }

@@ -24,6 +24,14 @@ namespace pfem
              std::to_string(n_particles) + " particles";
     }
 
+    /// The start of the messages about a body nothing holds.
+    std::string
+      not_held(const std::string &body, const std::string &free_motion)
+    {
+      return "body '" + body + "' is not held: its constraints leave " +
+             free_motion + " free";
+    }
+
     /// "1 MPI rank", "2 MPI ranks".
     std::string
       rank_count(const MPI_Comm comm)
@@ -493,27 +501,55 @@ namespace pfem
           if (!free.empty())
             throw InputError(
               "Time integration/Quasi-static",
-              "body '" + m.bodies[b].name +
-                "' is not held: its constraints leave " + free +
-                " free, and a quasi-static system with a free rigid-body "
+              not_held(m.bodies[b].name, free) +
+                ", and a quasi-static system with a free rigid-body "
                 "motion is singular. Add a support (a fixed, displacement, "
                 "velocity or rigid motion condition on enough of its "
                 "particles) or run dynamic (Quasi-static = false)");
         }
   }
 
-#define PFEM_INSTANTIATE(d)                                               \
-  template Simulator<d>::Simulator(const MPI_Comm,                        \
-                                   ParameterHandler &,                    \
-                                   const InputLayout &,                   \
-                                   const std::string &,                   \
-                                   std::ostream &);                       \
-  template void Simulator<d>::setup();                                    \
-  template void Simulator<d>::Impl::start_at_zero();                      \
-  template void Simulator<d>::Impl::resume_from_checkpoint();             \
-  template void Simulator<d>::Impl::setup_contact();                      \
-  template void Simulator<d>::Impl::print_header(const MeshTopology<d> &, \
-                                                 const FESpace<d> &) const;
+  template <int dim>
+  void
+    Simulator<dim>::Impl::check_bodies_held(
+      const std::vector<ContactElement<dim>> &elements) const
+  {
+    std::vector<bool>                         touched(bodies.size(), false);
+    const std::array<Tensor<1, dim>, dim + 1> at_rest{};
+    for (const auto &e : elements)
+      if (Contact<dim>::evaluate(e, at_rest, false).pressure > 0.)
+        for (const unsigned int p : e.nodes)
+          touched[cloud.body[p]] = true;
+    for (unsigned int b = 0; b < free_motion.size(); ++b)
+      if (!free_motion[b].empty() && !touched[b])
+        {
+          std::ostringstream why;
+          why << "step " << stepper.step() + 1 << " from t = " << stepper.time()
+              << " s: " << not_held(bodies[b].name, free_motion[b])
+              << " and no contact holds it (it touches no other body at the "
+                 "start of the step). A quasi-static system with a free "
+                 "rigid-body motion is singular whatever the time step, so "
+                 "the step is not cut: place the body on its support "
+                 "(contact acts within the prior gap), add a support, or run "
+                 "dynamic (Time integration/Quasi-static = false)";
+          throw std::runtime_error(why.str());
+        }
+  }
+
+#define PFEM_INSTANTIATE(d)                                                 \
+  template Simulator<d>::Simulator(const MPI_Comm,                          \
+                                   ParameterHandler &,                      \
+                                   const InputLayout &,                     \
+                                   const std::string &,                     \
+                                   std::ostream &);                         \
+  template void Simulator<d>::setup();                                      \
+  template void Simulator<d>::Impl::start_at_zero();                        \
+  template void Simulator<d>::Impl::resume_from_checkpoint();               \
+  template void Simulator<d>::Impl::setup_contact();                        \
+  template void Simulator<d>::Impl::print_header(const MeshTopology<d> &,   \
+                                                 const FESpace<d> &) const; \
+  template void Simulator<d>::Impl::check_bodies_held(                      \
+    const std::vector<ContactElement<d>> &) const;
   PFEM_INSTANTIATE(2)
   PFEM_INSTANTIATE(3)
 #undef PFEM_INSTANTIATE

@@ -163,29 +163,8 @@ namespace pfem
     // a signal during the remesh: before the first Newton iteration
     if (m.stop_at_once && m.stop_requested() != 0)
       return false;
-    // A quasi-static body that only contact can hold and that touches
-    // nothing: the tangent is singular, and it does not depend on the time
-    // step (no inertia): no cut can help.
     if (!m.free_motion.empty())
-      {
-        const auto [body, motion] = m.unheld_body(s.contact_elements);
-        if (body >= 0)
-          {
-            std::ostringstream why;
-            why << "step " << m.stepper.step() + 1
-                << " from t = " << m.stepper.time() << " s: body '"
-                << m.bodies[body].name
-                << "' is not held: its constraints leave " << motion
-                << " free and no contact holds it (it touches no other "
-                   "body at the start of the step). A quasi-static system "
-                   "with a free rigid-body motion is singular whatever the "
-                   "time step, so the step is not cut: place the body on "
-                   "its support (contact acts within the prior gap), add a "
-                   "support, or run dynamic (Time integration/Quasi-static "
-                   "= false)";
-            throw std::runtime_error(why.str());
-          }
-      }
+      m.check_bodies_held(s.contact_elements);
     while (true)
       {
         s.result =
@@ -361,54 +340,47 @@ namespace pfem
                       m.stepper.step() % m.checkpoint_interval == 0) ||
                      stop_and_clock[1] != 0 || (checkpointing && last);
     if (due || stop_and_clock[0] != 0)
-      {
-        const auto          start = Impl::Clock::now();
-        const RunState<dim> state = m.run_state();
-        const std::string   file  = write_checkpoint(
-          m.comm, m.output_directory, m.checkpoint_layout, cloud, state);
-        m.last_checkpoint_wall = Impl::Clock::now();
-        if (m.root)
-          {
-            m.out << "checkpoint: step " << state.step << ", t = " << state.time
-                  << " s, " << file;
-            if (m.print_timings)
-              m.out << " (" << std::setprecision(3)
-                    << std::filesystem::file_size(file) / 1048576. << " MiB, "
-                    << std::chrono::duration<double>(Impl::Clock::now() - start)
-                         .count()
-                    << " s)" << std::setprecision(6);
-            m.out << "\n" << std::flush;
-          }
-      }
+      m.write_and_report_checkpoint(cloud, m.run_state());
     return last ? 0 : stop_and_clock[0];
+  }
+
+  template <int dim>
+  std::string
+    Simulator<dim>::Impl::write_and_report_checkpoint(
+      const ParticleCloud<dim> &cloud,
+      const RunState<dim>      &state,
+      const std::string        &note)
+  {
+    const auto        start = Clock::now();
+    const std::string file =
+      write_checkpoint(comm, output_directory, checkpoint_layout, cloud, state);
+    last_checkpoint_wall = Clock::now();
+    if (root)
+      {
+        out << "checkpoint: step " << state.step << ", t = " << state.time
+            << " s, " << file << note;
+        if (print_timings)
+          out << " (" << std::setprecision(3)
+              << std::filesystem::file_size(file) / 1048576. << " MiB, "
+              << std::chrono::duration<double>(Clock::now() - start).count()
+              << " s)" << std::setprecision(6);
+        out << "\n" << std::flush;
+      }
+    return file;
   }
 
   template <int dim>
   int
     Simulator<dim>::checkpoint_abandoned_step()
   {
-    Impl             &m      = *impl;
-    const int         signal = m.stop_requested();
-    const auto       &state  = m.snapshot_state;
-    const auto        start  = Impl::Clock::now();
-    const std::string file   = write_checkpoint(m.comm,
-                                              m.output_directory,
-                                              m.checkpoint_layout,
-                                              *m.snapshot_cloud,
-                                              state);
-    m.abandoned              = true;
-    if (m.root)
-      {
-        m.out << "checkpoint: step " << state.step << ", t = " << state.time
-              << " s, " << file << " (step " << state.step + 1
-              << " abandoned at signal " << signal << ")";
-        if (m.print_timings)
-          m.out
-            << " (" << std::setprecision(3)
-            << std::chrono::duration<double>(Impl::Clock::now() - start).count()
-            << " s)" << std::setprecision(6);
-        m.out << "\n" << std::flush;
-      }
+    Impl     &m      = *impl;
+    const int signal = m.stop_requested();
+    m.write_and_report_checkpoint(*m.snapshot_cloud,
+                                  m.snapshot_state,
+                                  " (step " +
+                                    std::to_string(m.snapshot_state.step + 1) +
+                                    " abandoned at signal " +
+                                    std::to_string(signal) + ")");
     return signal;
   }
 
@@ -424,8 +396,9 @@ namespace pfem
     summary.total_newton_iterations = m.newton_iterations;
     summary.interrupted             = interrupted;
     const StepContext<dim> c        = m.context();
-    // (an abandoned step leaves the modules mid-step: no report of theirs)
-    if (!m.abandoned)
+    // (a step abandoned at a signal, the clock not past it, leaves the
+    // modules mid-step: no report of theirs)
+    if (m.advanced)
       for (const auto &module : m.modules)
         module.second->fill_summary(c, summary);
     if (!m.root)

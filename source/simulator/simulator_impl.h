@@ -75,8 +75,6 @@ namespace pfem
     /// a signal during the step checkpoints.
     std::unique_ptr<ParticleCloud<dim>> snapshot_cloud;
     RunState<dim>                       snapshot_state;
-    /// True once a step has been abandoned at a signal.
-    bool abandoned = false;
     /// Quasi-static with contact between bodies: per body, the rigid-body
     /// motion its constraints leave free ("" when they hold it), which only
     /// contact can hold; empty otherwise.
@@ -152,24 +150,6 @@ namespace pfem
       return signal;
     }
 
-    /// Quasi-static: the first body whose constraints leave a rigid-body
-    /// motion free and that no contact element in compression (at the
-    /// start of the step) touches, with that motion; -1 when all are held.
-    std::pair<int, std::string>
-      unheld_body(const std::vector<ContactElement<dim>> &elements) const
-    {
-      std::vector<bool>                         touched(bodies.size(), false);
-      const std::array<Tensor<1, dim>, dim + 1> at_rest{};
-      for (const auto &e : elements)
-        if (Contact<dim>::evaluate(e, at_rest, false).pressure > 0.)
-          for (const unsigned int p : e.nodes)
-            touched[cloud.body[p]] = true;
-      for (unsigned int b = 0; b < free_motion.size(); ++b)
-        if (!free_motion[b].empty() && !touched[b])
-          return {static_cast<int>(b), free_motion[b]};
-      return {-1, ""};
-    }
-
     /// What the hooks see now.
     StepContext<dim>
       context()
@@ -215,6 +195,18 @@ namespace pfem
     void
       print_header(const MeshTopology<dim> &topology,
                    const FESpace<dim>      &space) const;
+    /// Quasi-static with free_motion: throws when a body whose constraints
+    /// leave a rigid-body motion free is touched by no contact element in
+    /// compression at the start of the step (the singular tangent does not
+    /// depend on the time step: no cut can help).
+    void
+      check_bodies_held(const std::vector<ContactElement<dim>> &elements) const;
+    /// Writes the checkpoint of (cloud, state) and prints its line, with
+    /// `note` after the file name; returns the file.
+    std::string
+      write_and_report_checkpoint(const ParticleCloud<dim> &cloud,
+                                  const RunState<dim>      &state,
+                                  const std::string        &note = "");
     void
       resume_from_checkpoint();
     /// The contact room's per-body data (moduli, spacing) of the cloud.
