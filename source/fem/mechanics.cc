@@ -1,4 +1,5 @@
 #include <pfem/core/input.h>
+#include <pfem/fem/direct_solver.h>
 #include <pfem/fem/mechanics.h>
 #include <pfem/meshing/simplex_geometry.h>
 
@@ -114,8 +115,13 @@ namespace pfem
                       "its tolerance is accepted without this test.");
     prm.declare_entry("Linear solver",
                       "direct",
-                      Patterns::Selection("direct|mumps|cg-amg|gmres-amg"),
-                      "direct: sparse LU (Trilinos Amesos KLU), robust; "
+                      Patterns::Selection("direct|klu|mumps|cg-amg|gmres-amg"),
+                      "direct: sparse Cholesky (SuiteSparse CHOLMOD) when "
+                      "the tangent is symmetric and positive definite, "
+                      "else sparse LU (UMFPACK), on rank 0, the ordering "
+                      "kept while the sparsity pattern does not change; "
+                      "klu: sparse LU by Trilinos Amesos KLU (the default "
+                      "before pfem 0.13, slower); "
                       "mumps: sparse LU by MUMPS (Amesos), distributed "
                       "over the MPI ranks; "
                       "cg-amg: conjugate gradients preconditioned by "
@@ -180,6 +186,8 @@ namespace pfem
       cell_terms.push_back(create_inertia<dim>());
     if (gravity.norm() > 0.)
       cell_terms.push_back(create_gravity<dim>(gravity));
+    if (newton.linear_solver == "direct")
+      direct_solver = std::make_unique<SparseDirectSolver>(comm);
   }
 
   namespace
@@ -267,11 +275,14 @@ namespace pfem
       solve_linear_system(const NewtonParameters              &newton,
                           const FESpace<dim>                  &space,
                           const ParticleCloud<dim>            &cloud,
+                          SparseDirectSolver                  *direct,
                           TrilinosWrappers::SparseMatrix      &matrix,
                           TrilinosWrappers::MPI::Vector       &x,
                           const TrilinosWrappers::MPI::Vector &b)
     {
-      if (newton.linear_solver == "direct" || newton.linear_solver == "mumps")
+      if (newton.linear_solver == "direct")
+        direct->solve(matrix, x, b);
+      else if (newton.linear_solver == "klu" || newton.linear_solver == "mumps")
         {
           SolverControl                  control(1, 0);
           TrilinosWrappers::SolverDirect solver(
@@ -407,7 +418,8 @@ namespace pfem
         const double                                               dt,
         const StepKind                                            &kind,
         const double                                               thickness,
-        const std::function<bool()>                               &stop_check)
+        const std::function<bool()>                               &stop_check,
+        SparseDirectSolver                                        *direct)
           : comm(comm)
           , materials(materials)
           , conditions(conditions)
@@ -424,6 +436,7 @@ namespace pfem
           , kind(kind)
           , thickness(thickness)
           , stop_check(stop_check)
+          , direct(direct)
           , n_cells(space.triangulation.n_active_cells())
           , n_dofs(space.n_dofs())
       {
@@ -492,6 +505,7 @@ namespace pfem
       /// 2D: the slab's thickness (1 in 3D), m
       const double                  thickness;
       const std::function<bool()>  &stop_check;
+      SparseDirectSolver           *direct;
       const unsigned int            n_cells;
       const types::global_dof_index n_dofs;
 
@@ -1160,7 +1174,7 @@ namespace pfem
       try
         {
           solve_linear_system(
-            newton, space, cloud, s.matrix, s.solution, s.rhs);
+            newton, space, cloud, direct, s.matrix, s.solution, s.rhs);
         }
       catch (const std::exception &e)
         {
@@ -1427,7 +1441,8 @@ namespace pfem
                            dt,
                            kind,
                            dim == 2 ? thickness : 1.,
-                           stop_check);
+                           stop_check,
+                           direct_solver.get());
     system.setup_geometry();
     system.setup_conditions();
     system.setup_constraints();

@@ -32,3 +32,12 @@ if(TARGET unit_simulator_toy_module)
     LABELS unit TIMEOUT 300
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endif()
+
+# The direct solver also on 2 ranks (the matrix gathered on rank 0).
+if(TARGET unit_fem_direct_solver)
+  add_test(NAME unit_fem_direct_solver_mpi2
+    COMMAND ${DEAL_II_MPIEXEC} -np 2 $<TARGET_FILE:unit_fem_direct_solver>)
+  set_tests_properties(unit_fem_direct_solver_mpi2 PROPERTIES
+    LABELS unit TIMEOUT 300
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endif()

@@ -40,7 +40,7 @@ namespace
   {
     const auto reference = monitors<dim>(input, "direct", csv, overrides);
     ASSERT_FALSE(reference.empty());
-    for (const std::string solver : {"mumps", "cg-amg", "gmres-amg"})
+    for (const std::string solver : {"klu", "mumps", "cg-amg", "gmres-amg"})
       {
         const auto u = monitors<dim>(input, solver, csv, overrides);
         ASSERT_EQ(u.size(), reference.size()) << solver;

@@ -9,6 +9,7 @@
 #include <pfem/core/particle_cloud.h>
 #include <pfem/core/progress.h>
 #include <pfem/fem/assembly.h>
+#include <pfem/fem/direct_solver.h>
 #include <pfem/fem/fe_space.h>
 #include <pfem/fem/step_result.h>
 #include <pfem/materials/material.h>
@@ -131,5 +132,8 @@ namespace pfem
     /// The element contributions chosen for the run (assembly.h): the
     /// internal force, inertia unless quasi-static, gravity if nonzero.
     std::vector<std::unique_ptr<CellContribution<dim>>> cell_terms;
+    /// Linear solver = direct: the factorization's ordering, kept from
+    /// solve to solve while the sparsity pattern is the same.
+    mutable std::unique_ptr<SparseDirectSolver> direct_solver;
   };
 } // namespace pfem

@@ -1,0 +1,50 @@
+// The sparse direct solve of the Newton system (Linear solver = direct):
+// SuiteSparse on rank 0, Cholesky (CHOLMOD, supernodal) when the matrix is
+// symmetric and positive definite, LU (UMFPACK) otherwise. The ordering and
+// the symbolic factorization are kept while the sparsity pattern does not
+// change: the Newton iterations of a step, and every step without a remesh.
+#pragma once
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <memory>
+
+namespace pfem
+{
+  using namespace dealii;
+
+  class SparseDirectSolver
+  {
+  public:
+    explicit SparseDirectSolver(const MPI_Comm comm);
+    ~SparseDirectSolver();
+    SparseDirectSolver(const SparseDirectSolver &) = delete;
+    SparseDirectSolver &
+      operator=(const SparseDirectSolver &) = delete;
+
+    /// x = A^-1 b (collective). The matrix is gathered on rank 0 and
+    /// factored there. Throws on every rank (the same message) when the
+    /// matrix is singular.
+    void
+      solve(const TrilinosWrappers::SparseMatrix &A,
+            TrilinosWrappers::MPI::Vector        &x,
+            const TrilinosWrappers::MPI::Vector  &b);
+
+    /// What the solves did so far (rank 0's count; zero elsewhere).
+    struct Counters
+    {
+      /// orderings and symbolic factorizations (a new sparsity pattern)
+      unsigned int analyses = 0;
+      /// numerical factorizations by Cholesky and by LU
+      unsigned int cholesky = 0, lu = 0;
+    };
+    const Counters &
+      counters() const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl;
+  };
+} // namespace pfem

@@ -1,0 +1,178 @@
+// Linear solver = direct (SparseDirectSolver): Cholesky for a symmetric
+// positive definite matrix, LU for a symmetric indefinite or unsymmetric
+// one, the ordering kept while the pattern is the same, a singular matrix
+// refused. Each system is made from a known solution x* (b = A x*), and x
+// must be x* to 1e-10: the matrices are tridiagonal of size 200 with a
+// condition number below 2e4, so a backward-stable factorization is off by
+// about cond * eps = 4e-12. Runs on 1 and 2 ranks (the matrix gathered on
+// rank 0).
+#include <pfem/fem/direct_solver.h>
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "test_mpi_environment.h"
+
+using namespace dealii;
+
+namespace
+{
+  constexpr unsigned int n = 200;
+
+  IndexSet
+    owned_rows()
+  {
+    const unsigned int ranks = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+    const unsigned int rank  = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+    IndexSet           owned(n);
+    owned.add_range(rank * n / ranks, (rank + 1) * n / ranks);
+    return owned;
+  }
+
+  /// Tridiagonal: diagonal d, below -1 - c, above -1 + c.
+  void
+    make_matrix(TrilinosWrappers::SparseMatrix &A,
+                const double                    d,
+                const double                    c)
+  {
+    const IndexSet         owned = owned_rows();
+    DynamicSparsityPattern dsp(n, n);
+    for (const auto i : owned)
+      for (int j = static_cast<int>(i) - 1; j <= static_cast<int>(i) + 1; ++j)
+        if (j >= 0 && j < static_cast<int>(n))
+          dsp.add(i, j);
+    A.reinit(owned, owned, dsp, MPI_COMM_WORLD);
+    for (const auto i : owned)
+      {
+        A.set(i, i, d);
+        if (i > 0)
+          A.set(i, i - 1, -1. - c);
+        if (i + 1 < n)
+          A.set(i, i + 1, -1. + c);
+      }
+    A.compress(VectorOperation::insert);
+  }
+
+  /// Solves A x = A x* and returns max |x - x*|.
+  double
+    solve_error(pfem::SparseDirectSolver             &solver,
+                const TrilinosWrappers::SparseMatrix &A)
+  {
+    const IndexSet                owned = owned_rows();
+    TrilinosWrappers::MPI::Vector exact(owned, MPI_COMM_WORLD),
+      b(owned, MPI_COMM_WORLD), x(owned, MPI_COMM_WORLD);
+    for (const auto i : owned)
+      exact[i] = std::sin(0.1 * i) + 1.;
+    exact.compress(VectorOperation::insert);
+    A.vmult(b, exact);
+    solver.solve(A, x, b);
+    x -= exact;
+    return x.linfty_norm();
+  }
+
+  bool
+    root()
+  {
+    return Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  }
+} // namespace
+
+TEST(DirectSolver, CholeskyForSymmetricPositiveDefiniteAndTheOrderingKept)
+{
+  pfem::SparseDirectSolver       solver(MPI_COMM_WORLD);
+  TrilinosWrappers::SparseMatrix A;
+  make_matrix(A, 2.01, 0.);
+  EXPECT_LE(solve_error(solver, A), 1e-10);
+  // new values on the same pattern: no new analysis
+  make_matrix(A, 3., 0.);
+  EXPECT_LE(solve_error(solver, A), 1e-10);
+  if (root())
+    {
+      EXPECT_EQ(solver.counters().analyses, 1u);
+      EXPECT_EQ(solver.counters().cholesky, 2u);
+      EXPECT_EQ(solver.counters().lu, 0u);
+    }
+}
+
+TEST(DirectSolver, LuForSymmetricIndefinite)
+{
+  // eigenvalues 1.5 - 2 cos(k pi / 201): of both signs, none within 1e-3
+  // of zero
+  pfem::SparseDirectSolver       solver(MPI_COMM_WORLD);
+  TrilinosWrappers::SparseMatrix A;
+  make_matrix(A, 1.5, 0.);
+  EXPECT_LE(solve_error(solver, A), 1e-10);
+  // the pattern found indefinite goes to LU at once
+  EXPECT_LE(solve_error(solver, A), 1e-10);
+  if (root())
+    {
+      EXPECT_EQ(solver.counters().analyses, 1u);
+      EXPECT_EQ(solver.counters().cholesky, 1u);
+      EXPECT_EQ(solver.counters().lu, 2u);
+    }
+}
+
+TEST(DirectSolver, LuForUnsymmetric)
+{
+  pfem::SparseDirectSolver       solver(MPI_COMM_WORLD);
+  TrilinosWrappers::SparseMatrix A;
+  make_matrix(A, 2.5, 0.3);
+  EXPECT_LE(solve_error(solver, A), 1e-10);
+  if (root())
+    {
+      EXPECT_EQ(solver.counters().cholesky, 0u);
+      EXPECT_EQ(solver.counters().lu, 1u);
+    }
+}
+
+TEST(DirectSolver, NewPatternNewAnalysis)
+{
+  pfem::SparseDirectSolver       solver(MPI_COMM_WORLD);
+  TrilinosWrappers::SparseMatrix A, B;
+  make_matrix(A, 2.5, 0.);
+  EXPECT_LE(solve_error(solver, A), 1e-10);
+  // a diagonal matrix: another pattern
+  const IndexSet         owned = owned_rows();
+  DynamicSparsityPattern dsp(n, n);
+  for (const auto i : owned)
+    dsp.add(i, i);
+  B.reinit(owned, owned, dsp, MPI_COMM_WORLD);
+  for (const auto i : owned)
+    B.set(i, i, 1. + i);
+  B.compress(VectorOperation::insert);
+  EXPECT_LE(solve_error(solver, B), 1e-10);
+  if (root())
+    {
+      EXPECT_EQ(solver.counters().analyses, 2u);
+    }
+}
+
+TEST(DirectSolver, SingularRefusedOnEveryRank)
+{
+  pfem::SparseDirectSolver       solver(MPI_COMM_WORLD);
+  TrilinosWrappers::SparseMatrix A;
+  const IndexSet                 owned = owned_rows();
+  DynamicSparsityPattern         dsp(n, n);
+  for (const auto i : owned)
+    dsp.add(i, i);
+  A.reinit(owned, owned, dsp, MPI_COMM_WORLD);
+  for (const auto i : owned)
+    A.set(i, i, i == n / 2 ? 0. : 1.);
+  A.compress(VectorOperation::insert);
+  std::string message;
+  try
+    {
+      solve_error(solver, A);
+    }
+  catch (const std::exception &e)
+    {
+      message = e.what();
+    }
+  EXPECT_NE(message.find("singular"), std::string::npos) << message;
+}
