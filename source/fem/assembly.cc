@@ -35,19 +35,51 @@ namespace pfem
             for (unsigned int J = 0; J < dim; ++J)
               out.residual[i] +=
                 V * (P[a][J] + damping_stress[a][J]) * c.grad[k][J];
-            if (out.matrix != nullptr)
-              for (unsigned int j = 0; j < n_local; ++j)
-                {
-                  const unsigned int b = (*c.component)[j], l = (*c.node)[j];
-                  double             K = 0.;
-                  if (!kind.initial)
-                    for (unsigned int J = 0; J < dim; ++J)
-                      for (unsigned int L = 0; L < dim; ++L)
-                        K += (A[a][J][b][L] + damp_factor * C0[a][J][b][L]) *
-                             c.grad[k][J] * c.grad[l][L];
-                  (*out.matrix)(i, j) += K * V;
-                }
           }
+        // the initial state solves with the mass matrix alone
+        if (out.matrix == nullptr || kind.initial)
+          return finish(c, updated, V, out);
+        // K_ij = V sum_JL T[a][J][b][L] dN_k/dX_J dN_l/dX_L with
+        // T = A + damping: the sum over J once per node k (W), then over
+        // L per entry, on a plain tensor (a SymmetricTensor's element
+        // access is several times slower): 5x faster than the double sum
+        // per entry (bench/run.sh, 3D 162k)
+        const Tensor<4, dim> T =
+          damp_factor == 0. ? A : A + damp_factor * Tensor<4, dim>(C0);
+        constexpr unsigned int n_nodes = dim + 1;
+        double                 W[n_nodes][dim][dim][dim];
+        for (unsigned int k = 0; k < n_nodes; ++k)
+          for (unsigned int a = 0; a < dim; ++a)
+            for (unsigned int b = 0; b < dim; ++b)
+              for (unsigned int L = 0; L < dim; ++L)
+                {
+                  double w = 0.;
+                  for (unsigned int J = 0; J < dim; ++J)
+                    w += T[a][J][b][L] * c.grad[k][J];
+                  W[k][a][b][L] = w;
+                }
+        for (unsigned int i = 0; i < n_local; ++i)
+          {
+            const unsigned int a = (*c.component)[i], k = (*c.node)[i];
+            for (unsigned int j = 0; j < n_local; ++j)
+              {
+                const unsigned int b = (*c.component)[j], l = (*c.node)[j];
+                double             K = 0.;
+                for (unsigned int L = 0; L < dim; ++L)
+                  K += W[k][a][b][L] * c.grad[l][L];
+                (*out.matrix)(i, j) += K * V;
+              }
+          }
+        finish(c, updated, V, out);
+      }
+
+    private:
+      static void
+        finish(const CellState<dim>          &c,
+               const MaterialPointState<dim> &updated,
+               const double                   V,
+               CellOutput<dim>               &out)
+      {
         out.strain_energy +=
           c.material->strain_energy_density(updated) * V * determinant(c.F);
       }

@@ -21,6 +21,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
+#include <Epetra_CrsMatrix.h>
 #include <Epetra_MultiVector.h>
 #include <Teuchos_ParameterList.hpp>
 
@@ -131,6 +132,15 @@ namespace pfem
                       "symmetric, which CG assumes); gmres-amg: the same "
                       "preconditioner with GMRES, which does not assume "
                       "symmetry (doc/performance.md compares them).");
+    prm.declare_entry("AMG setup",
+                      "once per step",
+                      Patterns::Selection("once per step|every iteration"),
+                      "cg-amg and gmres-amg: build the multigrid hierarchy "
+                      "at the first Newton iteration of a step and keep it "
+                      "for the step's other iterations (the tangent "
+                      "changes little within a step: the Krylov solver "
+                      "still converges to the Linear tolerance, in a few "
+                      "more iterations), or build it at every iteration.");
     prm.declare_entry("Linear tolerance",
                       "1e-10",
                       Patterns::Double(0.),
@@ -151,6 +161,7 @@ namespace pfem
     linear_solver          = prm.get("Linear solver");
     linear_tolerance       = prm.get_double("Linear tolerance");
     linear_max_iterations  = prm.get_integer("Linear maximum iterations");
+    amg_every_iteration    = prm.get("AMG setup") == "every iteration";
     // 0 can never be reached in floating point: every step would be cut to
     // the minimum time step before the run gives up
     for (const auto &[entry, value] :
@@ -215,7 +226,19 @@ namespace pfem
       Vector<double>                 loads;            // per DoF, N
       TrilinosWrappers::SparseMatrix matrix;
       TrilinosWrappers::MPI::Vector  rhs, solution;
+      /// Where the entries of the owned cells' matrices go: per owned
+      /// cell (in cell order) and local entry (i, j), the index in the
+      /// matrix's value array (this rank's rows, compressed), dropped (a
+      /// constrained row or column) or another rank's row. Empty when
+      /// the matrix does not store its values in one array.
+      std::vector<int>          entry;
+      std::vector<unsigned int> entry_cell; // owned cell -> its block
+      double                   *values = nullptr;
     };
+
+    /// StepSetup::entry: not in the matrix (a constrained row or column),
+    /// and a row another rank owns.
+    constexpr int dropped_entry = -1, remote_entry = -2;
 
     /// Volume of a simplex from its vertices.
     template <int dim>
@@ -270,12 +293,23 @@ namespace pfem
       list.set("null space: vectors", modes->Values());
     }
 
+    /// The multigrid preconditioner of a step (cg-amg, gmres-amg) and the
+    /// rigid-body modes it references.
+    struct AmgCache
+    {
+      std::unique_ptr<Epetra_MultiVector>                modes;
+      std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
+      /// hierarchies built this step
+      unsigned int setups = 0;
+    };
+
     template <int dim>
     void
       solve_linear_system(const NewtonParameters              &newton,
                           const FESpace<dim>                  &space,
                           const ParticleCloud<dim>            &cloud,
                           SparseDirectSolver                  *direct,
+                          AmgCache                            &cache,
                           TrilinosWrappers::SparseMatrix      &matrix,
                           TrilinosWrappers::MPI::Vector       &x,
                           const TrilinosWrappers::MPI::Vector &b)
@@ -294,17 +328,23 @@ namespace pfem
         }
       else
         {
-          TrilinosWrappers::PreconditionAMG                 amg;
-          TrilinosWrappers::PreconditionAMG::AdditionalData data;
-          data.elliptic              = true;
-          data.aggregation_threshold = 1e-3;
-          data.smoother_sweeps       = 2;
-          Teuchos::ParameterList              list;
-          std::unique_ptr<Epetra_MultiVector> ignored;
-          data.set_parameters(list, ignored, matrix);
-          std::unique_ptr<Epetra_MultiVector> modes;
-          set_rigid_body_modes(space, cloud, matrix, list, modes);
-          amg.initialize(matrix, list);
+          if (!cache.amg || newton.amg_every_iteration)
+            {
+              // the old hierarchy goes before the modes it references
+              cache.amg.reset();
+              cache.amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+              TrilinosWrappers::PreconditionAMG::AdditionalData data;
+              data.elliptic              = true;
+              data.aggregation_threshold = 1e-3;
+              data.smoother_sweeps       = 2;
+              Teuchos::ParameterList              list;
+              std::unique_ptr<Epetra_MultiVector> ignored;
+              data.set_parameters(list, ignored, matrix);
+              set_rigid_body_modes(space, cloud, matrix, list, cache.modes);
+              cache.amg->initialize(matrix, list);
+              ++cache.setups;
+            }
+          const TrilinosWrappers::PreconditionAMG &amg = *cache.amg;
           SolverControl control(newton.linear_max_iterations,
                                 newton.linear_tolerance * b.l2_norm());
           x = 0.;
@@ -453,6 +493,11 @@ namespace pfem
         setup_matrix();
       void
         setup_cells();
+      void
+        locate_cell_entries();
+      void
+        add_cell_matrix(const unsigned int        c,
+                        const FullMatrix<double> &cell_matrix);
       /// Newton; true when it converged (else result.failure says why).
       bool
         newton_iterations(const unsigned int active_set_iterations);
@@ -510,6 +555,9 @@ namespace pfem
       const types::global_dof_index n_dofs;
 
       StepSetup<dim> s;
+      /// declared after s: the hierarchy goes before the matrix it was
+      /// built from
+      AmgCache amg;
       // the loads at the start of the step (the work of a quasi-static
       // step, StepResult::external_work_increment)
       Vector<double> loads_old;
@@ -860,6 +908,107 @@ namespace pfem
                       comm);
       s.rhs.reinit(space.locally_owned_dofs, comm);
       s.solution.reinit(space.locally_owned_dofs, comm);
+      locate_cell_entries();
+    }
+
+    // The position of every entry of every owned cell's matrix in the
+    // matrix's value array, found once per step: the assembly then adds
+    // an element matrix without a search per entry (the index lookups of
+    // Epetra's SumIntoGlobalValues were half of the assembly).
+    template <int dim>
+    void
+      StepSystem<dim>::locate_cell_entries()
+    {
+      ScopedPhase             phase(result.timings.build);
+      const Epetra_CrsMatrix &M       = s.matrix.trilinos_matrix();
+      int                    *offsets = nullptr, *columns = nullptr;
+      if (M.ExtractCrsDataPointers(offsets, columns, s.values) != 0)
+        {
+          s.values = nullptr; // the deal.II path
+          return;
+        }
+      const unsigned int n_local = space.fe.n_dofs_per_cell();
+      // Epetra sorts the columns of a row when it fills the matrix
+      // (checked: a binary search needs it)
+      bool sorted = true;
+      for (int r = 0; r < M.NumMyRows() && sorted; ++r)
+        sorted = std::is_sorted(columns + offsets[r], columns + offsets[r + 1]);
+      s.entry_cell.assign(n_cells, numbers::invalid_unsigned_int);
+      unsigned int n_owned = 0;
+      for (unsigned int c = 0; c < n_cells; ++c)
+        if (s.owned[c])
+          s.entry_cell[c] = n_owned++;
+      s.entry.assign(std::size_t(n_owned) * n_local * n_local, dropped_entry);
+      std::vector<int> local_column(n_local);
+      for (unsigned int c = 0; c < n_cells; ++c)
+        {
+          if (!s.owned[c])
+            continue;
+          const auto &dofs = s.cell_dofs[c];
+          for (unsigned int j = 0; j < n_local; ++j)
+            local_column[j] = M.LCID(static_cast<int>(dofs[j]));
+          int *e = &s.entry[std::size_t(s.entry_cell[c]) * n_local * n_local];
+          for (unsigned int i = 0; i < n_local; ++i)
+            {
+              const int row = M.LRID(static_cast<int>(dofs[i]));
+              for (unsigned int j = 0; j < n_local; ++j)
+                {
+                  int &where = e[i * n_local + j];
+                  // a constrained row keeps its diagonal only
+                  if (s.prescribed[dofs[i]] ? i != j : s.prescribed[dofs[j]])
+                    continue;
+                  if (row < 0)
+                    {
+                      where = remote_entry;
+                      continue;
+                    }
+                  const int *begin = columns + offsets[row];
+                  const int *end   = columns + offsets[row + 1];
+                  const int *it =
+                    sorted ? std::lower_bound(begin, end, local_column[j]) :
+                             std::find(begin, end, local_column[j]);
+                  if (it == end || *it != local_column[j])
+                    throw std::logic_error("an element's entry is not in "
+                                           "the sparsity pattern");
+                  where = static_cast<int>(it - columns);
+                }
+            }
+        }
+    }
+
+    /// Adds an owned cell's matrix as AffineConstraints::
+    /// distribute_local_to_global does for homogeneous constraints: the
+    /// constrained rows and columns dropped, a constrained DoF's diagonal
+    /// given |its local diagonal| (the average |diagonal| of the cell when
+    /// that is 0). The same sums in the same order: the same matrix to the
+    /// last bit.
+    template <int dim>
+    void
+      StepSystem<dim>::add_cell_matrix(const unsigned int        c,
+                                       const FullMatrix<double> &cell_matrix)
+    {
+      const auto        &dofs    = s.cell_dofs[c];
+      const unsigned int n_local = dofs.size();
+      const int *e = &s.entry[std::size_t(s.entry_cell[c]) * n_local * n_local];
+      double     average = 0.;
+      for (unsigned int i = 0; i < n_local; ++i)
+        average += std::abs(cell_matrix(i, i));
+      average /= n_local;
+      for (unsigned int i = 0; i < n_local; ++i)
+        for (unsigned int j = 0; j < n_local; ++j)
+          {
+            const int where = e[i * n_local + j];
+            if (where == dropped_entry)
+              continue;
+            double value = cell_matrix(i, j);
+            if (s.prescribed[dofs[i]])
+              value =
+                std::abs(value) != 0. ? std::abs(value) : average; // i == j
+            if (where == remote_entry)
+              s.matrix.add(dofs[i], dofs[j], value);
+            else
+              s.values[where] += value;
+          }
     }
 
     template <int dim>
@@ -1043,6 +1192,11 @@ namespace pfem
                                                s.rhs,
                                                /*use_inhomogeneities_for_rhs=*/
                                                true);
+          else if (with_matrix && s.values != nullptr)
+            {
+              s.constraints.distribute_local_to_global(cell_rhs, dofs, s.rhs);
+              add_cell_matrix(c, cell_matrix);
+            }
           else if (with_matrix)
             s.constraints.distribute_local_to_global(
               cell_matrix, cell_rhs, dofs, s.matrix, s.rhs);
@@ -1174,7 +1328,7 @@ namespace pfem
       try
         {
           solve_linear_system(
-            newton, space, cloud, direct, s.matrix, s.solution, s.rhs);
+            newton, space, cloud, direct, amg, s.matrix, s.solution, s.rhs);
         }
       catch (const std::exception &e)
         {

@@ -46,6 +46,8 @@ namespace pfem
     std::string  linear_solver          = "direct";
     double       linear_tolerance       = 1e-10;
     unsigned int linear_max_iterations  = 2000;
+    /// AMG setup = every iteration (else once per step)
+    bool amg_every_iteration = false;
 
     static void
       declare_parameters(ParameterHandler &prm);
