@@ -11,9 +11,11 @@
 # input run by that binary, alternating with this build's in the same run,
 # so that a change can be timed before/after side by side.
 #
-# PFEM_SOLVERS="direct mumps cg-amg gmres-amg" replaces the modes by PFEM
-# with each of these Newton/Linear solver values (pfem-<solver>),
+# PFEM_SOLVERS="direct klu mumps cg-amg gmres-amg" replaces the modes by
+# PFEM with each of these Newton/Linear solver values (pfem-<solver>),
 # alternating in the same run: the solver comparison of doc/performance.md.
+# A value with @every (cg-amg@every) also sets Newton/AMG setup = every
+# iteration (the hierarchy rebuilt at each Newton iteration).
 #
 # Every run is timed by /usr/bin/time: the table's last column is the peak
 # resident memory of the run (the largest rank's under PFEM_RANKS), in
@@ -36,6 +38,8 @@ make_prm() { # size remesh file [solver]
     3d400k) dim=3; corner2="1, 0.5, 0.5";   h=0.0125; solver=cg-amg; load="0, 0, -1e6"; mon="1, 0.25, 0.25" ;;
   esac
   [ -n "${4:-}" ] && solver=$4
+  local amg="once per step"
+  case $solver in *@every) solver=${solver%@every}; amg="every iteration" ;; esac
   local zero="0, 0"; [ $dim = 3 ] && zero="0, 0, 0"
   cat > "$file" <<PRM
 set Dimension = $dim
@@ -47,6 +51,7 @@ subsection Time
 end
 subsection Newton
   set Linear solver = $solver
+  set AMG setup = $amg
 end
 subsection Meshing
   set Remesh = $remesh
@@ -94,11 +99,18 @@ median_col() { # column file...
 
 modes="pfem fem"
 [ -n "${PFEM_BASELINE:-}" ] && modes="pfem pfem-base fem"
+# PFEM_SPEEDUP=1: PFEM on 1 rank and on 2 (mode pfem-np2), alternating,
+# and the speed-up of the step
+[ -n "${PFEM_SPEEDUP:-}" ] && modes="pfem pfem-np2"
 if [ -n "${PFEM_SOLVERS:-}" ]; then
   modes=""
   for s in $PFEM_SOLVERS; do modes="$modes pfem-$s"; done
 fi
-printf "%-7s %-15s %8s %6s %8s %8s %8s %8s %9s\n" size mode DoFs iters build solver mesh total "B/DoF"
+# us/el: the build phase per element and assembly, build_time /
+# (elements x (Newton iterations + 1)): an upper bound of the assembly
+# cost per element (it includes the step's set-up: geometry, sparsity).
+# slivers: the mesher's dropped slivers per step (median).
+printf "%-7s %-18s %8s %6s %8s %8s %8s %8s %9s %6s %7s\n" size mode DoFs iters build solver mesh total "B/DoF" "us/el" slivers
 for size in $sizes; do
   for r in $(seq 1 "$runs"); do
     for mode in $modes; do
@@ -108,6 +120,7 @@ for size in $sizes; do
       make_prm "$size" $remesh "$work/$size-$mode-$r.prm" $solver
       launch=""
       [ -n "${PFEM_RANKS:-}" ] && launch="mpirun -np $PFEM_RANKS"
+      [ $mode = pfem-np2 ] && launch="mpirun -np 2"
       /usr/bin/time -f "peak_rss_kb %M" -o "$work/$size-$mode-$r.mem" \
         $launch "$binary" "$work/$size-$mode-$r.prm" > "$work/$size-$mode-$r.log"
     done
@@ -119,12 +132,21 @@ for size in $sizes; do
     # peaks come from the kernel's accounting of the children (%M is the
     # largest of the process and its waited-for children)
     rss=$(cat "$work"/$size-$mode-[0-9]*.mem | awk '/peak_rss_kb/{print $2}' | sort -g | tail -1)
-    printf "%-7s %-15s %8s %6s %8.3f %8.3f %8.3f %8.3f %9.0f\n" "$size" "$mode" "$dofs" \
+    usel=$(awk -F, 'FNR==1{for(i=1;i<=NF;i++){if($i=="build_time")b=i; if($i=="elements")e=i; if($i=="newton_iterations")n=i}; next}
+      {print 1e6*$b/($e*($n+1))}' $csvs | sort -g | awk '{a[NR]=$1} END{print a[int((NR+1)/2)]}')
+    printf "%-7s %-18s %8s %6s %8.3f %8.3f %8.3f %8.3f %9.0f %6.2f %7s\n" "$size" "$mode" "$dofs" \
       "$(median_col newton_iterations $csvs)" "$(median_col build_time $csvs)" \
       "$(median_col solver_time $csvs)" "$(median_col mesh_time $csvs)" \
-      "$(median_col total_time $csvs)" "$(awk -v k=$rss -v n=$dofs 'BEGIN{print 1024*k/n}')"
+      "$(median_col total_time $csvs)" "$(awk -v k=$rss -v n=$dofs 'BEGIN{print 1024*k/n}')" \
+      "$usel" "$(median_col slivers $csvs)"
   done
   [ -n "${PFEM_SOLVERS:-}" ] && continue
+  if [ -n "${PFEM_SPEEDUP:-}" ]; then
+    p=$(median_col total_time "$work"/out-$size-pfem-[0-9]*/solution.csv)
+    q=$(median_col total_time "$work"/out-$size-pfem-np2-[0-9]*/solution.csv)
+    echo "  speed-up of the step on 2 ranks (same run): $(awk -v p=$p -v q=$q 'BEGIN{printf "%.2f", p/q}')"
+    continue
+  fi
   p=$(median_col total_time "$work"/out-$size-pfem-[0-9]*/solution.csv)
   if [ -n "${PFEM_BASELINE:-}" ]; then
     b=$(median_col total_time "$work"/out-$size-pfem-base-*/solution.csv)

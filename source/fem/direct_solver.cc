@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -60,6 +61,7 @@ namespace pfem
       if (symbolic != nullptr)
         umfpack_di_free_symbolic(&symbolic);
       not_positive_definite = false;
+      current               = Factor::none;
     }
 
     /// The rows of M (all of the matrix, on this rank) in compressed form
@@ -259,6 +261,64 @@ namespace pfem
                                  std::to_string(status) + ")");
     }
 
+    /// x = F^-1 b with the factorization at hand.
+    void
+      factor_solve(const double *b, double *x)
+    {
+      if (current == Factor::cholesky)
+        cholesky_solve(b, x);
+      else
+        lu_solve(b, x);
+    }
+
+    /// r = b - A x with the extracted matrix; returns |r|.
+    double
+      residual(const double *b, const double *x, std::vector<double> &r) const
+    {
+      const int n     = static_cast<int>(ptr.size()) - 1;
+      double    norm2 = 0.;
+      for (int i = 0; i < n; ++i)
+        {
+          double ri = b[i];
+          for (int k = ptr[i]; k < ptr[i + 1]; ++k)
+            ri -= values[k] * x[idx[k]];
+          r[i] = ri;
+          norm2 += ri * ri;
+        }
+      return std::sqrt(norm2);
+    }
+
+    /// Iterative refinement of A x = b preconditioned by the factorization
+    /// of an earlier matrix of the same pattern: x <- x + F^-1 (b - A x).
+    /// True when the true residual reaches reuse_tolerance |b|, each
+    /// refinement reducing it at least tenfold (else the caller factors
+    /// A).
+    bool
+      refine_with_last(const double *b, double *x)
+    {
+      const int           n = static_cast<int>(ptr.size()) - 1;
+      std::vector<double> r(n), dx(n);
+      double              b_norm = 0.;
+      for (int i = 0; i < n; ++i)
+        b_norm += b[i] * b[i];
+      b_norm = std::sqrt(b_norm);
+      factor_solve(b, x);
+      double last = std::numeric_limits<double>::infinity();
+      for (unsigned int it = 0; it <= max_refinements; ++it)
+        {
+          const double r_norm = residual(b, x, r);
+          if (r_norm <= reuse_tolerance * b_norm)
+            return true;
+          if (!(r_norm < 0.1 * last) || it == max_refinements)
+            return false;
+          last = r_norm;
+          factor_solve(r.data(), dx.data());
+          for (int i = 0; i < n; ++i)
+            x[i] += dx[i];
+        }
+      return false;
+    }
+
     /// Factor and solve on this rank (all of the matrix is here).
     void
       solve_here(const Epetra_CrsMatrix &M, const double *b, double *x)
@@ -269,19 +329,40 @@ namespace pfem
           forget_pattern();
           ++counters.analyses;
         }
+      else if (current != Factor::none && refine_with_last(b, x))
+        {
+          ++counters.reused;
+          return;
+        }
       // a pattern once found indefinite (a softening tangent) goes to LU
       // directly for the rest of its life
       const bool try_cholesky = !not_positive_definite && symmetric();
       if (try_cholesky && cholesky(new_pattern))
         {
+          current = Factor::cholesky;
           cholesky_solve(b, x);
           return;
         }
       if (try_cholesky)
         not_positive_definite = true;
+      current = Factor::none;
       lu(new_pattern);
+      current = Factor::lu;
       lu_solve(b, x);
     }
+
+    /// The reuse of a factorization: the relative residual it must reach
+    /// (that of a direct solve of a well-conditioned system, far below
+    /// Newton's tolerances) and the refinements it may take.
+    static constexpr double       reuse_tolerance = 1e-12;
+    static constexpr unsigned int max_refinements = 6;
+    enum class Factor
+    {
+      none,
+      cholesky,
+      lu
+    };
+    Factor current = Factor::none;
 
     MPI_Comm        comm;
     cholmod_common  common;

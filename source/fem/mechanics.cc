@@ -7,6 +7,7 @@
 
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/parallel.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
@@ -234,6 +235,9 @@ namespace pfem
       std::vector<int>          entry;
       std::vector<unsigned int> entry_cell; // owned cell -> its block
       double                   *values = nullptr;
+      /// per owned cell and local DoF: this rank's row of the DoF (-1:
+      /// another rank's)
+      std::vector<int> entry_row;
     };
 
     /// StepSetup::entry: not in the matrix (a constrained row or column),
@@ -495,9 +499,27 @@ namespace pfem
         setup_cells();
       void
         locate_cell_entries();
+      /// One cell's contributions, computed on a thread.
+      struct CellWork
+      {
+        FullMatrix<double> matrix;
+        Vector<double>     rhs;
+        double             mass = 0., kinetic = 0., strain = 0., gravity = 0.;
+        bool               ok = true;
+        std::string        why;
+      };
+      void
+                            compute_cell(const unsigned int c,
+                                         const bool         with_matrix,
+                                         CellState<dim>    &cell,
+                                         CellOutput<dim>   &out,
+                                         CellWork          &w);
+      std::vector<CellWork> work;
       void
         add_cell_matrix(const unsigned int        c,
                         const FullMatrix<double> &cell_matrix);
+      void
+        add_cell_rhs(const unsigned int c, const Vector<double> &cell_rhs);
       /// Newton; true when it converged (else result.failure says why).
       bool
         newton_iterations(const unsigned int active_set_iterations);
@@ -939,6 +961,7 @@ namespace pfem
         if (s.owned[c])
           s.entry_cell[c] = n_owned++;
       s.entry.assign(std::size_t(n_owned) * n_local * n_local, dropped_entry);
+      s.entry_row.assign(std::size_t(n_owned) * n_local, -1);
       std::vector<int> local_column(n_local);
       for (unsigned int c = 0; c < n_cells; ++c)
         {
@@ -951,6 +974,7 @@ namespace pfem
           for (unsigned int i = 0; i < n_local; ++i)
             {
               const int row = M.LRID(static_cast<int>(dofs[i]));
+              s.entry_row[std::size_t(s.entry_cell[c]) * n_local + i] = row;
               for (unsigned int j = 0; j < n_local; ++j)
                 {
                   int &where = e[i * n_local + j];
@@ -982,6 +1006,33 @@ namespace pfem
     /// given |its local diagonal| (the average |diagonal| of the cell when
     /// that is 0). The same sums in the same order: the same matrix to the
     /// last bit.
+    /// Adds an owned cell's right-hand side as AffineConstraints::
+    /// distribute_local_to_global does for homogeneous constraints (the
+    /// constrained entries dropped), at the rows found once per step.
+    template <int dim>
+    void
+      StepSystem<dim>::add_cell_rhs(const unsigned int    c,
+                                    const Vector<double> &cell_rhs)
+    {
+      const auto        &dofs    = s.cell_dofs[c];
+      const unsigned int n_local = dofs.size();
+      const int *row = &s.entry_row[std::size_t(s.entry_cell[c]) * n_local];
+      double    *rhs = s.rhs.trilinos_vector()[0];
+      for (unsigned int i = 0; i < n_local; ++i)
+        {
+          if (s.prescribed[dofs[i]])
+            continue;
+          if (row[i] >= 0)
+            rhs[row[i]] += cell_rhs(i);
+          else
+            {
+              const types::global_dof_index dof   = dofs[i];
+              const double                  value = cell_rhs(i);
+              s.rhs.add(1, &dof, &value);
+            }
+        }
+    }
+
     template <int dim>
     void
       StepSystem<dim>::add_cell_matrix(const unsigned int        c,
@@ -1091,117 +1142,79 @@ namespace pfem
       s.rhs         = 0.;
       full_residual = 0.;
       force_scale   = 0.;
-      kinetic = strain = pe = mass   = 0.;
-      constexpr unsigned int n_nodes = dim + 1;
-      const unsigned int     n_local = dim * n_nodes;
-      FullMatrix<double>     cell_matrix(n_local, n_local);
-      Vector<double>         cell_rhs(n_local);
-      CellState<dim>         cell;
-      cell.component = &component;
-      cell.node      = &node;
-      CellOutput<dim> out;
-      bool            ok = true;
-      std::string     local_why;
-      for (unsigned int c = 0; c < n_cells && ok; ++c)
+      kinetic = strain = pe = mass = 0.;
+      const unsigned int n_local   = dim * (dim + 1);
+      bool               ok        = true;
+      std::string        local_why;
+      // Cells in chunks: the element contributions of a chunk are
+      // computed on the threads (Threads), then added in cell order on
+      // this one, so that every sum is the one of a serial run to the last
+      // bit whatever the number of threads.
+      constexpr unsigned int chunk = 1024;
+      work.resize(std::min<unsigned int>(chunk, n_cells));
+      for (auto &w : work)
+        if (w.matrix.m() != n_local)
+          {
+            w.matrix.reinit(n_local, n_local);
+            w.rhs.reinit(n_local);
+          }
+      for (unsigned int first = 0; first < n_cells && ok; first += chunk)
         {
-          if (!s.owned[c])
-            continue;
-          const ElementGeometry<dim> &g    = s.geometry[c];
-          const auto                 &dofs = s.cell_dofs[c];
-          cell.grad                        = g.grad;
-          cell.volume                      = g.volume * thickness;
-          cell.centroid                    = g.centroid;
-          cell.material                    = materials[cell_material[c]].get();
-          cell.elasticity                  = &elasticity[cell_material[c]];
-          cell.old_state                   = &old_with_size[c];
-          cell.density = cell.material->properties().density /
-                         determinant(old_states[c].deformation_gradient);
-          // nodal kinematics in local vertex order
-          for (unsigned int i = 0; i < n_local; ++i)
-            cell.u[node[i]][component[i]] = du[dofs[i]];
-          for (unsigned int k = 0; k < n_nodes; ++k)
+          const unsigned int last = std::min(first + chunk, n_cells);
+          parallel::apply_to_subranges(
+            first,
+            last,
+            [&](const unsigned int begin, const unsigned int end) {
+              CellState<dim> cell;
+              cell.component = &component;
+              cell.node      = &node;
+              CellOutput<dim> out;
+              for (unsigned int c = begin; c < end; ++c)
+                if (s.owned[c])
+                  compute_cell(c, with_matrix, cell, out, work[c - first]);
+            },
+            16);
+          for (unsigned int c = first; c < last; ++c)
             {
-              const unsigned int p = space.cell_particles[c][k];
-              cell.v_old[k]        = cloud.velocity[p];
-              cell.a_old[k]        = cloud.acceleration[p];
-              if (kind.initial)
+              if (!s.owned[c])
+                continue;
+              CellWork   &w    = work[c - first];
+              const auto &dofs = s.cell_dofs[c];
+              if (!w.ok)
                 {
-                  cell.v_new[k] = cell.v_old[k];
-                  cell.a_new[k] = Tensor<1, dim>();
+                  ok        = false;
+                  local_why = w.why;
+                  break;
                 }
+              for (unsigned int i = 0; i < n_local; ++i)
+                {
+                  full_residual[dofs[i]] -= w.rhs(i);
+                  if (!s.prescribed[dofs[i]])
+                    force_scale += w.rhs(i) * w.rhs(i);
+                }
+              mass += w.mass;
+              kinetic += w.kinetic;
+              strain += w.strain;
+              pe += w.gravity;
+              if (with_matrix && use_lifting)
+                lifting.distribute_local_to_global(
+                  w.matrix,
+                  w.rhs,
+                  dofs,
+                  s.matrix,
+                  s.rhs,
+                  /*use_inhomogeneities_for_rhs=*/true);
+              else if (with_matrix && s.values != nullptr)
+                {
+                  add_cell_rhs(c, w.rhs);
+                  add_cell_matrix(c, w.matrix);
+                }
+              else if (with_matrix)
+                s.constraints.distribute_local_to_global(
+                  w.matrix, w.rhs, dofs, s.matrix, s.rhs);
               else
-                {
-                  const Newmark &nm = kind.newmark;
-                  cell.a_new[k] =
-                    nm.acceleration(cell.u[k], cell.v_old[k], cell.a_old[k]);
-                  cell.v_new[k] =
-                    nm.velocity(cell.v_old[k], cell.a_old[k], cell.a_new[k]);
-                }
+                s.constraints.distribute_local_to_global(w.rhs, dofs, s.rhs);
             }
-          Tensor<2, dim> grad_du, grad_v;
-          for (unsigned int k = 0; k < n_nodes; ++k)
-            {
-              grad_du += outer_product(cell.u[k], g.grad[k]);
-              grad_v += outer_product(cell.v_new[k], g.grad[k]);
-            }
-          cell.F      = Tensor<2, dim>(unit_symmetric_tensor<dim>()) + grad_du;
-          cell.grad_v = grad_v;
-          // the digits of a small step strain (MaterialPointState)
-          old_with_size[c].step_gradient     = grad_du;
-          old_with_size[c].has_step_gradient = true;
-          if (!(determinant(cell.F) > 0.))
-            {
-              ok        = false;
-              local_why = "an element inverted (det F <= 0)";
-              break;
-            }
-          out.residual.assign(n_local, 0.);
-          cell_matrix        = 0.;
-          out.matrix         = with_matrix ? &cell_matrix : nullptr;
-          out.kinetic_energy = out.strain_energy = out.gravity_energy = 0.;
-          try
-            {
-              for (const auto &term : terms)
-                term->add(cell, kind, out);
-            }
-          catch (const std::exception &e)
-            {
-              ok        = false;
-              local_why = e.what();
-              break;
-            }
-          new_states[c]       = out.new_state;
-          strain_increment[c] = symmetrize(grad_du);
-          for (unsigned int i = 0; i < n_local; ++i)
-            {
-              cell_rhs(i) = -out.residual[i];
-              full_residual[dofs[i]] += out.residual[i];
-              if (!s.prescribed[dofs[i]])
-                force_scale += out.residual[i] * out.residual[i];
-            }
-          mass += cell.density * cell.volume;
-          kinetic += out.kinetic_energy;
-          strain += out.strain_energy;
-          pe += out.gravity_energy;
-
-          if (with_matrix && use_lifting)
-            lifting.distribute_local_to_global(cell_matrix,
-                                               cell_rhs,
-                                               dofs,
-                                               s.matrix,
-                                               s.rhs,
-                                               /*use_inhomogeneities_for_rhs=*/
-                                               true);
-          else if (with_matrix && s.values != nullptr)
-            {
-              s.constraints.distribute_local_to_global(cell_rhs, dofs, s.rhs);
-              add_cell_matrix(c, cell_matrix);
-            }
-          else if (with_matrix)
-            s.constraints.distribute_local_to_global(
-              cell_matrix, cell_rhs, dofs, s.matrix, s.rhs);
-          else
-            s.constraints.distribute_local_to_global(cell_rhs, dofs, s.rhs);
         }
       contact_changes = 0;
       contact_energy  = 0.;
@@ -1228,6 +1241,93 @@ namespace pfem
         s.matrix.compress(VectorOperation::add);
       s.rhs.compress(VectorOperation::add);
       return true;
+    }
+
+    /// The contributions of owned cell c at the iterate (on a thread):
+    /// rhs = -residual, the matrix, the energies, the new state.
+    template <int dim>
+    void
+      StepSystem<dim>::compute_cell(const unsigned int c,
+                                    const bool         with_matrix,
+                                    CellState<dim>    &cell,
+                                    CellOutput<dim>   &out,
+                                    CellWork          &w)
+    {
+      constexpr unsigned int      n_nodes = dim + 1;
+      const unsigned int          n_local = dim * n_nodes;
+      const ElementGeometry<dim> &g       = s.geometry[c];
+      const auto                 &dofs    = s.cell_dofs[c];
+      w.ok                                = true;
+      cell.grad                           = g.grad;
+      cell.volume                         = g.volume * thickness;
+      cell.centroid                       = g.centroid;
+      cell.material                       = materials[cell_material[c]].get();
+      cell.elasticity                     = &elasticity[cell_material[c]];
+      cell.old_state                      = &old_with_size[c];
+      cell.density = cell.material->properties().density /
+                     determinant(old_states[c].deformation_gradient);
+      // nodal kinematics in local vertex order
+      for (unsigned int i = 0; i < n_local; ++i)
+        cell.u[node[i]][component[i]] = du[dofs[i]];
+      for (unsigned int k = 0; k < n_nodes; ++k)
+        {
+          const unsigned int p = space.cell_particles[c][k];
+          cell.v_old[k]        = cloud.velocity[p];
+          cell.a_old[k]        = cloud.acceleration[p];
+          if (kind.initial)
+            {
+              cell.v_new[k] = cell.v_old[k];
+              cell.a_new[k] = Tensor<1, dim>();
+            }
+          else
+            {
+              const Newmark &nm = kind.newmark;
+              cell.a_new[k] =
+                nm.acceleration(cell.u[k], cell.v_old[k], cell.a_old[k]);
+              cell.v_new[k] =
+                nm.velocity(cell.v_old[k], cell.a_old[k], cell.a_new[k]);
+            }
+        }
+      Tensor<2, dim> grad_du, grad_v;
+      for (unsigned int k = 0; k < n_nodes; ++k)
+        {
+          grad_du += outer_product(cell.u[k], g.grad[k]);
+          grad_v += outer_product(cell.v_new[k], g.grad[k]);
+        }
+      cell.F      = Tensor<2, dim>(unit_symmetric_tensor<dim>()) + grad_du;
+      cell.grad_v = grad_v;
+      // the digits of a small step strain (MaterialPointState)
+      old_with_size[c].step_gradient     = grad_du;
+      old_with_size[c].has_step_gradient = true;
+      if (!(determinant(cell.F) > 0.))
+        {
+          w.ok  = false;
+          w.why = "an element inverted (det F <= 0)";
+          return;
+        }
+      out.residual.assign(n_local, 0.);
+      w.matrix           = 0.;
+      out.matrix         = with_matrix ? &w.matrix : nullptr;
+      out.kinetic_energy = out.strain_energy = out.gravity_energy = 0.;
+      try
+        {
+          for (const auto &term : terms)
+            term->add(cell, kind, out);
+        }
+      catch (const std::exception &e)
+        {
+          w.ok  = false;
+          w.why = e.what();
+          return;
+        }
+      new_states[c]       = out.new_state;
+      strain_increment[c] = symmetrize(grad_du);
+      for (unsigned int i = 0; i < n_local; ++i)
+        w.rhs(i) = -out.residual[i];
+      w.mass    = cell.density * cell.volume;
+      w.kinetic = out.kinetic_energy;
+      w.strain  = out.strain_energy;
+      w.gravity = out.gravity_energy;
     }
 
     // contact elements (§3.2): every rank evaluates all of them (the

@@ -94,6 +94,16 @@ namespace pfem
           "the force on the whole thickness. Displacements and stresses "
           "do not depend on it except through point loads.");
       }
+    prm.declare_entry(
+      "Threads",
+      "0",
+      Patterns::Integer(0),
+      "Threads per MPI rank for the assembly (deal.II's task pool). 0: "
+      "the cores of the machine divided among the ranks that run on it "
+      "(1 per rank when there are as many ranks as cores); the "
+      "environment variable DEAL_II_NUM_THREADS caps either. The results "
+      "do not depend on it: the element contributions are summed in cell "
+      "order whatever the threads.");
     prm.enter_subsection("Time");
     TimeStepper::declare_parameters(prm);
     prm.leave_subsection();

@@ -6,6 +6,8 @@
 #include <pfem/bodies/overlap.h>
 #include <pfem/materials/neo_hookean.h>
 
+#include <deal.II/base/multithread_info.h>
+
 #include <algorithm>
 #include <sstream>
 
@@ -39,6 +41,23 @@ namespace pfem
       const unsigned int n = Utilities::MPI::n_mpi_processes(comm);
       return std::to_string(n) + " MPI rank" + (n == 1 ? "" : "s");
     }
+
+    /// Threads = n (0: the cores of this node divided among its ranks).
+    void
+      set_threads(const MPI_Comm comm, const unsigned int n)
+    {
+      unsigned int threads = n;
+      if (threads == 0)
+        {
+          MPI_Comm node;
+          MPI_Comm_split_type(
+            comm, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+          const unsigned int ranks_here = Utilities::MPI::n_mpi_processes(node);
+          MPI_Comm_free(&node);
+          threads = std::max(1u, MultithreadInfo::n_cores() / ranks_here);
+        }
+      MultithreadInfo::set_thread_limit(threads);
+    }
   } // namespace
 
   template <int dim>
@@ -61,6 +80,7 @@ namespace pfem
         if (!(thickness > 0.))
           throw InputError("Thickness", "must be > 0 m");
       }
+    set_threads(comm, prm.get_integer("Threads"));
     prm.enter_subsection("Time");
     m.stepper.parse_parameters(prm);
     prm.leave_subsection();

@@ -1,9 +1,10 @@
 // Linear solver = direct (SparseDirectSolver): Cholesky for a symmetric
 // positive definite matrix, LU for a symmetric indefinite or unsymmetric
 // one, the ordering kept while the pattern is the same, a singular matrix
-// refused. Each system is made from a known solution x* (b = A x*), and x
-// must be x* to 1e-10: the matrices are tridiagonal of size 200 with a
-// condition number below 2e4, so a backward-stable factorization is off by
+// refused, a nearby matrix of the same pattern solved by refinement with
+// the last factorization. Each system is made from a known solution x* (b = A
+// x*), and x must be x* to 1e-10: the matrices are tridiagonal of size 200 with
+// a condition number below 2e4, so a backward-stable factorization is off by
 // about cond * eps = 4e-12. Runs on 1 and 2 ranks (the matrix gathered on
 // rank 0).
 #include <pfem/fem/direct_solver.h>
@@ -89,7 +90,8 @@ TEST(DirectSolver, CholeskyForSymmetricPositiveDefiniteAndTheOrderingKept)
   TrilinosWrappers::SparseMatrix A;
   make_matrix(A, 2.01, 0.);
   EXPECT_LE(solve_error(solver, A), 1e-10);
-  // new values on the same pattern: no new analysis
+  // new values on the same pattern: no new analysis (and too far from
+  // the first for its factorization to serve)
   make_matrix(A, 3., 0.);
   EXPECT_LE(solve_error(solver, A), 1e-10);
   if (root())
@@ -97,6 +99,27 @@ TEST(DirectSolver, CholeskyForSymmetricPositiveDefiniteAndTheOrderingKept)
       EXPECT_EQ(solver.counters().analyses, 1u);
       EXPECT_EQ(solver.counters().cholesky, 2u);
       EXPECT_EQ(solver.counters().lu, 0u);
+    }
+}
+
+TEST(DirectSolver, NearbyMatrixSolvedWithTheLastFactorization)
+{
+  // the diagonal 2.5 -> 2.5 + 1e-6: iterative refinement with the first
+  // factorization reaches 1e-12 at once (contraction about 1e-6 / 0.5);
+  // 2.5 -> 30 does not (contraction above 1), so it is factored
+  pfem::SparseDirectSolver       solver(MPI_COMM_WORLD);
+  TrilinosWrappers::SparseMatrix A;
+  make_matrix(A, 2.5, 0.);
+  EXPECT_LE(solve_error(solver, A), 1e-10);
+  make_matrix(A, 2.5 + 1e-6, 0.);
+  EXPECT_LE(solve_error(solver, A), 1e-10);
+  make_matrix(A, 30., 0.);
+  EXPECT_LE(solve_error(solver, A), 1e-10);
+  if (root())
+    {
+      EXPECT_EQ(solver.counters().analyses, 1u);
+      EXPECT_EQ(solver.counters().reused, 1u);
+      EXPECT_EQ(solver.counters().cholesky, 2u);
     }
 }
 
@@ -108,13 +131,16 @@ TEST(DirectSolver, LuForSymmetricIndefinite)
   TrilinosWrappers::SparseMatrix A;
   make_matrix(A, 1.5, 0.);
   EXPECT_LE(solve_error(solver, A), 1e-10);
-  // the pattern found indefinite goes to LU at once
+  // the pattern found indefinite goes to LU at once (1.4: too far from
+  // 1.5 for the last factorization to serve)
+  make_matrix(A, 1.4, 0.);
   EXPECT_LE(solve_error(solver, A), 1e-10);
   if (root())
     {
       EXPECT_EQ(solver.counters().analyses, 1u);
       EXPECT_EQ(solver.counters().cholesky, 1u);
       EXPECT_EQ(solver.counters().lu, 2u);
+      EXPECT_EQ(solver.counters().reused, 0u);
     }
 }
 

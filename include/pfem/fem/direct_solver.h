@@ -3,6 +3,10 @@
 // symmetric and positive definite, LU (UMFPACK) otherwise. The ordering and
 // the symbolic factorization are kept while the sparsity pattern does not
 // change: the Newton iterations of a step, and every step without a remesh.
+// While the pattern is the same, a new matrix is first solved by iterative
+// refinement with the last factorization (the tangent of the next Newton
+// iteration differs little); only when that does not reach a relative
+// residual of 1e-12 quickly is the matrix factored.
 #pragma once
 
 #include <deal.II/base/mpi.h>
@@ -39,6 +43,9 @@ namespace pfem
       unsigned int analyses = 0;
       /// numerical factorizations by Cholesky and by LU
       unsigned int cholesky = 0, lu = 0;
+      /// solves done by the last factorization (of an earlier matrix of
+      /// the same pattern) with iterative refinement, no new one
+      unsigned int reused = 0;
     };
     const Counters &
       counters() const;
