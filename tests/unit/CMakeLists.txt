@@ -23,21 +23,15 @@ foreach(_file ${_unit_tests})
     PROPERTIES LABELS unit)
 endforeach()
 
-# The toy step module also on 2 ranks, where the output is a PVTU with
-# pieces (the test compares their arrays).
-if(TARGET unit_simulator_toy_module)
-  add_test(NAME unit_simulator_toy_module_mpi2
-    COMMAND ${DEAL_II_MPIEXEC} -np 2 $<TARGET_FILE:unit_simulator_toy_module>)
-  set_tests_properties(unit_simulator_toy_module_mpi2 PROPERTIES
-    LABELS unit TIMEOUT 300
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
-endif()
-
-# The direct solver also on 2 ranks (the matrix gathered on rank 0).
-if(TARGET unit_fem_direct_solver)
-  add_test(NAME unit_fem_direct_solver_mpi2
-    COMMAND ${DEAL_II_MPIEXEC} -np 2 $<TARGET_FILE:unit_fem_direct_solver>)
-  set_tests_properties(unit_fem_direct_solver_mpi2 PROPERTIES
-    LABELS unit TIMEOUT 300
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
-endif()
+# Also on 2 ranks: the toy step module, where the output is a PVTU with
+# pieces (the test compares their arrays), and the direct solver (the
+# matrix gathered on rank 0).
+foreach(_target unit_simulator_toy_module unit_fem_direct_solver)
+  if(TARGET ${_target})
+    add_test(NAME ${_target}_mpi2
+      COMMAND ${DEAL_II_MPIEXEC} -np 2 $<TARGET_FILE:${_target}>)
+    set_tests_properties(${_target}_mpi2 PROPERTIES
+      LABELS unit TIMEOUT 300
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  endif()
+endforeach()

@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "test_mpi_environment.h"
 
@@ -82,24 +83,43 @@ namespace
   {
     return Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
   }
+
+  /// Solves with one solver the tridiagonal systems of the given
+  /// diagonals in turn (each solution to 1e-10); rank 0's counters.
+  pfem::SparseDirectSolver::Counters
+    solve_each(const std::vector<double> &diagonals, const double c)
+  {
+    pfem::SparseDirectSolver       solver(MPI_COMM_WORLD);
+    TrilinosWrappers::SparseMatrix A;
+    for (const double d : diagonals)
+      {
+        make_matrix(A, d, c);
+        EXPECT_LE(solve_error(solver, A), 1e-10) << "diagonal " << d;
+      }
+    return solver.counters();
+  }
+
+  void
+    expect_counts(const pfem::SparseDirectSolver::Counters &counters,
+                  const unsigned int                        analyses,
+                  const unsigned int                        cholesky,
+                  const unsigned int                        lu,
+                  const unsigned int                        reused)
+  {
+    if (!root())
+      return;
+    EXPECT_EQ(counters.analyses, analyses);
+    EXPECT_EQ(counters.cholesky, cholesky);
+    EXPECT_EQ(counters.lu, lu);
+    EXPECT_EQ(counters.reused, reused);
+  }
 } // namespace
 
 TEST(DirectSolver, CholeskyForSymmetricPositiveDefiniteAndTheOrderingKept)
 {
-  pfem::SparseDirectSolver       solver(MPI_COMM_WORLD);
-  TrilinosWrappers::SparseMatrix A;
-  make_matrix(A, 2.01, 0.);
-  EXPECT_LE(solve_error(solver, A), 1e-10);
   // new values on the same pattern: no new analysis (and too far from
   // the first for its factorization to serve)
-  make_matrix(A, 3., 0.);
-  EXPECT_LE(solve_error(solver, A), 1e-10);
-  if (root())
-    {
-      EXPECT_EQ(solver.counters().analyses, 1u);
-      EXPECT_EQ(solver.counters().cholesky, 2u);
-      EXPECT_EQ(solver.counters().lu, 0u);
-    }
+  expect_counts(solve_each({2.01, 3.}, 0.), 1, 2, 0, 0);
 }
 
 TEST(DirectSolver, NearbyMatrixSolvedWithTheLastFactorization)
@@ -107,54 +127,20 @@ TEST(DirectSolver, NearbyMatrixSolvedWithTheLastFactorization)
   // the diagonal 2.5 -> 2.5 + 1e-6: iterative refinement with the first
   // factorization reaches 1e-12 at once (contraction about 1e-6 / 0.5);
   // 2.5 -> 30 does not (contraction above 1), so it is factored
-  pfem::SparseDirectSolver       solver(MPI_COMM_WORLD);
-  TrilinosWrappers::SparseMatrix A;
-  make_matrix(A, 2.5, 0.);
-  EXPECT_LE(solve_error(solver, A), 1e-10);
-  make_matrix(A, 2.5 + 1e-6, 0.);
-  EXPECT_LE(solve_error(solver, A), 1e-10);
-  make_matrix(A, 30., 0.);
-  EXPECT_LE(solve_error(solver, A), 1e-10);
-  if (root())
-    {
-      EXPECT_EQ(solver.counters().analyses, 1u);
-      EXPECT_EQ(solver.counters().reused, 1u);
-      EXPECT_EQ(solver.counters().cholesky, 2u);
-    }
+  expect_counts(solve_each({2.5, 2.5 + 1e-6, 30.}, 0.), 1, 2, 0, 1);
 }
 
 TEST(DirectSolver, LuForSymmetricIndefinite)
 {
   // eigenvalues 1.5 - 2 cos(k pi / 201): of both signs, none within 1e-3
-  // of zero
-  pfem::SparseDirectSolver       solver(MPI_COMM_WORLD);
-  TrilinosWrappers::SparseMatrix A;
-  make_matrix(A, 1.5, 0.);
-  EXPECT_LE(solve_error(solver, A), 1e-10);
-  // the pattern found indefinite goes to LU at once (1.4: too far from
-  // 1.5 for the last factorization to serve)
-  make_matrix(A, 1.4, 0.);
-  EXPECT_LE(solve_error(solver, A), 1e-10);
-  if (root())
-    {
-      EXPECT_EQ(solver.counters().analyses, 1u);
-      EXPECT_EQ(solver.counters().cholesky, 1u);
-      EXPECT_EQ(solver.counters().lu, 2u);
-      EXPECT_EQ(solver.counters().reused, 0u);
-    }
+  // of zero. The pattern found indefinite goes to LU at once (1.4: too
+  // far from 1.5 for the last factorization to serve).
+  expect_counts(solve_each({1.5, 1.4}, 0.), 1, 1, 2, 0);
 }
 
 TEST(DirectSolver, LuForUnsymmetric)
 {
-  pfem::SparseDirectSolver       solver(MPI_COMM_WORLD);
-  TrilinosWrappers::SparseMatrix A;
-  make_matrix(A, 2.5, 0.3);
-  EXPECT_LE(solve_error(solver, A), 1e-10);
-  if (root())
-    {
-      EXPECT_EQ(solver.counters().cholesky, 0u);
-      EXPECT_EQ(solver.counters().lu, 1u);
-    }
+  expect_counts(solve_each({2.5}, 0.3), 1, 0, 1, 0);
 }
 
 TEST(DirectSolver, NewPatternNewAnalysis)
