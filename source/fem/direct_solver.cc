@@ -116,29 +116,28 @@ namespace pfem
     bool
       symmetric() const
     {
+      // the position of entry (i, j) in the compressed rows, or -1
+      const auto position = [&](const int i, const int j) {
+        const auto begin = idx.begin() + ptr[i];
+        const auto end   = idx.begin() + ptr[i + 1];
+        const auto it    = std::lower_bound(begin, end, j);
+        return (it != end && *it == j) ? static_cast<int>(it - idx.begin()) :
+                                         -1;
+      };
       const int           n = static_cast<int>(ptr.size()) - 1;
       std::vector<double> diagonal(n, 0.);
       for (int i = 0; i < n; ++i)
-        {
-          const auto begin = idx.begin() + ptr[i];
-          const auto end   = idx.begin() + ptr[i + 1];
-          const auto it    = std::lower_bound(begin, end, i);
-          if (it != end && *it == i)
-            diagonal[i] = std::abs(values[it - idx.begin()]);
-        }
+        if (const int k = position(i, i); k >= 0)
+          diagonal[i] = std::abs(values[k]);
       for (int i = 0; i < n; ++i)
         for (int k = ptr[i]; k < ptr[i + 1]; ++k)
           {
             const int j = idx[k];
             if (j <= i)
               continue;
-            const auto begin = idx.begin() + ptr[j];
-            const auto end   = idx.begin() + ptr[j + 1];
-            const auto it    = std::lower_bound(begin, end, i);
-            if (it == end || *it != i)
-              return false;
-            if (std::abs(values[k] - values[it - idx.begin()]) >
-                1e-12 * std::sqrt(diagonal[i] * diagonal[j]))
+            const int t = position(j, i);
+            if (t < 0 || std::abs(values[k] - values[t]) >
+                           1e-12 * std::sqrt(diagonal[i] * diagonal[j]))
               return false;
           }
       return true;
@@ -345,7 +344,7 @@ namespace pfem
         }
       if (try_cholesky)
         not_positive_definite = true;
-      current = Factor::none;
+      current = Factor::none; // until the LU exists (it may throw)
       lu(new_pattern);
       current = Factor::lu;
       lu_solve(b, x);

@@ -307,8 +307,6 @@ namespace pfem
     {
       std::unique_ptr<Epetra_MultiVector>                modes;
       std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
-      /// hierarchies built this step
-      unsigned int setups = 0;
     };
 
     template <int dim>
@@ -339,7 +337,6 @@ namespace pfem
           if (!cache.amg || newton.amg_every_iteration)
             {
               // the old hierarchy goes before the modes it references
-              cache.amg.reset();
               cache.amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
               TrilinosWrappers::PreconditionAMG::AdditionalData data;
               data.elliptic              = true;
@@ -350,7 +347,6 @@ namespace pfem
               data.set_parameters(list, ignored, matrix);
               set_rigid_body_modes(space, cloud, matrix, list, cache.modes);
               cache.amg->initialize(matrix, list);
-              ++cache.setups;
             }
           const TrilinosWrappers::PreconditionAMG &amg = *cache.amg;
           SolverControl control(newton.linear_max_iterations,
@@ -513,12 +509,14 @@ namespace pfem
         std::string        why;
       };
       void
-                            compute_cell(const unsigned int c,
-                                         const bool         with_matrix,
-                                         CellState<dim>    &cell,
-                                         CellOutput<dim>   &out,
-                                         CellWork          &w);
-      std::vector<CellWork> work;
+        compute_cell(const unsigned int c,
+                     const bool         with_matrix,
+                     CellState<dim>    &cell,
+                     CellOutput<dim>   &out,
+                     CellWork          &w);
+      /// the contributions of a chunk of cells (assemble)
+      static constexpr unsigned int chunk = 1024;
+      std::vector<CellWork>         work;
       void
         add_cell_matrix(const unsigned int        c,
                         const FullMatrix<double> &cell_matrix);
@@ -1004,12 +1002,6 @@ namespace pfem
         }
     }
 
-    /// Adds an owned cell's matrix as AffineConstraints::
-    /// distribute_local_to_global does for homogeneous constraints: the
-    /// constrained rows and columns dropped, a constrained DoF's diagonal
-    /// given |its local diagonal| (the average |diagonal| of the cell when
-    /// that is 0). The same sums in the same order: the same matrix to the
-    /// last bit.
     /// Adds an owned cell's right-hand side as AffineConstraints::
     /// distribute_local_to_global does for homogeneous constraints (the
     /// constrained entries dropped), at the rows found once per step.
@@ -1037,6 +1029,12 @@ namespace pfem
         }
     }
 
+    /// Adds an owned cell's matrix as AffineConstraints::
+    /// distribute_local_to_global does for homogeneous constraints: the
+    /// constrained rows and columns dropped, a constrained DoF's diagonal
+    /// given |its local diagonal| (the average |diagonal| of the cell when
+    /// that is 0). The same sums in the same order: the same matrix to the
+    /// last bit.
     template <int dim>
     void
       StepSystem<dim>::add_cell_matrix(const unsigned int        c,
@@ -1126,6 +1124,13 @@ namespace pfem
         }
       new_states.resize(n_cells);
       strain_increment.resize(n_cells);
+      work.resize(std::min(chunk, n_cells));
+      for (auto &w : work)
+        {
+          w.matrix.reinit(space.fe.n_dofs_per_cell(),
+                          space.fe.n_dofs_per_cell());
+          w.rhs.reinit(space.fe.n_dofs_per_cell());
+        }
       full_residual.reinit(n_dofs);
       contact_state.assign(contact.size(), 255u);
     }
@@ -1154,14 +1159,6 @@ namespace pfem
       // computed on the threads (Threads), then added in cell order on
       // this one, so that every sum is the one of a serial run to the last
       // bit whatever the number of threads.
-      constexpr unsigned int chunk = 1024;
-      work.resize(std::min<unsigned int>(chunk, n_cells));
-      for (auto &w : work)
-        if (w.matrix.m() != n_local)
-          {
-            w.matrix.reinit(n_local, n_local);
-            w.rhs.reinit(n_local);
-          }
       for (unsigned int first = 0; first < n_cells && ok; first += chunk)
         {
           const unsigned int last = std::min(first + chunk, n_cells);
