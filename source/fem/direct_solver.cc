@@ -382,6 +382,12 @@ namespace pfem
 
   SparseDirectSolver::~SparseDirectSolver() = default;
 
+  void
+    SparseDirectSolver::new_step()
+  {
+    impl->current = Impl::Factor::none;
+  }
+
   const SparseDirectSolver::Counters &
     SparseDirectSolver::counters() const
   {

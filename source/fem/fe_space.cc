@@ -4,7 +4,6 @@
 #include <deal.II/grid/tria_description.h>
 
 #include <algorithm>
-#include <cstdint>
 #include <stdexcept>
 
 namespace pfem
@@ -56,51 +55,14 @@ namespace pfem
     for (unsigned int v = 0; v < vertices.size(); ++v)
       vertices[v] = cloud.position[vertex_to_particle[v]];
 
-    // Cells in Morton (Z-curve) order of their centroids: the DoFs are
-    // numbered in cell order, and a spatially coherent order keeps the
-    // assembly and the solvers cache friendly. The Delaunay elements come
-    // in CGAL's storage order, which costs 1.5x in assembly and solve on
-    // 400k DoFs (bench/run.sh).
+    // Cells in the topology's order: the mesher made it spatially coherent
+    // (sort_cells_spatially) when the elements were made, and keeps it
+    // while it keeps them, so that a kept mesh is numbered as a rebuilt
+    // one would be.
     const unsigned int        n_cells = topology.cells.size();
     std::vector<unsigned int> order(n_cells);
-    {
-      Point<dim> lo = vertices[0], hi = vertices[0];
-      for (const auto &x : vertices)
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            lo[d] = std::min(lo[d], x[d]);
-            hi[d] = std::max(hi[d], x[d]);
-          }
-      // 21 bits per axis fit three axes in 64 bits.
-      constexpr unsigned int     bits = 21;
-      std::vector<std::uint64_t> key(n_cells);
-      for (unsigned int c = 0; c < n_cells; ++c)
-        {
-          Point<dim> centroid;
-          for (const unsigned int p : topology.cells[c])
-            centroid += cloud.position[p] / static_cast<double>(dim + 1);
-          std::uint64_t k = 0;
-          std::uint64_t q[dim];
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              const double span = std::max(hi[d] - lo[d], 1e-300);
-              q[d]              = static_cast<std::uint64_t>(
-                std::min(1., std::max(0., (centroid[d] - lo[d]) / span)) *
-                ((1u << bits) - 1));
-            }
-          for (unsigned int b = 0; b < bits; ++b)
-            for (unsigned int d = 0; d < dim; ++d)
-              k |= ((q[d] >> b) & 1u) << (b * dim + d);
-          key[c] = k;
-        }
-      for (unsigned int c = 0; c < n_cells; ++c)
-        order[c] = c;
-      std::stable_sort(order.begin(),
-                       order.end(),
-                       [&](unsigned int a, unsigned int b) {
-                         return key[a] < key[b];
-                       });
-    }
+    for (unsigned int c = 0; c < n_cells; ++c)
+      order[c] = c;
     std::vector<CellData<dim>> cells(n_cells, CellData<dim>(dim + 1));
     for (unsigned int c = 0; c < n_cells; ++c)
       {
@@ -131,6 +93,13 @@ namespace pfem
           throw std::logic_error("deal.II reordered the cells of the mesh");
       }
 
+    built_from_cells    = topology.cells;
+    built_from_bodies   = topology.cell_body;
+    built_for_particles = cloud.size();
+    vertex_ids.resize(vertex_to_particle.size());
+    for (unsigned int v = 0; v < vertex_to_particle.size(); ++v)
+      vertex_ids[v] = cloud.id[vertex_to_particle[v]];
+
     dof_handler.reinit(triangulation);
     dof_handler.distribute_dofs(fe);
     locally_owned_dofs = dof_handler.locally_owned_dofs();
@@ -154,6 +123,33 @@ namespace pfem
             dof_to_particle[dofs[i]]   = {p, ci.first};
           }
       }
+  }
+
+  template <int dim>
+  bool
+    FESpace<dim>::move_to(const ParticleCloud<dim> &cloud,
+                          const MeshTopology<dim>  &topology)
+  {
+    if (cloud.size() != built_for_particles ||
+        topology.cells != built_from_cells ||
+        topology.cell_body != built_from_bodies)
+      return false;
+    for (unsigned int v = 0; v < vertex_to_particle.size(); ++v)
+      if (cloud.id[vertex_to_particle[v]] != vertex_ids[v])
+        return false;
+    // the same elements of the same particles: only the vertices move
+    std::vector<bool> moved(triangulation.n_vertices(), false);
+    for (const auto &cell : triangulation.active_cell_iterators())
+      for (const unsigned int v : cell->vertex_indices())
+        {
+          const unsigned int i = cell->vertex_index(v);
+          if (moved[i])
+            continue;
+          cell->vertex(v) = cloud.position[vertex_to_particle[i]];
+          moved[i]        = true;
+        }
+    triangulation.signals.mesh_movement();
+    return true;
   }
 
   template class FESpace<2>;

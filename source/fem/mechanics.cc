@@ -1677,6 +1677,8 @@ namespace pfem
       const std::vector<ContactElement<dim>>     &contact,
       const unsigned int                          active_set_iterations) const
   {
+    if (direct_solver)
+      direct_solver->new_step();
     StepKind kind;
     kind.initial      = initial;
     kind.quasi_static = time_parameters.quasi_static && !initial;

@@ -643,6 +643,18 @@ namespace pfem
           std::vector<std::uint8_t>(t.particle_in_mesh.begin(),
                                     t.particle_in_mesh.end()),
           1);
+      {
+        std::vector<std::uint64_t> ids;
+        ids.reserve(t.tessellation.size() * (dim + 1));
+        for (const auto &cell : t.tessellation)
+          ids.insert(ids.end(), cell.begin(), cell.end());
+        put(f, "topology.tessellation", ids, dim + 1);
+        put(f,
+            "topology.tessellation_body",
+            std::vector<std::uint32_t>(t.tessellation_body.begin(),
+                                       t.tessellation_body.end()),
+            1);
+      }
       put<std::uint32_t>(
         f,
         "topology.statistics",
@@ -976,6 +988,17 @@ namespace pfem
         const auto in_mesh =
           get_rows<std::uint8_t>(f, "topology.particle_in_mesh", 1, n);
         t.particle_in_mesh.assign(in_mesh.begin(), in_mesh.end());
+        {
+          const auto ids =
+            get<std::uint64_t>(f, "topology.tessellation", dim + 1);
+          t.tessellation.resize(ids.size() / (dim + 1));
+          for (std::size_t c = 0; c < t.tessellation.size(); ++c)
+            for (unsigned int k = 0; k <= dim; ++k)
+              t.tessellation[c][k] = ids[c * (dim + 1) + k];
+          const auto body = get_rows<std::uint32_t>(
+            f, "topology.tessellation_body", 1, t.tessellation.size());
+          t.tessellation_body.assign(body.begin(), body.end());
+        }
         const auto statistics =
           get_rows<std::uint32_t>(f, "topology.statistics", 4, 1);
         t.n_delaunay_cells = statistics[0];

@@ -376,6 +376,260 @@ namespace pfem
     }
   } // namespace
 
+  namespace
+  {
+    /// Centre of the circumscribed circle / sphere; infinite coordinates
+    /// for a degenerate simplex.
+    template <int dim>
+    Point<dim>
+      circumcentre(const std::array<Point<dim>, dim + 1> &x);
+
+    template <>
+    Point<2>
+      circumcentre<2>(const std::array<Point<2>, 3> &x)
+    {
+      const Tensor<1, 2> a = x[1] - x[0], b = x[2] - x[0];
+      const double       d  = 2. * (a[0] * b[1] - a[1] * b[0]);
+      const double       aa = a.norm_square(), bb = b.norm_square();
+      return x[0] + Tensor<1, 2>({(b[1] * aa - a[1] * bb) / d,
+                                  (a[0] * bb - b[0] * aa) / d});
+    }
+
+    template <>
+    Point<3>
+      circumcentre<3>(const std::array<Point<3>, 4> &x)
+    {
+      const Tensor<1, 3> a = x[1] - x[0], b = x[2] - x[0], c = x[3] - x[0];
+      const Tensor<1, 3> bc = cross_product_3d(b, c);
+      const double       d  = 2. * (a * bc);
+      return x[0] +
+             (a.norm_square() * bc + b.norm_square() * cross_product_3d(c, a) +
+              c.norm_square() * cross_product_3d(a, b)) /
+               d;
+    }
+
+    /// A body's previous tessellation in current particle indices, when
+    /// its nodes are exactly the body's particles now (`index`) and it is
+    /// still Delaunay; empty otherwise.
+    template <int dim>
+    std::vector<std::array<unsigned int, dim + 1>>
+      reusable_tessellation(const MeshTopology<dim>         &previous,
+                            const std::vector<unsigned int> &of_body,
+                            const std::vector<unsigned int> &index,
+                            const ParticleCloud<dim>        &cloud,
+                            const double                     tolerance)
+    {
+      std::vector<std::pair<std::uint64_t, unsigned int>> by_id;
+      by_id.reserve(index.size());
+      for (const unsigned int p : index)
+        by_id.emplace_back(cloud.id[p], p);
+      std::sort(by_id.begin(), by_id.end());
+
+      std::vector<std::uint64_t> nodes;
+      nodes.reserve(of_body.size() * (dim + 1));
+      for (const unsigned int t : of_body)
+        for (const std::uint64_t id : previous.tessellation[t])
+          nodes.push_back(id);
+      std::sort(nodes.begin(), nodes.end());
+      nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+      // the same particles: none inserted, released, removed or worn away
+      if (nodes.size() != by_id.size())
+        return {};
+      for (std::size_t k = 0; k < nodes.size(); ++k)
+        if (nodes[k] != by_id[k].first)
+          return {};
+
+      std::vector<std::array<unsigned int, dim + 1>> cells(of_body.size());
+      for (std::size_t c = 0; c < of_body.size(); ++c)
+        for (unsigned int k = 0; k <= dim; ++k)
+          cells[c][k] =
+            std::lower_bound(
+              by_id.begin(),
+              by_id.end(),
+              std::make_pair(previous.tessellation[of_body[c]][k], 0u))
+              ->second;
+      double worst = 0.;
+      if (still_delaunay<dim>(cells, cloud, tolerance, worst) !=
+          DelaunayDefect::none)
+        return {};
+      return cells;
+    }
+  } // namespace
+
+  template <int dim>
+  void
+    sort_cells_spatially(std::vector<std::array<unsigned int, dim + 1>> &cells,
+                         const ParticleCloud<dim>                       &cloud)
+  {
+    const std::size_t n = cells.size();
+    if (n == 0)
+      return;
+    std::vector<Point<dim>> centroid(n);
+    Point<dim>              lo = cloud.position[cells[0][0]], hi = lo;
+    for (std::size_t c = 0; c < n; ++c)
+      {
+        centroid[c] = simplex::centroid<dim>(vertices_of<dim>(cells[c], cloud));
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            lo[d] = std::min(lo[d], centroid[c][d]);
+            hi[d] = std::max(hi[d], centroid[c][d]);
+          }
+      }
+    // 21 bits per axis fit three axes in 64 bits.
+    constexpr unsigned int                             bits = 21;
+    std::vector<std::pair<std::uint64_t, std::size_t>> key(n);
+    for (std::size_t c = 0; c < n; ++c)
+      {
+        std::uint64_t q[dim];
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            const double span = std::max(hi[d] - lo[d], 1e-300);
+            q[d]              = static_cast<std::uint64_t>(
+              std::min(1., std::max(0., (centroid[c][d] - lo[d]) / span)) *
+              ((1u << bits) - 1));
+          }
+        std::uint64_t k = 0;
+        for (unsigned int b = 0; b < bits; ++b)
+          for (unsigned int d = 0; d < dim; ++d)
+            k |= ((q[d] >> b) & 1u) << (b * dim + d);
+        key[c] = {k, c};
+      }
+    // (key, position) pairs: a stable order for equal keys
+    std::sort(key.begin(), key.end());
+    std::vector<std::array<unsigned int, dim + 1>> sorted(n);
+    for (std::size_t c = 0; c < n; ++c)
+      sorted[c] = cells[key[c].second];
+    cells = std::move(sorted);
+  }
+
+  template <int dim>
+  DelaunayDefect
+    still_delaunay(const std::vector<std::array<unsigned int, dim + 1>> &cells,
+                   const ParticleCloud<dim>                             &cloud,
+                   const double tolerance,
+                   double      &worst)
+  {
+    worst                     = 0.;
+    const std::size_t       n = cells.size();
+    std::vector<Point<dim>> centre(n);
+    std::vector<double>     radius(n);
+    for (std::size_t c = 0; c < n; ++c)
+      {
+        const auto x = vertices_of<dim>(cells[c], cloud);
+        if (!(simplex::signed_volume<dim>(x) > 0.))
+          return DelaunayDefect::inverted;
+        centre[c] = circumcentre<dim>(x);
+        radius[c] = centre[c].distance(x[0]);
+      }
+
+    struct Facet
+    {
+      std::array<unsigned int, dim> key;
+      unsigned int                  cell;
+      unsigned int                  opposite;
+    };
+    std::vector<Facet> facets;
+    facets.reserve(n * (dim + 1));
+    for (std::size_t c = 0; c < n; ++c)
+      for (unsigned int k = 0; k <= dim; ++k)
+        {
+          Facet        f;
+          unsigned int m = 0;
+          for (unsigned int l = 0; l <= dim; ++l)
+            if (l != k)
+              f.key[m++] = cells[c][l];
+          std::sort(f.key.begin(), f.key.end());
+          f.cell     = c;
+          f.opposite = k;
+          facets.push_back(f);
+        }
+    std::sort(facets.begin(), facets.end(), [](const Facet &a, const Facet &b) {
+      return a.key < b.key;
+    });
+
+    // the relative amount by which node e lies inside the circumsphere of c
+    auto violation = [&](const unsigned int c, const unsigned int e) {
+      return 1. - cloud.position[e].distance(centre[c]) / radius[c];
+    };
+    std::vector<const Facet *> hull;
+    for (std::size_t i = 0; i < facets.size();)
+      {
+        std::size_t j = i + 1;
+        while (j < facets.size() && facets[j].key == facets[i].key)
+          ++j;
+        if (j == i + 1)
+          hull.push_back(&facets[i]);
+        else if (j == i + 2)
+          {
+            const Facet &a = facets[i], &b = facets[i + 1];
+            const double v =
+              std::max(violation(a.cell, cells[b.cell][b.opposite]),
+                       violation(b.cell, cells[a.cell][a.opposite]));
+            worst = std::max(worst, v);
+            if (!(v <= tolerance))
+              return DelaunayDefect::not_delaunay;
+          }
+        else
+          return DelaunayDefect::non_manifold;
+        i = j;
+      }
+
+    // Local convexity of the hull: across each ridge (the dim - 1 nodes two
+    // hull facets share) the far node of each facet lies on the inner side
+    // of the other's plane, to the tolerance.
+    std::vector<Tensor<1, dim>> outward(hull.size());
+    for (std::size_t h = 0; h < hull.size(); ++h)
+      {
+        std::array<Point<dim>, dim> y;
+        for (unsigned int m = 0; m < dim; ++m)
+          y[m] = cloud.position[hull[h]->key[m]];
+        Tensor<1, dim> normal = simplex::facet_normal<dim>(y);
+        if (normal *
+              (y[0] - cloud.position[cells[hull[h]->cell][hull[h]->opposite]]) <
+            0.)
+          normal = -normal;
+        outward[h] = normal / normal.norm();
+      }
+    struct Ridge
+    {
+      std::array<unsigned int, dim - 1> key;
+      unsigned int                      facet;
+      unsigned int                      far;
+    };
+    std::vector<Ridge> ridges;
+    ridges.reserve(hull.size() * dim);
+    for (std::size_t h = 0; h < hull.size(); ++h)
+      for (unsigned int k = 0; k < dim; ++k)
+        {
+          Ridge        r;
+          unsigned int m = 0;
+          for (unsigned int l = 0; l < dim; ++l)
+            if (l != k)
+              r.key[m++] = hull[h]->key[l];
+          r.facet = h;
+          r.far   = hull[h]->key[k];
+          ridges.push_back(r);
+        }
+    std::sort(ridges.begin(), ridges.end(), [](const Ridge &a, const Ridge &b) {
+      return a.key < b.key;
+    });
+    for (std::size_t i = 0; i < ridges.size(); i += 2)
+      {
+        if (i + 1 >= ridges.size() || ridges[i + 1].key != ridges[i].key ||
+            (i + 2 < ridges.size() && ridges[i + 2].key == ridges[i].key))
+          return DelaunayDefect::open_hull;
+        for (unsigned int s = 0; s < 2; ++s)
+          {
+            const Ridge      &a = ridges[i + s], &b = ridges[i + 1 - s];
+            const Point<dim> &w = cloud.position[b.far];
+            const Point<dim> &o = cloud.position[a.key[0]];
+            if (!(outward[a.facet] * (w - o) <= tolerance * w.distance(o)))
+              return DelaunayDefect::concave_hull;
+          }
+      }
+    return DelaunayDefect::none;
+  }
+
   template <int dim>
   double
     MeshTopology<dim>::volume(const ParticleCloud<dim> &cloud,
@@ -426,6 +680,32 @@ namespace pfem
       "surface particle of another body faces it within this distance. "
       "Must exceed Contact/Detection distance plus about half a spacing.");
     prm.declare_entry(
+      "Reuse Delaunay",
+      defaults.reuse_delaunay ? "true" : "false",
+      Patterns::Bool(),
+      "Keep a body's tessellation from the last remesh while it is still a "
+      "Delaunay tessellation of the moved particles (to Reuse tolerance) "
+      "and the body has the same particles; otherwise tessellate it anew. "
+      "The alpha test, Box 2 and the sliver test run on it as on a new one. "
+      "Points in degenerate position (a lattice: four cocircular or five "
+      "cospherical points) have many Delaunay tessellations, and a new one "
+      "of slightly moved points splits them another way at every step, in "
+      "3D with flat slivers between the splits; keeping the last one keeps "
+      "the elements the state was computed on. false: a new CGAL Delaunay "
+      "of every body at every step.");
+    prm.declare_entry(
+      "Reuse tolerance",
+      Patterns::Tools::to_string(defaults.reuse_tolerance),
+      Patterns::Double(0., 1.),
+      "Relative tolerance of the test of Reuse Delaunay, dimensionless: a "
+      "kept tessellation must have positive element volumes, every node "
+      "across an interior facet must lie at least (1 - tolerance) R from the "
+      "circumcentre of the element (R its circumradius), and the hull must "
+      "stay convex (a node at most tolerance times its distance to the "
+      "shared ridge outside a neighbouring hull facet's plane). 0 accepts "
+      "only exact Delaunay tessellations (rounding then rejects degenerate "
+      "ones).");
+    prm.declare_entry(
       "Box 2 refinement",
       defaults.box2_refinement ? "true" : "false",
       Patterns::Bool(),
@@ -454,6 +734,8 @@ namespace pfem
     box2_refinement  = prm.get_bool("Box 2 refinement");
     box2_tolerance   = prm.get_double("Box 2 tolerance");
     contact_band     = prm.get_double("Contact band");
+    reuse_delaunay   = prm.get_bool("Reuse Delaunay");
+    reuse_tolerance  = prm.get_double("Reuse tolerance");
     prm.leave_subsection();
     if (!(alpha > 0.))
       throw InputError("Meshing/Alpha",
@@ -463,7 +745,8 @@ namespace pfem
 
   template <int dim>
   MeshTopology<dim>
-    AlphaShapeMesher<dim>::build(ParticleCloud<dim> &cloud) const
+    AlphaShapeMesher<dim>::build(ParticleCloud<dim>      &cloud,
+                                 const MeshTopology<dim> *previous) const
   {
     Assert(cloud.is_consistent(), ExcInternalError());
     MeshTopology<dim> topology;
@@ -483,18 +766,50 @@ namespace pfem
           particles_of_body[cloud.body[p]].push_back(p);
       }
     const unsigned int n_bodies = particles_of_body.size();
+    // the previous tessellation of each body
+    std::vector<std::vector<unsigned int>> previous_of_body;
+    if (reuse_delaunay && previous != nullptr)
+      for (unsigned int t = 0; t < previous->tessellation.size(); ++t)
+        {
+          const unsigned int b = previous->tessellation_body[t];
+          if (b >= previous_of_body.size())
+            previous_of_body.resize(b + 1);
+          previous_of_body[b].push_back(t);
+        }
     std::vector<std::array<unsigned int, dim + 1>> delaunay;
-    for (const auto &index : particles_of_body)
+    for (unsigned int b = 0; b < n_bodies; ++b)
       {
+        const auto &index = particles_of_body[b];
         if (index.size() <= dim)
           continue;
-        std::vector<Point<dim>> x(index.size());
-        for (unsigned int k = 0; k < index.size(); ++k)
-          x[k] = cloud.position[index[k]];
-        for (auto cell : Delaunay<dim>::elements(x))
+        std::vector<std::array<unsigned int, dim + 1>> cells;
+        if (b < previous_of_body.size() && !previous_of_body[b].empty())
+          cells = reusable_tessellation<dim>(
+            *previous, previous_of_body[b], index, cloud, reuse_tolerance);
+        if (!cells.empty())
+          ++topology.n_bodies_reused;
+        else
           {
-            for (auto &i : cell)
-              i = index[i];
+            ++topology.n_bodies_tessellated;
+            std::vector<Point<dim>> x(index.size());
+            for (unsigned int k = 0; k < index.size(); ++k)
+              x[k] = cloud.position[index[k]];
+            cells = Delaunay<dim>::elements(x);
+            for (auto &cell : cells)
+              {
+                for (auto &i : cell)
+                  i = index[i];
+                orient_positively<dim>(cell, cloud);
+              }
+            sort_cells_spatially<dim>(cells, cloud);
+          }
+        for (const auto &cell : cells)
+          {
+            std::array<std::uint64_t, dim + 1> ids;
+            for (unsigned int k = 0; k <= dim; ++k)
+              ids[k] = cloud.id[cell[k]];
+            topology.tessellation.push_back(ids);
+            topology.tessellation_body.push_back(b);
             delaunay.push_back(cell);
           }
       }
@@ -578,6 +893,10 @@ namespace pfem
           AssertIndexRange(i, cloud.size());
         }
     classify_and_finish<dim>(cells, {}, {}, cloud, false, 0., topology);
+    // No tessellation: the first remesh makes a Delaunay one. (The given
+    // elements, a structured or Gmsh mesh, need not be Delaunay; and where
+    // they are, their surface facets may split a square face another way
+    // than the Delaunay tessellation of the contact domain does.)
     return topology;
   }
 
@@ -650,6 +969,22 @@ namespace pfem
   template struct MeshTopology<3>;
   template class AlphaShapeMesher<2>;
   template class AlphaShapeMesher<3>;
+  template void
+    sort_cells_spatially<2>(std::vector<std::array<unsigned int, 3>> &,
+                            const ParticleCloud<2> &);
+  template void
+    sort_cells_spatially<3>(std::vector<std::array<unsigned int, 4>> &,
+                            const ParticleCloud<3> &);
+  template DelaunayDefect
+    still_delaunay<2>(const std::vector<std::array<unsigned int, 3>> &,
+                      const ParticleCloud<2> &,
+                      const double,
+                      double &);
+  template DelaunayDefect
+    still_delaunay<3>(const std::vector<std::array<unsigned int, 4>> &,
+                      const ParticleCloud<3> &,
+                      const double,
+                      double &);
   template void
     compute_alpha_sizes<2>(const MeshTopology<2> &, ParticleCloud<2> &);
   template void

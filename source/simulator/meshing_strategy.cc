@@ -34,7 +34,7 @@ namespace pfem
       MeshTopology<dim>
         build(ParticleCloud<dim> &cloud) const override
       {
-        return mesher.build(cloud);
+        return mesher.build(cloud, &this->previous);
       }
 
       std::vector<MaterialPointState<dim>>

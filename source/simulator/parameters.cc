@@ -122,6 +122,18 @@ namespace pfem
                         "the particles every step. false: plain updated-"
                         "Lagrangian FEM on the initial connectivity (no "
                         "remeshing, no particle refinement).");
+      prm.declare_entry(
+        "Reuse FE space",
+        "true",
+        Patterns::Bool(),
+        "When a step's mesh has the same body elements as the last one (the "
+        "same particles in the same order: Reuse Delaunay kept every body's "
+        "tessellation and the alpha test, Box 2 and the sliver test kept the "
+        "same elements, or Remesh = false), keep the last step's deal.II "
+        "triangulation, DoF numbering and particle maps and move their "
+        "vertices, instead of building them anew (most of the mesh time in "
+        "3D). The result is the same either way: the kept space is what the "
+        "rebuild would give. CSV column fe_space_reused.");
       TransferParameters::declare_parameters(prm);
     }
     prm.leave_subsection();

@@ -92,6 +92,7 @@ namespace pfem
     prm.leave_subsection();
     prm.enter_subsection("Meshing");
     const bool remesh = prm.get_bool("Remesh");
+    m.reuse_space     = prm.get_bool("Reuse FE space");
     m.transfer.parse_parameters(prm);
     prm.leave_subsection();
     m.mesher.parse_parameters(prm);
@@ -396,6 +397,9 @@ namespace pfem
                                cells.begin(),
                                cells.end());
       }
+    // In a spatially coherent order, as the mesher orders a new
+    // tessellation (the FE space keeps the element order).
+    sort_cells_spatially<dim>(m.initial_cells, cloud);
     // Eq. (1) on the initial mesh (Box 4 step 2).
     m.initial_topology = m.mesher.from_cells(cloud, m.initial_cells);
     compute_alpha_sizes(m.initial_topology, cloud);

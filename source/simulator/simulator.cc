@@ -120,7 +120,9 @@ namespace pfem
   void
     Simulator<dim>::start_step()
   {
-    Impl &m      = *impl;
+    Impl &m = *impl;
+    if (m.reuse_space && m.step.space)
+      m.kept_space = std::move(m.step.space);
     m.step       = typename Impl::Step();
     m.advanced   = false;
     m.step.start = Impl::Clock::now();
@@ -143,8 +145,18 @@ namespace pfem
     {
       ScopedPhase phase(s.timings.mesh);
       s.topology = m.meshing->build(cloud);
-      s.space    = std::make_unique<FESpace<dim>>(m.comm);
-      s.space->reinit(cloud, s.topology);
+      // the last step's space, when its elements are the same
+      if (m.kept_space && m.kept_space->move_to(cloud, s.topology))
+        {
+          s.space        = std::move(m.kept_space);
+          s.space_reused = true;
+        }
+      else
+        {
+          m.kept_space.reset();
+          s.space = std::make_unique<FESpace<dim>>(m.comm);
+          s.space->reinit(cloud, s.topology);
+        }
       // §3.1: the contact elements of this mesh
       if (m.contact_parameters.enabled)
         s.contact_elements =
@@ -284,6 +296,8 @@ namespace pfem
     row.add("elements", s.topology.cells.size());
     row.add("contact_elements", s.contact_elements.size());
     row.add("slivers", s.topology.n_slivers);
+    row.add("tessellated_bodies", s.topology.n_bodies_tessellated);
+    row.add("fe_space_reused", s.space_reused ? 1u : 0u);
     row.add("inserted", s.refined.inserted);
     row.add("released", s.refined.released);
     const StepContext<dim> c = m.context();

@@ -100,6 +100,11 @@ namespace pfem
     unsigned int                          step_cuts = 0, newton_iterations = 0;
     Clock::time_point                     last_checkpoint_wall;
 
+    /// Meshing/Reuse FE space: the last step's FE space, moved to the
+    /// next step when the remesh gives the same body elements.
+    bool                          reuse_space = true;
+    std::unique_ptr<FESpace<dim>> kept_space;
+
     // ---- the step being taken (lives for one step) ----
     struct Step
     {
@@ -110,6 +115,7 @@ namespace pfem
       RefinementStatistics                 refined;
       MeshTopology<dim>                    topology;
       std::unique_ptr<FESpace<dim>>        space;
+      bool                                 space_reused = false;
       std::vector<MaterialPointState<dim>> states;
       StepResult<dim>                      result;
       std::vector<ContactElement<dim>>     contact_elements;

@@ -140,14 +140,26 @@ function(summary_of _dir _var)
 endfunction()
 
 # the CSV without its last six (wall-time) columns
+# The CSV less the columns that describe how the run went rather than its
+# result: the wall times (*_time) and fe_space_reused (a resumed run builds
+# its first FE space anew where the uninterrupted one moved the last one;
+# the space, and so the result, is the same).
 function(csv_of _dir _var)
   file(STRINGS ${WORKDIR}/${_dir}/results/solution.csv _rows)
   set(_text "")
+  set(_keep "")
   foreach(_row IN LISTS _rows)
     string(REPLACE "," ";" _fields "${_row}")
-    list(LENGTH _fields _n)
-    math(EXPR _n "${_n} - 6")
-    list(SUBLIST _fields 0 ${_n} _fields)
+    if(NOT _keep)
+      set(_i 0)
+      foreach(_name IN LISTS _fields)
+        if(NOT _name MATCHES "_time$" AND NOT _name STREQUAL "fe_space_reused")
+          list(APPEND _keep ${_i})
+        endif()
+        math(EXPR _i "${_i} + 1")
+      endforeach()
+    endif()
+    list(GET _fields ${_keep} _fields)
     string(REPLACE ";" "," _row "${_fields}")
     string(APPEND _text "${_row}\n")
   endforeach()

@@ -36,6 +36,14 @@ namespace pfem
             TrilinosWrappers::MPI::Vector        &x,
             const TrilinosWrappers::MPI::Vector  &b);
 
+    /// A new time step: forget the numerical factorization (the sparsity
+    /// analysis stays while the pattern does), so that the first solve of
+    /// the step factors its own matrix. A step's result then does not
+    /// depend on the steps before it, and a resumed run repeats the
+    /// uninterrupted one bit for bit.
+    void
+      new_step();
+
     /// What the solves did so far (rank 0's count; zero elsewhere).
     struct Counters
     {

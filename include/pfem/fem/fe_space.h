@@ -16,6 +16,7 @@
 #include <deal.II/fe/mapping_fe.h>
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -33,10 +34,20 @@ namespace pfem
     FESpace(const MPI_Comm comm);
     ~FESpace();
 
-    /// Build everything from the body elements of the topology.
+    /// Build everything from the body elements of the topology, in their
+    /// order.
     void
       reinit(const ParticleCloud<dim> &cloud,
              const MeshTopology<dim>  &topology);
+
+    /// When the topology has the body elements this space was built from
+    /// (the same particles, in the same order): move the vertices to the
+    /// particles' positions and return true; the space is then what reinit
+    /// would build (the same cells, vertices, DoFs and maps). Otherwise
+    /// change nothing and return false.
+    bool
+      move_to(const ParticleCloud<dim> &cloud,
+              const MeshTopology<dim>  &topology);
 
     MPI_Comm                             comm;
     parallel::shared::Triangulation<dim> triangulation;
@@ -59,6 +70,14 @@ namespace pfem
     /// Per DoF: the particle and component it belongs to.
     std::vector<std::pair<unsigned int, unsigned int>> dof_to_particle;
 
+  private:
+    // what reinit built from (move_to compares)
+    std::vector<std::array<unsigned int, dim + 1>> built_from_cells;
+    std::vector<unsigned int>                      built_from_bodies;
+    std::size_t                                    built_for_particles = 0;
+    std::vector<std::uint64_t>                     vertex_ids;
+
+  public:
     types::global_dof_index
       n_dofs() const
     {

@@ -92,7 +92,10 @@ namespace pfem
   /// step module in its own group ("module.<module>.<array>", listed in
   /// "modules"): energies, reactions and released volumes moved there.
   /// 5: the fingerprint of the run's inputs ("inputs", run_fingerprint()).
-  constexpr int checkpoint_format_version = 5;
+  /// 6: the last remesh's tessellation of each body by particle id
+  /// ("topology.tessellation", "topology.tessellation_body"), which the
+  /// next remesh may keep (Meshing/Reuse Delaunay).
+  constexpr int checkpoint_format_version = 6;
 
   /**
    * Write <directory>/checkpoint-<step>.h5 (rank 0 writes, collective

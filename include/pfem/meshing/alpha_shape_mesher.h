@@ -31,8 +31,14 @@ namespace pfem
     /// Box 2 uses the free-surface flags and normals the cloud carries from
     /// the previous mesh. On return the cloud's free_surface / free_flying
     /// flags and outward normals describe the new mesh.
+    ///
+    /// With `previous` (the last mesh) and reuse_delaunay, a body whose
+    /// particles are those of its previous tessellation keeps that
+    /// tessellation while it is still Delaunay to reuse_tolerance
+    /// (still_delaunay); the others get a new CGAL Delaunay.
     MeshTopology<dim>
-      build(ParticleCloud<dim> &cloud) const;
+      build(ParticleCloud<dim>      &cloud,
+            const MeshTopology<dim> *previous = nullptr) const;
 
     /// The topology of a given set of elements (the initial mesh, or the
     /// previous step's connectivity when remeshing is off): classification,
@@ -61,7 +67,53 @@ namespace pfem
     double sliver_threshold = 0.01;
     /// Radius of the contact search, times h (see declare_parameters).
     double contact_band = 2.0;
+    /// Keep a body's previous tessellation while still Delaunay.
+    bool reuse_delaunay = true;
+    /// Relative tolerance of that test (see declare_parameters).
+    double reuse_tolerance = 0.05;
   };
+
+  /// Sort elements in Morton (Z-curve) order of their centroids: the FE
+  /// space numbers cells and DoFs in element order, and a spatially
+  /// coherent order keeps the assembly and the solvers cache friendly
+  /// (CGAL's storage order costs 1.5x in assembly and solve on 400 k DoFs).
+  /// Done where elements are made (a new tessellation, the initial mesh),
+  /// not at every step: a kept tessellation keeps its order, so a kept
+  /// mesh is numbered as a rebuilt one would be.
+  template <int dim>
+  void
+    sort_cells_spatially(std::vector<std::array<unsigned int, dim + 1>> &cells,
+                         const ParticleCloud<dim>                       &cloud);
+
+  /// What still_delaunay found wrong first (none when it returns true).
+  enum class DelaunayDefect
+  {
+    none,
+    inverted,     ///< an element of zero or negative volume
+    non_manifold, ///< a facet shared by more than two elements
+    open_hull,    ///< a hull ridge not shared by two hull facets
+    not_delaunay, ///< a neighbour inside an element's circumsphere
+    concave_hull  ///< the hull is no longer convex
+  };
+
+  /**
+   * True when `cells` (positively oriented when made) is still a Delaunay
+   * tessellation of the current particle positions to within `tolerance`:
+   * every element has positive volume; every interior facet is locally
+   * Delaunay, i.e. the node across it lies no closer to the circumcentre
+   * of the element than (1 - tolerance) R; and the hull is locally
+   * convex: across each hull ridge the far node of one hull facet lies no
+   * further than tolerance * (its distance to the ridge) outside the plane
+   * of the other. By the Delaunay lemma this makes it a Delaunay
+   * tessellation (with tolerance 0) of the convex hull of its nodes.
+   * `worst` returns the largest relative violation of the sphere test.
+   */
+  template <int dim>
+  DelaunayDefect
+    still_delaunay(const std::vector<std::array<unsigned int, dim + 1>> &cells,
+                   const ParticleCloud<dim>                             &cloud,
+                   const double tolerance,
+                   double      &worst);
 
   /// Eq. (1): alpha size h_j = mean distance from particle j to the
   /// particles it shares a body element with. Particles in no element keep

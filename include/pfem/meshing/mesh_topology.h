@@ -6,6 +6,7 @@
 #include <pfem/core/particle_cloud.h>
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace pfem
@@ -41,12 +42,24 @@ namespace pfem
     std::vector<unsigned int> boundary_face_cell;
     /// Per particle: true when it is a node of at least one body element.
     std::vector<bool> particle_in_mesh;
+    /// The tessellation each body's elements were taken from: every finite
+    /// Delaunay element of the body (alpha-rejected, Box 2 and slivers
+    /// included), positively oriented, as particle ids (which survive the
+    /// insertion and removal of particles); `tessellation_body` is the body
+    /// of each. The next remesh keeps a body's tessellation while it is
+    /// still Delaunay to Meshing/Reuse tolerance (AlphaShapeMesher::build).
+    std::vector<std::array<std::uint64_t, dim + 1>> tessellation;
+    std::vector<unsigned int>                       tessellation_body;
 
     // statistics of the remesh
     unsigned int n_delaunay_cells = 0; ///< finite Delaunay elements
     unsigned int n_removed_alpha  = 0; ///< dropped by the alpha test (Eq. 2)
     unsigned int n_removed_box2   = 0; ///< dropped by the Box 2 refinement
     unsigned int n_slivers        = 0; ///< near-degenerate elements dropped
+    /// bodies whose previous tessellation was kept (not checkpointed)
+    unsigned int n_bodies_reused = 0;
+    /// bodies tessellated anew by CGAL (not checkpointed)
+    unsigned int n_bodies_tessellated = 0;
 
     /// Sum of the volumes of the body elements (of one body if given).
     double
