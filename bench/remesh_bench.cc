@@ -1,7 +1,9 @@
 // Remesh benchmark: the cost of pfem's full remesh of a particle cloud
 // (Delaunay + alpha test + Box 2 + classification, deal.II triangulation +
 // DoFs, particle -> integration point transfer) against a bare CGAL
-// Delaunay of the same points, measured side by side in one process.
+// Delaunay of the same points, measured side by side in one process; and
+// the same remesh when the last step's tessellation and FE space are kept
+// (Meshing/Reuse Delaunay and Reuse FE space: the particles moved a little).
 //
 //   remesh_bench DIM SPACING REPEATS LX LY [LZ]
 //
@@ -103,12 +105,43 @@ namespace
     std::vector<std::array<unsigned int, dim + 1>> cells = mesh.cells;
     AlphaShapeMesher<dim>                          mesher;
     compute_alpha_sizes(mesher.from_cells(cloud, cells), cloud);
+    const ParticleCloud<dim> lattice = cloud;
     // a small deterministic jitter, as after a step of motion
     std::mt19937                           rng(42);
     std::uniform_real_distribution<double> jitter(-0.05 * h, 0.05 * h);
     for (auto &x : cloud.position)
       for (unsigned d = 0; d < dim; ++d)
         x[d] += jitter(rng);
+
+    // The kept remesh (Meshing/Reuse Delaunay, Reuse FE space): the last
+    // mesh of the lattice, the particles moved by up to 1e-3 h (a step of
+    // a solid that started on the lattice, as bench/run.sh's problems),
+    // the tessellation checked and kept, the FE space moved. (After the
+    // jitter of 5 % of h above, the tessellation is not kept: the flat
+    // elements between the boundary particles, outside the body, change
+    // their orientation or their circumsphere with any motion.)
+    ParticleCloud<dim>      moved = lattice;
+    const MeshTopology<dim> last  = mesher.build(moved);
+    FESpace<dim>            last_space(MPI_COMM_WORLD);
+    last_space.reinit(moved, last);
+    {
+      std::uniform_real_distribution<double> step(-1e-3 * h, 1e-3 * h);
+      for (auto &x : moved.position)
+        for (unsigned d = 0; d < dim; ++d)
+          x[d] += step(rng);
+    }
+    std::vector<double> t_kept, t_move;
+    unsigned int        n_kept = 0, n_moved = 0;
+    for (unsigned r = 0; r < repeats; ++r)
+      {
+        auto              start = std::chrono::steady_clock::now();
+        MeshTopology<dim> kept  = mesher.build(moved, &last);
+        t_kept.push_back(seconds_since(start));
+        n_kept += kept.n_bodies_reused;
+        start = std::chrono::steady_clock::now();
+        n_moved += last_space.move_to(moved, kept);
+        t_move.push_back(seconds_since(start));
+      }
 
     std::vector<double>     t_bare, t_mesher, t_fe, t_transfer;
     types::global_dof_index n_dofs  = 0;
@@ -143,6 +176,17 @@ namespace
     std::printf("  deal.II tria + DoFs + maps  %8.3f s\n", fe);
     std::printf("  particle -> integration pt  %8.3f s\n", tr);
     std::printf("  full remesh / bare Delaunay %8.2f\n", (m + fe + tr) / bare);
+    const double k = median(t_kept), mv = median(t_move);
+    std::printf("  kept: mesher (check+alpha+Box2+classify) %8.3f s "
+                "(tessellation kept %u of %u)\n",
+                k,
+                n_kept,
+                repeats);
+    std::printf("  kept: FE space moved       %8.3f s (moved %u of %u)\n",
+                mv,
+                n_moved,
+                repeats);
+    std::printf("  kept remesh / bare Delaunay %8.2f\n", (k + mv + tr) / bare);
   }
 } // namespace
 

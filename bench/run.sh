@@ -30,8 +30,9 @@ runs=${2:-3}
 work=$(mktemp -d /tmp/pfem-bench.XXXX)
 cmake --build "$build" --target pfem remesh_bench -j "${PFEM_JOBS:-2}" >/dev/null
 
-make_prm() { # size remesh file [solver]
+make_prm() { # size remesh file [solver [reuse]]
   local size=$1 remesh=$2 file=$3 dim corner2 h solver steps dt load mon
+  local reuse=${5:-true}
   case $size in
     2d16k)  dim=2; corner2="2, 1";          h=0.0159; solver=direct; load="0, -1e6"; mon="2, 0.5" ;;
     3d160k) dim=3; corner2="1, 0.4, 0.4";   h=0.0148; solver=cg-amg; load="0, 0, -1e6"; mon="1, 0.2, 0.2" ;;
@@ -46,7 +47,7 @@ set Dimension = $dim
 set Number of bodies = 1
 set Number of boundary conditions = 2
 subsection Time
-  set End time = 0.015
+  set End time = $(awk -v n=${PFEM_STEPS:-3} 'BEGIN{print 0.005 * n}')
   set Time step = 0.005
 end
 subsection Newton
@@ -55,6 +56,7 @@ subsection Newton
 end
 subsection Meshing
   set Remesh = $remesh
+$([ $reuse = false ] && printf '  set Reuse Delaunay = false\n  set Reuse FE space = false')
 end
 subsection Body 1
   set Geometry = $([ $dim = 2 ] && echo rectangle || echo box)
@@ -99,6 +101,9 @@ median_col() { # column file...
 
 modes="pfem fem"
 [ -n "${PFEM_BASELINE:-}" ] && modes="pfem pfem-base fem"
+# PFEM_NOREUSE=1 adds the mode pfem-noreuse: Meshing/Reuse Delaunay and
+# Reuse FE space = false (a new Delaunay and FE space at every step)
+[ -n "${PFEM_NOREUSE:-}" ] && modes="pfem pfem-noreuse fem"
 # PFEM_SPEEDUP=1: PFEM on 1 rank and on 2 (mode pfem-np2), alternating,
 # and the speed-up of the step
 [ -n "${PFEM_SPEEDUP:-}" ] && modes="pfem pfem-np2"
@@ -109,15 +114,20 @@ fi
 # us/el: the build phase per element and assembly, build_time /
 # (elements x (Newton iterations + 1)): an upper bound of the assembly
 # cost per element (it includes the step's set-up: geometry, sparsity).
-# slivers: the mesher's dropped slivers per step (median).
-printf "%-7s %-18s %8s %6s %8s %8s %8s %8s %9s %6s %7s\n" size mode DoFs iters build solver mesh total "B/DoF" "us/el" slivers
+# slivers: the mesher's dropped slivers per step (median); kept: the
+# steps whose tessellations were all kept (Meshing/Reuse Delaunay), of
+# all; dev%: the largest relative difference over the steps of the
+# monitored displacement (its largest component) from the FEM run of the
+# same repetition (mode fem), in percent.
+printf "%-7s %-18s %8s %6s %8s %8s %8s %8s %9s %6s %7s %7s %6s\n" size mode DoFs iters build solver mesh total "B/DoF" "us/el" slivers kept "dev%"
 for size in $sizes; do
   for r in $(seq 1 "$runs"); do
     for mode in $modes; do
       remesh=true; [ $mode = fem ] && remesh=false
       binary="$build/pfem"; [ $mode = pfem-base ] && binary="$PFEM_BASELINE"
       solver=""; [ -n "${PFEM_SOLVERS:-}" ] && solver=${mode#pfem-}
-      make_prm "$size" $remesh "$work/$size-$mode-$r.prm" $solver
+      reuse=true; [ $mode = pfem-noreuse ] && reuse=false
+      make_prm "$size" $remesh "$work/$size-$mode-$r.prm" "$solver" $reuse
       launch=""
       [ -n "${PFEM_RANKS:-}" ] && launch="mpirun -np $PFEM_RANKS"
       [ $mode = pfem-np2 ] && launch="mpirun -np 2"
@@ -134,11 +144,25 @@ for size in $sizes; do
     rss=$(cat "$work"/$size-$mode-[0-9]*.mem | awk '/peak_rss_kb/{print $2}' | sort -g | tail -1)
     usel=$(awk -F, 'FNR==1{for(i=1;i<=NF;i++){if($i=="build_time")b=i; if($i=="elements")e=i; if($i=="newton_iterations")n=i}; next}
       {print 1e6*$b/($e*($n+1))}' $csvs | sort -g | awk '{a[NR]=$1} END{print a[int((NR+1)/2)]}')
-    printf "%-7s %-18s %8s %6s %8.3f %8.3f %8.3f %8.3f %9.0f %6.2f %7s\n" "$size" "$mode" "$dofs" \
+    kept=$(awk -F, 'FNR==1{for(i=1;i<=NF;i++) if($i=="tessellated_bodies") c=i; next}
+      {n++; if($c==0) k++} END{printf "%d/%d", k, n}' $csvs)
+    [ $mode = fem ] && kept=-
+    dev=-
+    if [ $mode != fem ] && echo " $modes " | grep -q " fem "; then
+      dev=$(for r in $(seq 1 "$runs"); do
+        paste -d, "$work/out-$size-$mode-$r/solution.csv" "$work/out-$size-fem-$r/solution.csv"
+      done | awk -F, -v dim=${size:0:1} '
+        /^step/{n=NF/2; for(i=1;i<=n;i++) if($i ~ /^monitor_1_u/) c[++m]=i; next}
+        {for(k=1;k<=m;k++){a=$(c[k]); b=$(c[k]+n); if(b<0)b=-b; if(b>big[NR])big[NR]=b}
+         for(k=1;k<=m;k++){a=$(c[k]); b=$(c[k]+n); d=a-b; if(d<0)d=-d; if(d>e[NR])e[NR]=d}
+         r=100*e[NR]/big[NR]; if(r>w)w=r}
+        END{printf "%.2f", w}')
+    fi
+    printf "%-7s %-18s %8s %6s %8.3f %8.3f %8.3f %8.3f %9.0f %6.2f %7s %7s %6s\n" "$size" "$mode" "$dofs" \
       "$(median_col newton_iterations $csvs)" "$(median_col build_time $csvs)" \
       "$(median_col solver_time $csvs)" "$(median_col mesh_time $csvs)" \
       "$(median_col total_time $csvs)" "$(awk -v k=$rss -v n=$dofs 'BEGIN{print 1024*k/n}')" \
-      "$usel" "$(median_col slivers $csvs)"
+      "$usel" "$(median_col slivers $csvs)" "$kept" "$dev"
   done
   [ -n "${PFEM_SOLVERS:-}" ] && continue
   if [ -n "${PFEM_SPEEDUP:-}" ]; then
