@@ -44,6 +44,22 @@ namespace pfem
       "fall back to 'transferred'. 'transferred': Box 1, the mean of the "
       "particles' F, which carry the increments of the elements around "
       "them (smooths F near stress concentrations at every remesh).");
+    prm.declare_entry(
+      "Carry states of an unchanged mesh",
+      "false",
+      Patterns::Bool(),
+      "When a remesh gives exactly the last step's body elements (the same "
+      "particles, every body's tessellation kept: Reuse Delaunay), carry "
+      "their integration-point states (stress, deformation gradient, "
+      "internal variables) to the new step, as plain FEM does, instead of "
+      "mapping them from the particles (Box 1 step 2): the mapping of an "
+      "unchanged mesh only smooths the state. The particles still receive "
+      "the increments (Box 1 step 4). PFEM then steps like FEM on the "
+      "kept elements (the 3D bench of bench/run.sh: within 0.004 % of FEM "
+      "over 10 steps, against 1.6 % with Box 1), and so does its damage: "
+      "the crack band of tests/app/damage_bar_2d locks as in plain FEM "
+      "(2695 N left at the end instead of 11 N), which is why it is off by "
+      "default. false: Box 1 at every step.");
   }
 
   void
@@ -55,6 +71,7 @@ namespace pfem
                                StressTransfer::volume_average;
     deformation_gradient_from_reference =
       prm.get("Deformation gradient") == "reference positions";
+    carry_unchanged = prm.get_bool("Carry states of an unchanged mesh");
   }
 
   /// Principal stretch of F = Dx DX^-1 beyond which (or below whose

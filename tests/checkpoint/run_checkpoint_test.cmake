@@ -3,6 +3,8 @@
 #   -DCASE=<case> [-DEND=<s>] [-DHALF=<s>]
 # Every pfem run gets its own working directory under WORKDIR (the input's
 # Output/Directory is relative to it). The cases:
+#   exact_carry        exact_1 with restart_carry_2d.prm (Meshing/Carry
+#                      states of an unchanged mesh = true).
 #   exact_1, exact_2   run to END uninterrupted; run to HALF, then --resume
 #                      to END, on 1 (2) ranks: the final checkpoints must be
 #                      byte-identical (the whole state: every particle
@@ -228,7 +230,7 @@ function(check_equivalence _exact _last_step)
   message(STATUS "resumed run = uninterrupted run:\n${_b}")
 endfunction()
 
-if(CASE STREQUAL "exact_1")
+if(CASE STREQUAL "exact_1" OR CASE STREQUAL "exact_carry")
   full_and_resumed(0 0 0)
   check_equivalence(TRUE 10)
 elseif(CASE STREQUAL "exact_2")

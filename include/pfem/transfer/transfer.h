@@ -42,6 +42,10 @@ namespace pfem
     /// element is computed from its particles' initial and current
     /// positions instead of interpolated from the particles' F.
     bool deformation_gradient_from_reference = true;
+    /// `Carry states of an unchanged mesh`: when a remesh gives exactly
+    /// the last step's elements, their integration-point states are
+    /// carried instead of mapped from the particles.
+    bool carry_unchanged = false;
 
     /// Declares the entries; the caller enters subsection "Meshing".
     static void
