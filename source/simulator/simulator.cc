@@ -122,7 +122,7 @@ namespace pfem
   {
     Impl &m = *impl;
     if (m.reuse_space && m.step.space)
-      m.kept_space = std::move(m.step.space);
+      m.space_cache = std::move(m.step.space);
     m.step       = typename Impl::Step();
     m.advanced   = false;
     m.step.start = Impl::Clock::now();
@@ -146,14 +146,14 @@ namespace pfem
       ScopedPhase phase(s.timings.mesh);
       s.topology = m.meshing->build(cloud);
       // the last step's space, when its elements are the same
-      if (m.kept_space && m.kept_space->move_to(cloud, s.topology))
+      if (m.space_cache && m.space_cache->move_to(cloud, s.topology))
         {
-          s.space        = std::move(m.kept_space);
+          s.space        = std::move(m.space_cache);
           s.space_reused = true;
         }
       else
         {
-          m.kept_space.reset();
+          m.space_cache.reset();
           s.space = std::make_unique<FESpace<dim>>(m.comm);
           s.space->reinit(cloud, s.topology);
         }

@@ -100,10 +100,13 @@ namespace pfem
     unsigned int                          step_cuts = 0, newton_iterations = 0;
     Clock::time_point                     last_checkpoint_wall;
 
-    /// Meshing/Reuse FE space: the last step's FE space, moved to the
-    /// next step when the remesh gives the same body elements.
+    /// Meshing/Reuse FE space: a cache (DESIGN.md), the last step's FE
+    /// space, moved to the next step when the remesh gives the same body
+    /// elements; dropped otherwise, and not checkpointed: a run that
+    /// rebuilds the space at every step gives the same digits
+    /// (tests/app/*_rebuilt_2d).
     bool                          reuse_space = true;
-    std::unique_ptr<FESpace<dim>> kept_space;
+    std::unique_ptr<FESpace<dim>> space_cache;
 
     // ---- the step being taken (lives for one step) ----
     struct Step
