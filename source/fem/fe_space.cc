@@ -59,17 +59,13 @@ namespace pfem
     // (sort_cells_spatially) when the elements were made, and keeps it
     // while it keeps them, so that a kept mesh is numbered as a rebuilt
     // one would be.
-    const unsigned int        n_cells = topology.cells.size();
-    std::vector<unsigned int> order(n_cells);
-    for (unsigned int c = 0; c < n_cells; ++c)
-      order[c] = c;
+    const unsigned int         n_cells = topology.cells.size();
     std::vector<CellData<dim>> cells(n_cells, CellData<dim>(dim + 1));
     for (unsigned int c = 0; c < n_cells; ++c)
       {
-        const unsigned int t = order[c];
         for (unsigned int v = 0; v < dim + 1; ++v)
-          cells[c].vertices[v] = particle_to_vertex[topology.cells[t][v]];
-        cells[c].material_id = topology.cell_body[t];
+          cells[c].vertices[v] = particle_to_vertex[topology.cells[c][v]];
+        cells[c].material_id = topology.cell_body[c];
       }
     dof_handler.clear();
     triangulation.clear();
@@ -81,9 +77,8 @@ namespace pfem
     for (const auto &cell : triangulation.active_cell_iterators())
       {
         const unsigned int c = cell->active_cell_index();
-        cell_to_topology[c]  = order[c];
-        std::array<unsigned int, dim + 1> mine,
-          given = topology.cells[order[c]];
+        cell_to_topology[c]  = c;
+        std::array<unsigned int, dim + 1> mine, given = topology.cells[c];
         for (unsigned int v = 0; v < dim + 1; ++v)
           mine[v] = vertex_to_particle[cell->vertex_index(v)];
         cell_particles[c] = mine;

@@ -110,6 +110,46 @@ namespace pfem
       return x;
     }
 
+    /// A facet of element `cell`: its nodes sorted (`key`), and the local
+    /// index of the element's node opposite it.
+    template <int dim>
+    struct Facet
+    {
+      std::array<unsigned int, dim> key;
+      unsigned int                  cell;
+      unsigned int                  opposite;
+    };
+
+    /// Every facet of elements 0 .. n - 1 (element(e) gives their nodes),
+    /// sorted by key and then element: the facets elements share are
+    /// neighbours, in a deterministic order.
+    template <int dim, typename ElementOf>
+    std::vector<Facet<dim>>
+      sorted_facets(const std::size_t n, const ElementOf &element)
+    {
+      std::vector<Facet<dim>> facets;
+      facets.reserve(n * (dim + 1));
+      for (std::size_t e = 0; e < n; ++e)
+        for (unsigned int k = 0; k <= dim; ++k)
+          {
+            Facet<dim>   f;
+            unsigned int m = 0;
+            for (unsigned int l = 0; l <= dim; ++l)
+              if (l != k)
+                f.key[m++] = element(e)[l];
+            std::sort(f.key.begin(), f.key.end());
+            f.cell     = e;
+            f.opposite = k;
+            facets.push_back(f);
+          }
+      std::sort(facets.begin(),
+                facets.end(),
+                [](const Facet<dim> &a, const Facet<dim> &b) {
+                  return a.key < b.key || (a.key == b.key && a.cell < b.cell);
+                });
+      return facets;
+    }
+
     template <int dim>
     void
       orient_positively(std::array<unsigned int, dim + 1> &cell,
@@ -211,12 +251,6 @@ namespace pfem
       // dim nodes of one body, hence belong to the same body, so facets need
       // not be keyed by body. Sorting (instead of hashing) keeps the order
       // of boundary_faces deterministic.
-      struct Facet
-      {
-        std::array<unsigned int, dim> key;
-        unsigned int                  cell;
-        unsigned int                  opposite;
-      };
       // Space fillers: the single-body slivers, indexed after the cells.
       std::vector<std::array<unsigned int, dim + 1>> fillers;
       for (const auto &cell : slivers)
@@ -238,26 +272,8 @@ namespace pfem
         return e < n_cells ? topology.cells[e] : fillers[e - n_cells];
       };
 
-      std::vector<Facet> facets;
-      facets.reserve((n_cells + fillers.size()) * (dim + 1));
-      for (unsigned int e = 0; e < n_cells + fillers.size(); ++e)
-        for (unsigned int k = 0; k <= dim; ++k)
-          {
-            Facet        f;
-            unsigned int m = 0;
-            for (unsigned int l = 0; l <= dim; ++l)
-              if (l != k)
-                f.key[m++] = element(e)[l];
-            std::sort(f.key.begin(), f.key.end());
-            f.cell     = e;
-            f.opposite = k;
-            facets.push_back(f);
-          }
-      std::sort(facets.begin(),
-                facets.end(),
-                [](const Facet &a, const Facet &b) {
-                  return a.key < b.key || (a.key == b.key && a.cell < b.cell);
-                });
+      const std::vector<Facet<dim>> facets =
+        sorted_facets<dim>(n_cells + fillers.size(), element);
 
       for (std::size_t i = 0; i < facets.size();)
         {
@@ -522,36 +538,14 @@ namespace pfem
         radius[c] = centre[c].distance(x[0]);
       }
 
-    struct Facet
-    {
-      std::array<unsigned int, dim> key;
-      unsigned int                  cell;
-      unsigned int                  opposite;
-    };
-    std::vector<Facet> facets;
-    facets.reserve(n * (dim + 1));
-    for (std::size_t c = 0; c < n; ++c)
-      for (unsigned int k = 0; k <= dim; ++k)
-        {
-          Facet        f;
-          unsigned int m = 0;
-          for (unsigned int l = 0; l <= dim; ++l)
-            if (l != k)
-              f.key[m++] = cells[c][l];
-          std::sort(f.key.begin(), f.key.end());
-          f.cell     = c;
-          f.opposite = k;
-          facets.push_back(f);
-        }
-    std::sort(facets.begin(), facets.end(), [](const Facet &a, const Facet &b) {
-      return a.key < b.key;
-    });
+    const std::vector<Facet<dim>> facets = sorted_facets<dim>(
+      n, [&](const std::size_t c) -> const auto & { return cells[c]; });
 
     // the relative amount by which node e lies inside the circumsphere of c
     auto violation = [&](const unsigned int c, const unsigned int e) {
       return 1. - cloud.position[e].distance(centre[c]) / radius[c];
     };
-    std::vector<const Facet *> hull;
+    std::vector<const Facet<dim> *> hull;
     for (std::size_t i = 0; i < facets.size();)
       {
         std::size_t j = i + 1;
@@ -561,8 +555,8 @@ namespace pfem
           hull.push_back(&facets[i]);
         else if (j == i + 2)
           {
-            const Facet &a = facets[i], &b = facets[i + 1];
-            const double v =
+            const Facet<dim> &a = facets[i], &b = facets[i + 1];
+            const double      v =
               std::max(violation(a.cell, cells[b.cell][b.opposite]),
                        violation(b.cell, cells[a.cell][a.opposite]));
             worst = std::max(worst, v);
