@@ -750,6 +750,26 @@ namespace pfem
   }
 
   template <int dim>
+  double
+    BoundaryCondition<dim>::rigid_motion_advance(const double t) const
+  {
+    // as rigid_motion_center, with |v_k| for v_k: the ramp factor is >= 0
+    double s = 0.;
+    for (unsigned int k = 0; k < velocity_schedule.size(); ++k)
+      {
+        const double start = velocity_schedule[k].first;
+        if (t <= start)
+          break;
+        const double end = k + 1 < velocity_schedule.size() ?
+                             std::min(t, velocity_schedule[k + 1].first) :
+                             t;
+        s += (ramp_integral(ramp_time, end) - ramp_integral(ramp_time, start)) *
+             velocity_schedule[k].second.norm();
+      }
+    return s;
+  }
+
+  template <int dim>
   Tensor<1, dim>
     BoundaryCondition<dim>::rotate(const Tensor<1, dim> &y,
                                    const double          phi) const

@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <numeric>
 #include <ostream>
 #include <sstream>
@@ -94,6 +95,10 @@ namespace pfem
     /// Removed particles: deleted (false) or kept as free debris (true).
     bool   debris        = false;
     double shaping_limit = 0.1; ///< times h per step
+    /// Tool-change prediction: the worn volume at the physical rate at
+    /// which a tool of this body must be changed (0: no prediction), and
+    /// the advance of the drive to plan for (0: none), m.
+    double admissible_wear = 0., planned_advance = 0.;
     /// The tools of the body: a particle belongs to the first tool whose
     /// selector holds it.
     std::vector<ToolSelector<dim>> tools;
@@ -261,6 +266,10 @@ namespace pfem
           nullptr;
     }
 
+    /// The report's tool-change prediction (Admissible wear volume).
+    void
+      write_tool_changes(const StepContext<dim> &ctx, std::ostream &out) const;
+
     /// tool[p] for every particle from its initial position
     void
       assign_tools(ParticleCloud<dim> &cloud) const;
@@ -291,6 +300,9 @@ namespace pfem
     /// Some law acting on the body runs at a factor other than 1.
     std::vector<bool> accelerated;
     std::vector<Tool> tools;
+    /// The first rigid-motion condition that moves particles of each body
+    /// (-1: none): the drive whose advance the tool-change prediction uses.
+    std::vector<int> drive_condition;
     /// First tool of each body (tools of body b: [first, first + n)).
     std::vector<unsigned int> first_tool, n_tools;
 
@@ -445,6 +457,24 @@ namespace pfem
                       "may take it back into its body, never into another "
                       "body). Its volume and mass are booked as removed "
                       "either way.");
+    prm.declare_entry(
+      "Admissible wear volume",
+      "0",
+      Patterns::Double(0.),
+      "Tool-change prediction (Fig. 28): the worn volume of one tool of "
+      "this body (m^3; m^2 in 2D, as the worn volumes) at which it must be "
+      "changed, at the physical rate (worn volume / Wear acceleration "
+      "factor). The report at the end gives, for every tool of the body, "
+      "the time and the advance of the body's drive (its first rigid-motion "
+      "condition) at which it reaches this volume at the mean wear rate of "
+      "the run; the CSV gets tool_<k>_life_used, the share of it worn so "
+      "far. 0: no prediction.");
+    prm.declare_entry("Planned advance",
+                      "0",
+                      Patterns::Double(0.),
+                      "With Admissible wear volume: the length of drive "
+                      "(tunnel) to plan for, m; the report adds how many "
+                      "times each tool must be changed over it. 0: none.");
     prm.declare_entry("Tools",
                       "",
                       Patterns::Anything(),
@@ -479,10 +509,15 @@ namespace pfem
     if (!(e.damage_cap >= 0. && e.damage_cap < 1.))
       throw InputError(body_path(b, "Damage cap"),
                        "must lie in [0, 1), got " + prm.get("Damage cap"));
-    e.elastic_layer = prm.get("Elastic contact layer");
-    e.shaping       = prm.get_bool("Surface shaping");
-    e.debris        = prm.get("Removed particles") == "debris";
-    e.shaping_limit = prm.get_double("Shaping limit");
+    e.elastic_layer   = prm.get("Elastic contact layer");
+    e.shaping         = prm.get_bool("Surface shaping");
+    e.debris          = prm.get("Removed particles") == "debris";
+    e.shaping_limit   = prm.get_double("Shaping limit");
+    e.admissible_wear = prm.get_double("Admissible wear volume");
+    e.planned_advance = prm.get_double("Planned advance");
+    if (e.planned_advance > 0. && e.admissible_wear == 0.)
+      throw InputError(body_path(b, "Planned advance"),
+                       "needs an Admissible wear volume (> 0) of the body");
     if (!(e.shaping_limit > 0. && e.shaping_limit <= 0.5))
       throw InputError(body_path(b, "Shaping limit"),
                        "must lie in (0, 0.5], got " + prm.get("Shaping limit"));
@@ -682,6 +717,13 @@ namespace pfem
     assign_tools(cloud);
     for (unsigned int p = 0; p < cloud.size(); ++p)
       cloud.set_flag(p, ParticleFlags::elastic_layer, layer[cloud.body[p]]);
+    drive_condition.assign(bodies.size(), -1);
+    for (unsigned int c = 0; c < ctx.model.conditions.size(); ++c)
+      if (ctx.model.conditions[c].type == ConditionType::rigid_motion)
+        for (unsigned int p = 0; p < cloud.size(); ++p)
+          if (ctx.model.conditions[c].selects(cloud, p) &&
+              drive_condition[cloud.body[p]] < 0)
+            drive_condition[cloud.body[p]] = c;
     // a tool region that selects nothing is a mistake of the input
     std::vector<unsigned int> count(tools.size(), 0);
     for (unsigned int p = 0; p < cloud.size(); ++p)
@@ -1061,13 +1103,16 @@ namespace pfem
         row.add(s + "force_path", t.force_path);
         row.add(s + "wear_volume", t.wear_volume);
         row.add(s + "wear_rate", t.wear_rate);
+        if (bodies[t.body].admissible_wear > 0.)
+          row.add(s + "life_used",
+                  t.wear_physical / bodies[t.body].admissible_wear);
       }
   }
 
   template <int dim>
   void
-    WearExcavation<dim>::write_summary(const StepContext<dim> &,
-                                       std::ostream &out) const
+    WearExcavation<dim>::write_summary(const StepContext<dim> &ctx,
+                                       std::ostream           &out) const
   {
     const std::string unit = " m^" + std::to_string(dim);
     for (unsigned int b = 0; b < bodies.size(); ++b)
@@ -1113,6 +1158,62 @@ namespace pfem
             << t.peak_tangential << ", sliding distance " << t.sliding_distance
             << " m, worn " << t.wear_volume << " (physical " << t.wear_physical
             << "), rate " << t.wear_volume / T << unit << "/s\n";
+      }
+    write_tool_changes(ctx, out);
+  }
+
+  template <int dim>
+  void
+    WearExcavation<dim>::write_tool_changes(const StepContext<dim> &ctx,
+                                            std::ostream           &out) const
+  {
+    // the tools of bodies with an admissible volume, soonest change first
+    std::vector<unsigned int> order;
+    for (unsigned int k = 0; k < tools.size(); ++k)
+      if (bodies[tools[k].body].admissible_wear > 0.)
+        order.push_back(k);
+    if (order.empty())
+      return;
+    const double T    = elapsed > 0. ? elapsed : 1.;
+    const auto   life = [&](const unsigned int k) {
+      const double rate = tools[k].wear_physical / T;
+      return rate > 0. ? bodies[tools[k].body].admissible_wear / rate :
+                           std::numeric_limits<double>::infinity();
+    };
+    std::stable_sort(order.begin(), order.end(), [&](unsigned a, unsigned c) {
+      return life(a) < life(c);
+    });
+    const std::string unit = " m^" + std::to_string(dim);
+    out << "tool changes, soonest first (at the mean physical wear rate of the "
+           "run; advance of the body's drive at its mean rate):\n";
+    for (const unsigned int k : order)
+      {
+        const Tool                &t = tools[k];
+        const BodyExcavation<dim> &e = bodies[t.body];
+        out << "  tool " << k + 1 << " (body " << t.body + 1
+            << "): " << 100. * t.wear_physical / e.admissible_wear << " % of "
+            << e.admissible_wear << unit << " worn";
+        const double L = life(k);
+        if (!std::isfinite(L))
+          {
+            out << ", no wear: no change\n";
+            continue;
+          }
+        out << ", reaches it after " << L << " s (" << L / 3600. << " h)";
+        const int c = drive_condition[t.body];
+        if (c < 0)
+          {
+            out << " (no drive: no advance)\n";
+            continue;
+          }
+        const double advance =
+          ctx.model.conditions[c].rigid_motion_advance(ctx.time);
+        const double rate = ctx.time > 0. ? advance / ctx.time : 0.;
+        out << ", at an advance of " << L * rate << " m";
+        if (e.planned_advance > 0. && rate > 0.)
+          out << "; " << std::floor(e.planned_advance / (L * rate))
+              << " changes over the planned " << e.planned_advance << " m";
+        out << "\n";
       }
   }
 

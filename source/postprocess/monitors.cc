@@ -1,11 +1,13 @@
 // Monitor points: the displacement of the particle initially nearest to
 // each point of 'Monitor/Points', every step and at the end.
+#include <pfem/core/checkpoint_group.h>
 #include <pfem/core/format.h>
 #include <pfem/core/input.h>
 #include <pfem/core/step_module.h>
 
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <ostream>
 
 namespace pfem
@@ -24,6 +26,17 @@ namespace pfem
                         "Semicolon-separated points 'x, y[, z]; ...': the "
                         "displacement of the particle initially nearest to "
                         "each is written to the CSV and printed at the end.");
+      prm.declare_entry(
+        "Vibration",
+        "false",
+        Patterns::Bool(),
+        "Also write each monitored particle's velocity and acceleration "
+        "(columns monitor_<k>_v<x>, monitor_<k>_a<x>) and their peaks "
+        "over the run: the peak particle velocity (PPV, the largest "
+        "magnitude of the velocity vector, monitor_<k>_ppv, m/s) and the "
+        "peak acceleration (monitor_<k>_peak_acceleration, m/s^2), the "
+        "figures of ground vibration (Fig. 22). The peaks are taken at "
+        "the ends of the steps and are checkpointed.");
       prm.leave_subsection();
     }
 
@@ -33,6 +46,7 @@ namespace pfem
     {
       prm.enter_subsection("Monitor");
       const std::string text = Utilities::trim(prm.get("Points"));
+      vibration              = prm.get_bool("Vibration");
       prm.leave_subsection();
       if (!text.empty())
         for (const std::string &p : Utilities::split_string_list(text, ';'))
@@ -58,6 +72,22 @@ namespace pfem
               best = p;
           ids.push_back(cloud.id[best]);
         }
+      peak_velocity.assign(ids.size(), 0.);
+      peak_acceleration.assign(ids.size(), 0.);
+    }
+
+    void
+      after_update(StepContext<dim> &ctx) override
+    {
+      if (!vibration)
+        return;
+      const auto v = kinematics(ctx.cloud, true);
+      const auto a = kinematics(ctx.cloud, false);
+      for (unsigned int k = 0; k < ids.size(); ++k)
+        {
+          peak_velocity[k]     = std::max(peak_velocity[k], v[k].norm());
+          peak_acceleration[k] = std::max(peak_acceleration[k], a[k].norm());
+        }
     }
 
     void
@@ -69,6 +99,20 @@ namespace pfem
         for (unsigned int d = 0; d < dim; ++d)
           row.add("monitor_" + std::to_string(k + 1) + "_u" + axis_name(d),
                   u[k][d]);
+      if (!vibration)
+        return;
+      const auto v = kinematics(ctx.cloud, true);
+      const auto a = kinematics(ctx.cloud, false);
+      for (unsigned int k = 0; k < ids.size(); ++k)
+        {
+          const std::string s = "monitor_" + std::to_string(k + 1) + "_";
+          for (unsigned int d = 0; d < dim; ++d)
+            row.add(s + "v" + axis_name(d), v[k][d]);
+          for (unsigned int d = 0; d < dim; ++d)
+            row.add(s + "a" + axis_name(d), a[k][d]);
+          row.add(s + "ppv", peak_velocity[k]);
+          row.add(s + "peak_acceleration", peak_acceleration[k]);
+        }
     }
 
     void
@@ -77,9 +121,16 @@ namespace pfem
     {
       const auto u = displacements(ctx.cloud);
       for (unsigned int k = 0; k < points.size(); ++k)
-        out << "monitor " << k + 1 << " at "
-            << format_vector<dim>(Tensor<1, dim>(points[k]))
-            << ": displacement " << format_vector<dim>(u[k]) << " m\n";
+        {
+          out << "monitor " << k + 1 << " at "
+              << format_vector<dim>(Tensor<1, dim>(points[k]))
+              << ": displacement " << format_vector<dim>(u[k]) << " m";
+          if (vibration)
+            out << ", peak particle velocity " << peak_velocity[k]
+                << " m/s, peak acceleration " << peak_acceleration[k]
+                << " m/s^2";
+          out << "\n";
+        }
     }
 
     void
@@ -89,7 +140,39 @@ namespace pfem
       s.monitor_displacement = displacements(ctx.cloud);
     }
 
+    void
+      save(CheckpointGroup &g) const override
+    {
+      if (vibration)
+        {
+          g.put("peak_velocity", peak_velocity);
+          g.put("peak_acceleration", peak_acceleration);
+        }
+    }
+    void
+      load(const CheckpointGroup &g) override
+    {
+      if (vibration)
+        {
+          peak_velocity     = g.get("peak_velocity", 1, ids.size());
+          peak_acceleration = g.get("peak_acceleration", 1, ids.size());
+        }
+    }
+
   private:
+    /// The velocity (or acceleration) of each monitored particle (zero if
+    /// it has left).
+    std::vector<Tensor<1, dim>>
+      kinematics(const ParticleCloud<dim> &cloud, const bool velocity) const
+    {
+      std::vector<Tensor<1, dim>> v(ids.size());
+      for (unsigned int k = 0; k < ids.size(); ++k)
+        for (unsigned int p = 0; p < cloud.size(); ++p)
+          if (cloud.id[p] == ids[k])
+            v[k] = velocity ? cloud.velocity[p] : cloud.acceleration[p];
+      return v;
+    }
+
     /// The displacement of each monitored particle (zero if it has left).
     std::vector<Tensor<1, dim>>
       displacements(const ParticleCloud<dim> &cloud) const
@@ -104,12 +187,15 @@ namespace pfem
 
     std::vector<Point<dim>>    points;
     std::vector<std::uint64_t> ids;
+    bool                       vibration = false;
+    std::vector<double>        peak_velocity, peak_acceleration;
   };
 
   PFEM_REGISTER_STEP_MODULE(Monitors,
                             "monitors",
                             50,
                             50,
-                            "displacement of the particles nearest to "
-                            "Monitor/Points")
+                            "displacement (and, with Vibration, velocity, "
+                            "acceleration and their peaks) of the particles "
+                            "nearest to Monitor/Points")
 } // namespace pfem

@@ -188,6 +188,10 @@ namespace pfem
     /// velocity from 0 to t: the point the rotation is about, m.
     Point<dim>
       rigid_motion_center(const double t) const;
+    /// Rigid motion: the distance the centre has travelled from 0 to t (the
+    /// integral of the speed |v|), m.
+    double
+      rigid_motion_advance(const double t) const;
     /// Rigid motion: where a point that is at x at time t is at time t_new:
     /// c(t_new) + R(theta(t_new) - theta(t)) (x - c(t)).
     Point<dim>
