@@ -26,6 +26,12 @@
 // (d) cutting energy: the trapezoidal integral of the drive power column,
 //     summed here from the CSV (independently of the module), 1e-9; and the
 //     0.1 s moving averages recomputed from the CSV rows, 1e-9.
+// (f) vibration monitors: at the disc's centre (a particle of the driven
+//     hub) the velocity is the drive's, (0, -0.05) m/s after the ramp, and
+//     its peak (PPV) 0.05 m/s: 1e-12. In the block, 0.2 m under the
+//     surface, the PPV must be the largest |v| of the CSV rows (1e-9, the
+//     CSV's 10 digits) and
+//     the ground must move (measured 0.0244 m/s).
 #include <pfem/core/input.h>
 #include <pfem/simulator/simulator.h>
 
@@ -35,6 +41,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <string>
@@ -49,7 +56,9 @@ TEST(Machine, RotatingDiscThrustTorquePowerEnergy)
   const auto   run   = run_input<2>(input,
                                 "machine_disc",
                                 "rotating_disc_2d.csv",
-                                {{"Machine/Averaging window", "0.1"}});
+                                {{"Machine/Averaging window", "0.1"},
+                                     {"Monitor/Points", "0, 0.17; 0, -0.2"},
+                                     {"Monitor/Vibration", "true"}});
   const Csv   &csv   = run.csv;
   const double omega = M_PI;
   const auto   col = [&](const std::string &name) { return csv.column(name); };
@@ -99,6 +108,18 @@ TEST(Machine, RotatingDiscThrustTorquePowerEnergy)
       EXPECT_NEAR(r[col("drive_power_avg_2")], sum / T, 1e-9 * (1. + sum / T));
     }
   EXPECT_EQ(in_contact, 21u);
+  // (f)
+  double ppv = 0.;
+  for (const auto &r : csv.rows)
+    ppv =
+      std::max(ppv, std::hypot(r[col("monitor_2_vx")], r[col("monitor_2_vy")]));
+  EXPECT_NEAR(last(csv, "monitor_1_vx"), 0., 1e-12);
+  EXPECT_NEAR(last(csv, "monitor_1_vy"), -0.05, 1e-12);
+  EXPECT_NEAR(last(csv, "monitor_1_ppv"), 0.05, 1e-12);
+  EXPECT_NEAR(last(csv, "monitor_2_ppv"),
+              ppv,
+              1e-9 * ppv); // the CSV has 10 digits
+  EXPECT_GT(ppv, 0.01);
   const double t_end = csv.rows.back()[col("time")];
   EXPECT_NEAR(t_end, 0.6, 1e-12);
   EXPECT_NE(run.log.find("0.2875 revolutions"), std::string::npos) << run.log;
