@@ -6,7 +6,9 @@
 #include <deal.II/base/utilities.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -104,6 +106,16 @@ namespace pfem
     }
   } // namespace
 
+  namespace
+  {
+    /// A Gmsh geometry (meshed through the API), not a mesh.
+    bool
+      is_geometry_file(const std::string &file)
+    {
+      return file.size() > 4 && file.compare(file.size() - 4, 4, ".geo") == 0;
+    }
+  } // namespace
+
   template <int dim>
   std::string
     BodyDescription<dim>::source_names()
@@ -135,10 +147,34 @@ namespace pfem
     prm.declare_entry("Mesh file",
                       "",
                       Patterns::Anything(),
-                      "Gmsh mesh (ASCII format 2.2 or 4.1); a relative "
-                      "path is taken from the directory of the file that "
-                      "sets it (the input, or the included file). Used "
-                      "when Geometry = gmsh.");
+                      "Gmsh mesh (ASCII format 2.2 or 4.1), or a Gmsh "
+                      "geometry (.geo) that pfem meshes itself through the "
+                      "Gmsh API at the start of the run (Mesh size, Mesh "
+                      "size factor); a relative path is taken from the "
+                      "directory of the file that sets it (the input, or "
+                      "the included file). Used when Geometry = gmsh.");
+    prm.declare_entry("Mesh size",
+                      "0",
+                      Patterns::Double(0.),
+                      "With a .geo Mesh file: a cap on the element size, m "
+                      "(Gmsh's Mesh.MeshSizeMax): no element is larger, "
+                      "finer sizes of the .geo are kept. 0: no cap.");
+    prm.declare_entry(
+      "Geometry parameters",
+      "",
+      Patterns::Anything(),
+      "With a .geo Mesh file: numbers the .geo is read with, 'name = "
+      "value; name = value' (Gmsh's -setnumber). The .geo declares each "
+      "with its default as DefineConstant[ name = default ]; e.g. the mesh "
+      "size or the number of picks of a cutting head.");
+    prm.declare_entry("Mesh size factor",
+                      "1",
+                      Patterns::Double(0.),
+                      "With a .geo Mesh file: every element size of the "
+                      ".geo (its points' sizes and fields) is multiplied by "
+                      "this factor (> 0; Gmsh's Mesh.MeshSizeFactor): 2 "
+                      "gives a mesh twice as coarse everywhere, keeping "
+                      "the grading.");
     prm.declare_entry("Translation",
                       zero_vector<dim>(),
                       Patterns::Anything(),
@@ -213,13 +249,54 @@ namespace pfem
     center   = parse_point<dim>(prm.get("Center"), path + "/Center");
     translation =
       parse_vector<dim>(prm.get("Translation"), path + "/Translation");
-    initial_velocity = parse_vector<dim>(prm.get("Initial velocity"),
+    initial_velocity           = parse_vector<dim>(prm.get("Initial velocity"),
                                          path + "/Initial velocity");
-    radius           = prm.get_double("Radius");
-    inner_radius     = prm.get_double("Inner radius");
-    height           = prm.get_double("Height");
-    spacing          = prm.get_double("Spacing");
-    mesh_file        = prm.get("Mesh file");
+    radius                     = prm.get_double("Radius");
+    inner_radius               = prm.get_double("Inner radius");
+    height                     = prm.get_double("Height");
+    spacing                    = prm.get_double("Spacing");
+    mesh_file                  = prm.get("Mesh file");
+    geometry_options           = GmshGeometryOptions();
+    geometry_options.mesh_size = prm.get_double("Mesh size");
+    geometry_options.size_factor = prm.get_double("Mesh size factor");
+    if (!(geometry_options.size_factor > 0.))
+      throw InputError(path + "/Mesh size factor",
+                       "must be > 0, got " + prm.get("Mesh size factor"));
+    const std::string parameters =
+      Utilities::trim(prm.get("Geometry parameters"));
+    if (!parameters.empty())
+      for (const std::string &item :
+           Utilities::split_string_list(parameters, ';'))
+        {
+          const auto        eq   = item.find('=');
+          const std::string name = Utilities::trim(item.substr(0, eq));
+          const bool        identifier =
+            !name.empty() &&
+            (std::isalpha(static_cast<unsigned char>(name[0])) ||
+             name[0] == '_') &&
+            std::all_of(name.begin(), name.end(), [](const char c) {
+              return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+            });
+          double value  = 0.;
+          bool   number = false;
+          if (eq != std::string::npos)
+            {
+              const std::string text = Utilities::trim(item.substr(eq + 1));
+              char             *end  = nullptr;
+              value                  = std::strtod(text.c_str(), &end);
+              number = !text.empty() && end == text.c_str() + text.size() &&
+                       std::isfinite(value);
+            }
+          if (!identifier || !number)
+            throw InputError(path + "/Geometry parameters",
+                             "'" + Utilities::trim(item) +
+                               "' is not 'name = number'");
+          geometry_options.parameters.emplace_back(name, value);
+        }
+    if (!geometry_options.parameters.empty() &&
+        !(source == "gmsh" && is_geometry_file(mesh_file)))
+      throw InputError(path + "/Geometry parameters",
+                       "only a .geo Mesh file takes parameters");
 
     if (source != "gmsh" && spacing <= 0.)
       throw InputError(path + "/Spacing", "the spacing must be > 0");
@@ -366,7 +443,9 @@ namespace pfem
       return generators::disk(center, radius, spacing);
     if (source == "annulus")
       return generators::annulus(center, inner_radius, radius, spacing);
-    InitialMesh<2> mesh = read_gmsh<2>(mesh_file);
+    InitialMesh<2> mesh = is_geometry_file(mesh_file) ?
+                            mesh_gmsh_geometry<2>(mesh_file, geometry_options) :
+                            read_gmsh<2>(mesh_file);
     for (auto &v : mesh.vertices)
       v += translation;
     return mesh;
@@ -382,7 +461,9 @@ namespace pfem
       return generators::cylinder(center, radius, height, spacing);
     if (source == "sphere")
       return generators::sphere(center, radius, spacing);
-    InitialMesh<3> mesh = read_gmsh<3>(mesh_file);
+    InitialMesh<3> mesh = is_geometry_file(mesh_file) ?
+                            mesh_gmsh_geometry<3>(mesh_file, geometry_options) :
+                            read_gmsh<3>(mesh_file);
     for (auto &v : mesh.vertices)
       v += translation;
     return mesh;

@@ -18,7 +18,8 @@ foreach(_file ${_unit_tests})
     GTest::gtest GTest::gtest_main)
   target_precompile_headers(${_target} REUSE_FROM pfem_core)
   target_compile_definitions(${_target} PRIVATE
-    PFEM_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
+    PFEM_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
+    PFEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${_target} DISCOVERY_TIMEOUT 120
     PROPERTIES LABELS unit)
 endforeach()

@@ -74,7 +74,9 @@ TEST(Machine, RotatingDiscThrustTorquePowerEnergy)
       const double scale  = 1. + std::abs(fy);
       // (a)
       if (t > 0.05)
-        EXPECT_NEAR(r[col("advance_2")], 0.05 * (t - 0.025), 1e-12 * t);
+        {
+          EXPECT_NEAR(r[col("advance_2")], 0.05 * (t - 0.025), 1e-12 * t);
+        }
       // (b)
       EXPECT_NEAR(r[col("thrust_2")], fy, 1e-9 * scale);
       EXPECT_NEAR(r[col("drive_torque_2")], -torque, 1e-9 * scale);

@@ -23,18 +23,20 @@ namespace pfem
   template <int dim>
   struct BodyDescription
   {
-    std::string        name;
-    std::string        source = "rectangle"; ///< generator name or "gmsh"
-    std::string        mesh_file;            ///< Gmsh file (source = gmsh)
-    Point<dim>         corner_1, corner_2;   ///< rectangle / box
-    Point<dim>         center; ///< disk, annulus, sphere; cylinder base
-    double             radius       = 0.5;
-    double             inner_radius = 0.25;
-    double             height       = 1.;
-    double             spacing      = 0.1; ///< particle distance h, m
-    Tensor<1, dim>     translation;        ///< shift of a Gmsh mesh, m
-    MaterialProperties material;
-    Tensor<1, dim>     initial_velocity;
+    std::string name;
+    std::string source = "rectangle"; ///< generator name or "gmsh"
+    std::string mesh_file;            ///< Gmsh file (source = gmsh)
+    /// A .geo Mesh file: how Gmsh meshes it.
+    GmshGeometryOptions geometry_options;
+    Point<dim>          corner_1, corner_2; ///< rectangle / box
+    Point<dim>          center; ///< disk, annulus, sphere; cylinder base
+    double              radius       = 0.5;
+    double              inner_radius = 0.25;
+    double              height       = 1.;
+    double              spacing      = 0.1; ///< particle distance h, m
+    Tensor<1, dim>      translation;        ///< shift of a Gmsh mesh, m
+    MaterialProperties  material;
+    Tensor<1, dim>      initial_velocity;
     /// Particles initially inside this region take region_material instead
     /// of material (e.g. a damage law in the excavation region, §5.1).
     bool               has_material_region = false;

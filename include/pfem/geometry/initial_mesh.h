@@ -7,6 +7,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pfem
@@ -70,6 +71,31 @@ namespace pfem
   template <int dim>
   InitialMesh<dim>
     read_gmsh(const std::string &filename);
+
+  /// How to mesh a Gmsh geometry (.geo) file.
+  struct GmshGeometryOptions
+  {
+    /// > 0: cap on the element size (Gmsh's Mesh.MeshSizeMax), m.
+    double mesh_size = 0.;
+    /// Factor on every element size of the .geo (Mesh.MeshSizeFactor).
+    double size_factor = 1.;
+    /// Numbers given to the .geo before it is read (Gmsh's -setnumber):
+    /// the .geo reads them with DefineConstant[ name = default ];.
+    std::vector<std::pair<std::string, double>> parameters;
+  };
+
+  /**
+   * Mesh a Gmsh geometry file (.geo) through the Gmsh API (libgmsh) and
+   * read the mesh as read_gmsh does. Gmsh runs on one thread with its
+   * default algorithms, so that the same file gives the same mesh on every
+   * rank and in every run, and the same mesh as `gmsh -2|-3 file.geo`.
+   * Throws std::runtime_error naming the file and Gmsh's message on any
+   * error.
+   */
+  template <int dim>
+  InitialMesh<dim>
+    mesh_gmsh_geometry(const std::string         &filename,
+                       const GmshGeometryOptions &options = {});
 
   /// Built-in generators. Every generator takes a target spacing h > 0
   /// (the particle distance, m) and returns a positively oriented simplex
