@@ -22,9 +22,13 @@
 // Moving averages over a window (Fig. 19's "averaged contact interaction
 // curve") are time-weighted over the steps that end in the window. The
 // specific energy, the figure of merit of rock cutting, is the cutting
-// energy of all driven bodies over the excavated volume of all bodies at
-// the physical rate (the excavation module's columns
-// excavated_volume_physical_<b>; in 2D times the thickness).
+// energy of all driven bodies over the volume that has left the bodies the
+// tools excavate (the excavation module's removed_volume_<b>, of the bodies
+// with an excavated volume), at the physical rate (times
+// excavated_volume_physical_<b> / excavated_volume_<b>, 1 / the
+// acceleration factor; in 2D times the thickness). The law's excavated
+// volume itself is not used: a particle leaves only when the law has taken
+// its share, and a large coefficient books far more than leaves.
 #include <pfem/bodies/body.h>
 #include <pfem/contact/contact.h>
 #include <pfem/core/checkpoint_group.h>
@@ -183,19 +187,24 @@ namespace pfem
           row.add("cutting_energy" + s, d.energy);
           energy += d.energy;
         }
-      // the excavation module's columns (it runs before this module)
+      // the excavation module's columns (it runs before this module): the
+      // volume that has left each excavated body, at the physical rate
       bool   excavation = false;
       double volume     = 0.;
       for (const std::string &c : row.columns())
         if (c.rfind("excavated_volume_physical_", 0) == 0)
           {
-            excavation = true;
-            volume += row.get(c);
+            excavation              = true;
+            const std::string b     = c.substr(26);
+            const double      V_law = row.get("excavated_volume_" + b);
+            if (V_law > 0.)
+              volume += row.get("removed_volume_" + b) * row.get(c) / V_law;
           }
       if (excavation)
         {
           volume *= dim == 2 ? thickness : 1.;
-          specific_energy = volume > 0. ? energy / volume : 0.;
+          specific_energy     = volume > 0. ? energy / volume : 0.;
+          has_specific_energy = true;
           row.add("specific_energy", specific_energy);
         }
       (void)ctx;
@@ -225,11 +234,11 @@ namespace pfem
               << std::abs(bc.rigid_motion_angle(ctx.time)) / (2. * M_PI)
               << " revolutions\n";
         }
-      if (specific_energy >= 0.)
+      if (has_specific_energy)
         out << "specific energy: " << specific_energy << " J/m^3 ("
             << specific_energy * 1e-6
-            << " MJ/m^3; the cutting energy over the excavated volume at "
-               "the physical rate)\n";
+            << " MJ/m^3; the cutting energy over the volume removed from "
+               "the rock, at the physical rate)\n";
     }
 
     void
@@ -366,8 +375,9 @@ namespace pfem
     double             thickness = 1.;
     std::vector<Drive> drives;
     /// Set where the step's row is written (add_statistics is const, the
-    /// excavated volume is only in the row); -1 without excavation.
-    mutable double specific_energy = -1.;
+    /// excavated volume is only in the row); none without excavation.
+    mutable double specific_energy     = 0.;
+    mutable bool   has_specific_energy = false;
   };
 
   PFEM_REGISTER_STEP_MODULE(Machine,

@@ -14,7 +14,10 @@
 #
 # The mpirun=2 outputs are the serial outputs with "1 MPI rank" -> "2 MPI
 # ranks": with the direct solver the two runs agree in every printed digit
-# (checked when they were generated).
+# (checked when they were generated). Except roadheader_2d.mpirun=2.output,
+# generated on 2 ranks: two reaction components that are round-off of
+# near-cancelling sums (-0.1088754x N of 1.1e5 N, 0.000953x N of 4.2e4 N)
+# differ in their last digits; every other number is the serial run's.
 #
 # Each run takes 1-2 s; the limit catches hangs (e.g. a rank waiting for
 # another one that threw).

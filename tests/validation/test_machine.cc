@@ -135,7 +135,7 @@ TEST(Machine, RotatingDiscThrustTorquePowerEnergy)
 // must give the life L = V_a t / V(t) from the CSV's worn volume, the
 // advance at the change L |v| and floor(100 / (L |v|)) changes; the CSV's
 // tool_1_life_used = V / V_a, and specific_energy = cutting_energy_2 /
-// excavated_volume_physical_1 (thickness 1 m). The printed numbers have 8
+// removed_volume_1 (thickness 1 m, factor 1). The printed numbers have 8
 // digits: 1e-7 relative.
 TEST(Machine, ToolChangeAndSpecificEnergy)
 {
@@ -169,10 +169,10 @@ TEST(Machine, ToolChangeAndSpecificEnergy)
   EXPECT_NEAR(std::stod(m[3]), life / 3600., 1e-7 * life / 3600.);
   EXPECT_NEAR(std::stod(m[4]), advance, 1e-7 * advance);
   EXPECT_EQ(std::stoi(m[5]), static_cast<int>(std::floor(100. / advance)));
-  const double excavated = last(csv, "excavated_volume_physical_1");
-  ASSERT_GT(excavated, 0.);
+  const double removed = last(csv, "removed_volume_1");
+  ASSERT_GT(removed, 0.);
   EXPECT_NEAR(last(csv, "specific_energy"),
-              last(csv, "cutting_energy_2") / excavated,
+              last(csv, "cutting_energy_2") / removed,
               1e-9 * last(csv, "specific_energy"));
 }
 
