@@ -2,8 +2,8 @@
 //
 // step-1 wrote the PFEM loop out by hand. This program does the opposite:
 // it runs a whole tunnelling case, the 2D roadheader of the paper's §5.1,
-// through pfem's Simulator from its parameter file (prm/roadheader_2d.prm
-// and the head's Gmsh geometry prm/roadheader_2d_head.geo), and then reads
+// through pfem's Simulator from its parameter file (cases/roadheader_2d.prm
+// and the head's Gmsh geometry cases/roadheader_2d_head.geo), and then reads
 // the machine-level results a run produces: the thrust, torque and power
 // of the drive, the forces and the wear of each pick, the rock removed and
 // the specific energy, the vibration of the ground.
@@ -125,7 +125,7 @@ int
   const bool        full     = argc > 1 && std::string(argv[1]) == "full";
   const double      end_time = full ? 32. : 0.4;
   const std::string input =
-    std::string(PFEM_SOURCE_DIR) + "/prm/roadheader_2d.prm";
+    std::string(PFEM_SOURCE_DIR) + "/cases/roadheader_2d.prm";
   try
     {
       run(input, end_time);

@@ -204,6 +204,7 @@ namespace pfem
         {
           volume *= dim == 2 ? thickness : 1.;
           specific_energy     = volume > 0. ? energy / volume : 0.;
+          removed_volume      = volume;
           has_specific_energy = true;
           row.add("specific_energy", specific_energy);
         }
@@ -234,7 +235,10 @@ namespace pfem
               << std::abs(bc.rigid_motion_angle(ctx.time)) / (2. * M_PI)
               << " revolutions\n";
         }
-      if (has_specific_energy)
+      if (has_specific_energy && !(removed_volume > 0.))
+        out << "specific energy: none yet (no rock has left the excavated "
+               "bodies)\n";
+      else if (has_specific_energy)
         out << "specific energy: " << specific_energy << " J/m^3 ("
             << specific_energy * 1e-6
             << " MJ/m^3; the cutting energy over the volume removed from "
@@ -377,6 +381,7 @@ namespace pfem
     /// Set where the step's row is written (add_statistics is const, the
     /// excavated volume is only in the row); none without excavation.
     mutable double specific_energy     = 0.;
+    mutable double removed_volume      = 0.;
     mutable bool   has_specific_energy = false;
   };
 

@@ -1,4 +1,4 @@
-// The 2D roadheader's cutting head (prm/roadheader_2d.prm, doc/cases.md):
+// The 2D roadheader's cutting head (cases/roadheader_2d.prm, doc/cases.md):
 // a circular centre (radius Rc), the ring around it (to radius R) and n
 // picks on the ring, trapezoids from a base of half-width wb on the ring to
 // a tip of half-width wt at radius Rt. The first pick points straight down.

@@ -1,4 +1,4 @@
-// The 3D roadheader's cutting head (prm/roadheader_3d.prm, doc/cases.md): a
+// The 3D roadheader's cutting head (cases/roadheader_3d.prm, doc/cases.md): a
 // cylindrical drum of radius R and length L about the machine axis z, its
 // front face at z = z0, carrying n picks (cones of base radius rb and
 // height hp, normal to the drum) on a helix of `turns` turns over the
