@@ -807,6 +807,33 @@ namespace pfem
     return ramp_factor(t) * v;
   }
 
+  namespace
+  {
+    /// f(w_k, v_k) for each entry k of a rigid motion's velocity schedule
+    /// that has started by t, w_k the integral of the ramp factor over the
+    /// part of [t_k, t_k+1) before t (closed form, exact whatever the time
+    /// step).
+    template <int dim, typename F>
+    void
+      for_each_schedule_piece(const BoundaryCondition<dim> &bc,
+                              const double                  t,
+                              const F                      &f)
+    {
+      const auto &schedule = bc.velocity_schedule;
+      for (unsigned int k = 0; k < schedule.size(); ++k)
+        {
+          const double start = schedule[k].first;
+          if (t <= start)
+            break;
+          const double end =
+            k + 1 < schedule.size() ? std::min(t, schedule[k + 1].first) : t;
+          f(ramp_integral(bc.ramp_time, end) -
+              ramp_integral(bc.ramp_time, start),
+            schedule[k].second);
+        }
+    }
+  } // namespace
+
   template <int dim>
   Point<dim>
     BoundaryCondition<dim>::rigid_motion_center(const double t) const
@@ -816,17 +843,11 @@ namespace pfem
     // of that interval before t, in closed form so that the centre is
     // exact whatever the time step.
     Point<dim> c = rotation_center;
-    for (unsigned int k = 0; k < velocity_schedule.size(); ++k)
-      {
-        const double start = velocity_schedule[k].first;
-        if (t <= start)
-          break;
-        const double end = k + 1 < velocity_schedule.size() ?
-                             std::min(t, velocity_schedule[k + 1].first) :
-                             t;
-        c += (ramp_integral(ramp_time, end) - ramp_integral(ramp_time, start)) *
-             velocity_schedule[k].second;
-      }
+    for_each_schedule_piece(*this,
+                            t,
+                            [&](const double ramp, const Tensor<1, dim> &v) {
+                              c += ramp * v;
+                            });
     return c;
   }
 
@@ -836,17 +857,11 @@ namespace pfem
   {
     // as rigid_motion_center, with |v_k| for v_k: the ramp factor is >= 0
     double s = 0.;
-    for (unsigned int k = 0; k < velocity_schedule.size(); ++k)
-      {
-        const double start = velocity_schedule[k].first;
-        if (t <= start)
-          break;
-        const double end = k + 1 < velocity_schedule.size() ?
-                             std::min(t, velocity_schedule[k + 1].first) :
-                             t;
-        s += (ramp_integral(ramp_time, end) - ramp_integral(ramp_time, start)) *
-             velocity_schedule[k].second.norm();
-      }
+    for_each_schedule_piece(*this,
+                            t,
+                            [&](const double ramp, const Tensor<1, dim> &v) {
+                              s += ramp * v.norm();
+                            });
     return s;
   }
 
