@@ -51,6 +51,13 @@ def main():
             sys.exit("no column %s in %s" % (name, args.csv))
         return [float(r[name]) for r in rows]
 
+    def numbered(pattern):
+        """1, 2, ... while pattern % k is a column."""
+        found = []
+        while pattern % (len(found) + 1) in names:
+            found.append(len(found) + 1)
+        return found
+
     t = column("time")
     b = str(args.body)
 
@@ -78,11 +85,7 @@ def main():
     plt.close(fig)
 
     # the tools
-    tools = []
-    k = 1
-    while "tool_%d_wear_volume" % k in names:
-        tools.append(k)
-        k += 1
+    tools = numbered("tool_%d_wear_volume")
     if tools:
         fig, axes = plt.subplots(2, 1, figsize=(7, 7))
         worn = [(float(rows[-1]["tool_%d_wear_volume" % k]), k) for k in tools]
@@ -107,11 +110,7 @@ def main():
         plt.close(fig)
 
     # the ground
-    monitors = []
-    k = 1
-    while "monitor_%d_ppv" % k in names:
-        monitors.append(k)
-        k += 1
+    monitors = numbered("monitor_%d_ppv")
     fig, axes = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
     g = str(args.ground)
     if "removed_volume_" + g in names:

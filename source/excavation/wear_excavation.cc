@@ -17,6 +17,7 @@
 // and the volumes; the elastic contact layer (§4.3) is the flag it sets on
 // the particles of excavated bodies that touch the contact surface.
 #include <pfem/bodies/body.h>
+#include <pfem/bodies/drives.h>
 #include <pfem/contact/contact.h>
 #include <pfem/core/format.h>
 #include <pfem/core/input.h>
@@ -717,13 +718,8 @@ namespace pfem
     assign_tools(cloud);
     for (unsigned int p = 0; p < cloud.size(); ++p)
       cloud.set_flag(p, ParticleFlags::elastic_layer, layer[cloud.body[p]]);
-    drive_condition.assign(bodies.size(), -1);
-    for (unsigned int c = 0; c < ctx.model.conditions.size(); ++c)
-      if (ctx.model.conditions[c].type == ConditionType::rigid_motion)
-        for (unsigned int p = 0; p < cloud.size(); ++p)
-          if (ctx.model.conditions[c].selects(cloud, p) &&
-              drive_condition[cloud.body[p]] < 0)
-            drive_condition[cloud.body[p]] = c;
+    drive_condition =
+      drive_conditions(ctx.model.conditions, cloud, bodies.size());
     // a tool region that selects nothing is a mistake of the input
     std::vector<unsigned int> count(tools.size(), 0);
     for (unsigned int p = 0; p < cloud.size(); ++p)

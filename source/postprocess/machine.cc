@@ -30,6 +30,7 @@
 // volume itself is not used: a particle leaves only when the law has taken
 // its share, and a large coefficient books far more than leaves.
 #include <pfem/bodies/body.h>
+#include <pfem/bodies/drives.h>
 #include <pfem/contact/contact.h>
 #include <pfem/core/checkpoint_group.h>
 #include <pfem/core/format.h>
@@ -109,14 +110,10 @@ namespace pfem
     void
       initialize(StepContext<dim> &ctx) override
     {
-      const auto      &conditions = ctx.model.conditions;
-      std::vector<int> condition(ctx.model.bodies.size(), -1);
-      for (unsigned int c = 0; c < conditions.size(); ++c)
-        if (conditions[c].type == ConditionType::rigid_motion)
-          for (unsigned int p = 0; p < ctx.cloud.size(); ++p)
-            if (conditions[c].selects(ctx.cloud, p) &&
-                condition[ctx.cloud.body[p]] < 0)
-              condition[ctx.cloud.body[p]] = c;
+      const std::vector<int> condition =
+        drive_conditions(ctx.model.conditions,
+                         ctx.cloud,
+                         ctx.model.bodies.size());
       drives.clear();
       for (unsigned int b = 0; b < condition.size(); ++b)
         if (condition[b] >= 0)
@@ -161,8 +158,7 @@ namespace pfem
     }
 
     void
-      add_statistics(const StepContext<dim> &ctx,
-                     Statistics             &row) const override
+      add_statistics(const StepContext<dim> &, Statistics &row) const override
     {
       double energy = 0.;
       for (const Drive &d : drives)
@@ -208,7 +204,6 @@ namespace pfem
           has_specific_energy = true;
           row.add("specific_energy", specific_energy);
         }
-      (void)ctx;
     }
 
     void
@@ -217,11 +212,11 @@ namespace pfem
     {
       for (const Drive &d : drives)
         {
-          const double T   = d.elapsed > 0. ? d.elapsed : 1.;
-          const auto  &bc  = ctx.model.conditions[d.condition];
-          const auto   avg = average(d);
           if (d.elapsed == 0.)
             continue;
+          const double T   = d.elapsed;
+          const auto  &bc  = ctx.model.conditions[d.condition];
+          const auto   avg = average(d);
           out << "machine (body " << d.body + 1 << ", driven by boundary "
               << "condition " << d.condition + 1 << "): thrust mean "
               << d.thrust_impulse / T << " / peak " << d.peak_thrust

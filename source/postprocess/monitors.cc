@@ -81,8 +81,9 @@ namespace pfem
     {
       if (!vibration)
         return;
-      const auto v = kinematics(ctx.cloud, true);
-      const auto a = kinematics(ctx.cloud, false);
+      const auto where = locate(ctx.cloud);
+      const auto v     = of_monitored(ctx.cloud.velocity, where);
+      const auto a     = of_monitored(ctx.cloud.acceleration, where);
       for (unsigned int k = 0; k < ids.size(); ++k)
         {
           peak_velocity[k]     = std::max(peak_velocity[k], v[k].norm());
@@ -94,15 +95,16 @@ namespace pfem
       add_statistics(const StepContext<dim> &ctx,
                      Statistics             &row) const override
     {
-      const auto u = displacements(ctx.cloud);
+      const auto where = locate(ctx.cloud);
+      const auto u     = of_monitored(ctx.cloud.displacement, where);
       for (unsigned int k = 0; k < u.size(); ++k)
         for (unsigned int d = 0; d < dim; ++d)
           row.add("monitor_" + std::to_string(k + 1) + "_u" + axis_name(d),
                   u[k][d]);
       if (!vibration)
         return;
-      const auto v = kinematics(ctx.cloud, true);
-      const auto a = kinematics(ctx.cloud, false);
+      const auto v = of_monitored(ctx.cloud.velocity, where);
+      const auto a = of_monitored(ctx.cloud.acceleration, where);
       for (unsigned int k = 0; k < ids.size(); ++k)
         {
           const std::string s = "monitor_" + std::to_string(k + 1) + "_";
@@ -119,7 +121,7 @@ namespace pfem
       write_summary(const StepContext<dim> &ctx,
                     std::ostream           &out) const override
     {
-      const auto u = displacements(ctx.cloud);
+      const auto u = of_monitored(ctx.cloud.displacement, locate(ctx.cloud));
       for (unsigned int k = 0; k < points.size(); ++k)
         {
           out << "monitor " << k + 1 << " at "
@@ -137,7 +139,8 @@ namespace pfem
       fill_summary(const StepContext<dim> &ctx,
                    RunSummary<dim>        &s) const override
     {
-      s.monitor_displacement = displacements(ctx.cloud);
+      s.monitor_displacement =
+        of_monitored(ctx.cloud.displacement, locate(ctx.cloud));
     }
 
     void
@@ -160,29 +163,29 @@ namespace pfem
     }
 
   private:
-    /// The velocity (or acceleration) of each monitored particle (zero if
-    /// it has left).
-    std::vector<Tensor<1, dim>>
-      kinematics(const ParticleCloud<dim> &cloud, const bool velocity) const
+    /// Where each monitored particle is in the cloud now (-1: it has left).
+    std::vector<int>
+      locate(const ParticleCloud<dim> &cloud) const
     {
-      std::vector<Tensor<1, dim>> v(ids.size());
-      for (unsigned int k = 0; k < ids.size(); ++k)
-        for (unsigned int p = 0; p < cloud.size(); ++p)
+      std::vector<int> where(ids.size(), -1);
+      for (unsigned int p = 0; p < cloud.size(); ++p)
+        for (unsigned int k = 0; k < ids.size(); ++k)
           if (cloud.id[p] == ids[k])
-            v[k] = velocity ? cloud.velocity[p] : cloud.acceleration[p];
-      return v;
+            where[k] = p;
+      return where;
     }
 
-    /// The displacement of each monitored particle (zero if it has left).
-    std::vector<Tensor<1, dim>>
-      displacements(const ParticleCloud<dim> &cloud) const
+    /// A per-particle field at each monitored particle (zero if it has
+    /// left).
+    static std::vector<Tensor<1, dim>>
+      of_monitored(const std::vector<Tensor<1, dim>> &field,
+                   const std::vector<int>            &where)
     {
-      std::vector<Tensor<1, dim>> u(ids.size());
-      for (unsigned int k = 0; k < ids.size(); ++k)
-        for (unsigned int p = 0; p < cloud.size(); ++p)
-          if (cloud.id[p] == ids[k])
-            u[k] = cloud.displacement[p];
-      return u;
+      std::vector<Tensor<1, dim>> v(where.size());
+      for (unsigned int k = 0; k < where.size(); ++k)
+        if (where[k] >= 0)
+          v[k] = field[where[k]];
+      return v;
     }
 
     std::vector<Point<dim>>    points;
