@@ -90,6 +90,7 @@ def main():
         fig, axes = plt.subplots(2, 1, figsize=(7, 7))
         worn = [(float(rows[-1]["tool_%d_wear_volume" % k]), k) for k in tools]
         worn.sort(reverse=True)
+        print("tools by wear: " + ", ".join("tool %d" % k for _, k in worn))
         axes[0].bar(range(len(worn)), [w for w, _ in worn], color="C3")
         axes[0].set_xticks(range(len(worn)))
         axes[0].set_xticklabels([str(k) for _, k in worn], fontsize=8)

@@ -40,3 +40,18 @@ foreach(_prm ${_examples})
   add_test(NAME prm/${_name} COMMAND pfem ${_prm} WORKING_DIRECTORY ${_dir})
   set_tests_properties(prm/${_name} PROPERTIES LABELS example TIMEOUT 600)
 endforeach()
+
+# The plot scripts: scripts/plot_machine.py on a committed CSV (the PNGs it
+# writes, their size, the ranking it prints, a refused body);
+# tests/scripts/test_plot_machine.py says what it checks. Needs
+# python3-matplotlib (scripts/pfem-setup installs it), so Debian's own
+# python3: a python3 earlier on the PATH may not see Debian's modules.
+find_program(PFEM_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(PFEM_DEBIAN_PYTHON3)
+  add_test(NAME scripts/plot_machine
+    COMMAND ${PFEM_DEBIAN_PYTHON3}
+      ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_machine.py
+      ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scripts-plot_machine)
+  set_tests_properties(scripts/plot_machine PROPERTIES
+    LABELS scripts TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAILED")
+endif()

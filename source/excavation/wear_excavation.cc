@@ -1095,6 +1095,11 @@ namespace pfem
         const std::string s = "tool_" + std::to_string(k + 1) + "_";
         row.add(s + "normal_force", t.normal_force.norm());
         row.add(s + "tangential_force", t.tangential_force.norm());
+        // the tool's whole contact force in the global axes: for a disc
+        // cutter its normal (thrust), rolling and side forces
+        const Tensor<1, dim> total = t.normal_force + t.tangential_force;
+        for (unsigned int d = 0; d < dim; ++d)
+          row.add(s + "force_" + axis_name(d), total[d]);
         row.add(s + "sliding_distance", t.sliding_distance);
         row.add(s + "force_path", t.force_path);
         row.add(s + "wear_volume", t.wear_volume);

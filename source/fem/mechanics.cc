@@ -1302,8 +1302,16 @@ namespace pfem
       old_with_size[c].has_step_gradient = true;
       if (!(determinant(cell.F) > 0.))
         {
+          // say where: a user finds the body and the place in the VTU
+          std::ostringstream where;
+          where << std::setprecision(4) << "an element of body "
+                << cloud.body[space.cell_particles[c][0]] + 1
+                << " inverted (det F <= 0) at (";
+          for (unsigned int d = 0; d < dim; ++d)
+            where << (d > 0 ? ", " : "") << g.centroid[d];
+          where << ")";
           w.ok  = false;
-          w.why = "an element inverted (det F <= 0)";
+          w.why = where.str();
           return;
         }
       out.residual.assign(n_local, 0.);
