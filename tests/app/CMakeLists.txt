@@ -19,9 +19,10 @@
 # near-cancelling sums (-0.1088754x N of 1.1e5 N, 0.000953x N of 4.2e4 N)
 # differ in their last digits; every other number is the serial run's.
 #
-# Each run takes 1-2 s (roadheader_3d about 30 s); the limit catches hangs (e.g. a rank waiting for
+# Each run takes 1-2 s (roadheader_3d about 30 s, tbm_3d about 45 s alone and
+# up to 2 minutes beside other tests); the limit catches hangs (e.g. a rank waiting for
 # another one that threw).
-set(TEST_TIME_LIMIT 120)
+set(TEST_TIME_LIMIT 300)
 deal_ii_pickup_tests()
 
 # Open MPI refuses to run as root (as in CI) without these; harmless
