@@ -54,4 +54,12 @@ if(PFEM_DEBIAN_PYTHON3)
       ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scripts-plot_machine)
   set_tests_properties(scripts/plot_machine PROPERTIES
     LABELS scripts TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAILED")
+  # scripts/plot_vtu_surface.py (3D VTU front views) on a VTU the test
+  # writes with VTK; needs python3-vtk9 (pfem-setup installs it)
+  add_test(NAME scripts/plot_vtu_surface
+    COMMAND ${PFEM_DEBIAN_PYTHON3}
+      ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_vtu_surface.py
+      ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scripts-plot_vtu_surface)
+  set_tests_properties(scripts/plot_vtu_surface PROPERTIES
+    LABELS scripts TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAILED")
 endif()

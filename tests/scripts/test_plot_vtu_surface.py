@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""ctest scripts/plot_vtu_surface: scripts/plot_vtu_surface.py on a VTU
+written here with VTK (so the expected counts are known exactly).
+
+The VTU has 12 particles in two bodies (PointData "body" 0 and 1, as pfem
+writes them: Body 1 and Body 2), some on the free surface, with a scalar
+wear_volume and a vector velocity. Checked:
+- --body 2 draws the 4 surface particles of body 2 (not its 2 inner ones,
+  not body 1's), and names the range of wear_volume over them: 0 to 3e-06;
+- --all draws its 6 particles (range 0 to 5e-06);
+- --log draws the same 4, the colour scale over the positive values;
+- velocity:mag is the magnitude (3-4-0: 5), velocity:1 a component;
+- the PNG is a PNG of 7 x 6 inches at 120 dpi: 840 x 720 pixels;
+- a missing field, a component out of range and a body without particles
+  are refused with a nonzero exit and a message.
+Usage: test_plot_vtu_surface.py <source dir> <scratch dir>
+"""
+import os
+import struct
+import subprocess
+import sys
+
+import vtk
+
+source, scratch = sys.argv[1], sys.argv[2]
+script = os.path.join(source, "scripts", "plot_vtu_surface.py")
+os.makedirs(scratch, exist_ok=True)
+vtu = os.path.join(scratch, "two_bodies.vtu")
+failed = []
+
+# body 0: 6 particles; body 1: 6 particles, 4 of them on the surface
+rows = [  # x, y, z, body, surface, wear, velocity
+    (0, 0, 0, 0, 1, 9e-6, (1, 0, 0)), (1, 0, 0, 0, 1, 9e-6, (1, 0, 0)),
+    (0, 1, 0, 0, 0, 9e-6, (1, 0, 0)), (1, 1, 0, 0, 1, 9e-6, (1, 0, 0)),
+    (0, 0, 1, 0, 1, 9e-6, (1, 0, 0)), (1, 0, 1, 0, 0, 9e-6, (1, 0, 0)),
+    (2, 0, 0, 1, 1, 0.0, (3, 4, 0)), (3, 0, 0, 1, 1, 1e-6, (3, 4, 0)),
+    (2, 1, 0, 1, 1, 2e-6, (0, 2, 0)), (3, 1, 0, 1, 1, 3e-6, (0, 2, 0)),
+    (2, 0, 1, 1, 0, 4e-6, (0, 0, 1)), (3, 0, 1, 1, 0, 5e-6, (0, 0, 1)),
+]
+points = vtk.vtkPoints()
+grid = vtk.vtkUnstructuredGrid()
+arrays = {}
+for name, n in (("body", 1), ("free_surface", 1), ("wear_volume", 1),
+                ("velocity", 3)):
+    a = vtk.vtkDoubleArray()
+    a.SetName(name)
+    a.SetNumberOfComponents(n)
+    arrays[name] = a
+for x, y, z, b, s, w, v in rows:
+    points.InsertNextPoint(x, y, z)
+    arrays["body"].InsertNextValue(b)
+    arrays["free_surface"].InsertNextValue(s)
+    arrays["wear_volume"].InsertNextValue(w)
+    arrays["velocity"].InsertNextTuple3(*v)
+grid.SetPoints(points)
+for i in range(len(rows)):
+    grid.InsertNextCell(vtk.VTK_VERTEX, 1, [i])
+for a in arrays.values():
+    grid.GetPointData().AddArray(a)
+writer = vtk.vtkXMLUnstructuredGridWriter()
+writer.SetFileName(vtu)
+writer.SetDataModeToAscii()
+writer.SetInputData(grid)
+writer.Write()
+
+
+def run(*extra):
+    png = os.path.join(scratch, "surface.png")
+    if os.path.exists(png):
+        os.remove(png)
+    r = subprocess.run([sys.executable, script, vtu, "-o", png] + list(extra),
+                       capture_output=True, text=True)
+    return r, png
+
+
+def expect(extra, text):
+    r, png = run(*extra)
+    if r.returncode != 0 or text not in r.stdout:
+        failed.append("%s: exit %d, '%s', expected '%s'"
+                      % (" ".join(extra), r.returncode,
+                         (r.stdout + r.stderr).strip(), text))
+    return png
+
+
+png = expect(["--body", "2", "--field", "wear_volume", "--view=-x"],
+             "4 particles, wear_volume from 0 to 3e-06")
+with open(png, "rb") as f:
+    head = f.read(24)
+if head[:8] != b"\x89PNG\r\n\x1a\n" or \
+        struct.unpack(">II", head[16:24]) != (840, 720):
+    failed.append("the PNG is not 840 x 720 pixels")
+expect(["--body", "2", "--all"], "6 particles, wear_volume from 0 to 5e-06")
+expect(["--body", "2", "--log", "--view=+z"],
+       "4 particles, wear_volume from 0 to 3e-06")
+expect(["--body", "2", "--field", "velocity:mag", "--view=+y"],
+       "4 particles, velocity:mag from 2 to 5")
+expect(["--body", "2", "--field", "velocity:1"],
+       "4 particles, velocity:1 from 2 to 4")
+expect(["--body", "1"], "4 particles, wear_volume from 9e-06 to 9e-06")
+
+for extra, message in ((["--field", "stress"], "no point field stress"),
+                       (["--field", "velocity:3"], "has 3 components"),
+                       (["--body", "3"], "no surface particles of body 3")):
+    r, _ = run(*extra)
+    if r.returncode == 0 or message not in r.stderr:
+        failed.append("%s: exit %d, '%s', expected '%s'"
+                      % (" ".join(extra), r.returncode, r.stderr.strip(),
+                         message))
+
+for f in failed:
+    print("FAILED: " + f)
+sys.exit(1 if failed else 0)
