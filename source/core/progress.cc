@@ -35,9 +35,11 @@ namespace pfem
                    const StepTimings &t,
                    const bool         with_timings) const
   {
-    const double span = end_time - start_time;
+    // the share of the whole run (from t = 0) for the display; the rate
+    // for the ETA from the simulated time done since this line started
+    // (the start of the run, or the time a resumed run started from)
     const double done =
-      span > 0. ? std::min(1., (time - start_time) / span) : 1.;
+      end_time > 0. ? std::min(1., std::max(0., time / end_time)) : 1.;
     char buffer[256];
     std::snprintf(buffer,
                   sizeof(buffer),
@@ -53,7 +55,9 @@ namespace pfem
         const double elapsed = std::chrono::duration<double>(
                                  std::chrono::steady_clock::now() - wall_start)
                                  .count();
-        const double eta = done > 0. ? elapsed * (1. - done) / done : 0.;
+        const double since = time - start_time;
+        const double eta =
+          since > 0. ? elapsed * std::max(0., end_time - time) / since : 0.;
         std::snprintf(buffer,
                       sizeof(buffer),
                       "  | mesh %.3f build %.3f solve %.3f total %.3f s"

@@ -112,7 +112,10 @@ namespace pfem
       m.resume_from_checkpoint();
     else
       m.start_at_zero();
-    m.progress_line = std::make_unique<Progress>(0., m.stepper.end_time());
+    // from the time the run starts at: a resumed run's ETA is from its own
+    // pace, not from the wall time it has run as if it had started at 0
+    m.progress_line =
+      std::make_unique<Progress>(m.stepper.time(), m.stepper.end_time());
     m.last_checkpoint_wall = Impl::Clock::now();
   }
 
