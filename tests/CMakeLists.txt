@@ -41,25 +41,20 @@ foreach(_prm ${_examples})
   set_tests_properties(prm/${_name} PROPERTIES LABELS example TIMEOUT 600)
 endforeach()
 
-# The plot scripts: scripts/plot_machine.py on a committed CSV (the PNGs it
-# writes, their size, the ranking it prints, a refused body);
-# tests/scripts/test_plot_machine.py says what it checks. Needs
-# python3-matplotlib (scripts/pfem-setup installs it), so Debian's own
-# python3: a python3 earlier on the PATH may not see Debian's modules.
+# The plot scripts, one test each: tests/scripts/test_<script>.py runs
+# scripts/<script>.py and says what it checks (plot_machine on a committed
+# CSV, plot_vtu_surface on a VTU the test writes with VTK). They need
+# python3-matplotlib and python3-vtk9 (scripts/pfem-setup installs them),
+# so Debian's own python3: a python3 earlier on the PATH may not see
+# Debian's modules.
 find_program(PFEM_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(PFEM_DEBIAN_PYTHON3)
-  add_test(NAME scripts/plot_machine
-    COMMAND ${PFEM_DEBIAN_PYTHON3}
-      ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_machine.py
-      ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scripts-plot_machine)
-  set_tests_properties(scripts/plot_machine PROPERTIES
-    LABELS scripts TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAILED")
-  # scripts/plot_vtu_surface.py (3D VTU front views) on a VTU the test
-  # writes with VTK; needs python3-vtk9 (pfem-setup installs it)
-  add_test(NAME scripts/plot_vtu_surface
-    COMMAND ${PFEM_DEBIAN_PYTHON3}
-      ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_vtu_surface.py
-      ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scripts-plot_vtu_surface)
-  set_tests_properties(scripts/plot_vtu_surface PROPERTIES
-    LABELS scripts TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAILED")
+  foreach(_script plot_machine plot_vtu_surface)
+    add_test(NAME scripts/${_script}
+      COMMAND ${PFEM_DEBIAN_PYTHON3}
+        ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_${_script}.py
+        ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scripts-${_script})
+    set_tests_properties(scripts/${_script} PROPERTIES
+      LABELS scripts TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAILED")
+  endforeach()
 endif()
