@@ -15,7 +15,8 @@
 # PFEM with each of these Newton/Linear solver values (pfem-<solver>),
 # alternating in the same run: the solver comparison of doc/performance.md.
 # A value with @every (cg-amg@every) also sets Newton/AMG setup = every
-# iteration (the hierarchy rebuilt at each Newton iteration).
+# iteration (the hierarchy rebuilt at each Newton iteration); one with a
+# number (cg-amg@1e-10) sets Newton/Linear tolerance to it.
 #
 # Every run is timed by /usr/bin/time: the table's last column is the peak
 # resident memory of the run (the largest rank's under PFEM_RANKS), in
@@ -39,8 +40,11 @@ make_prm() { # size remesh file [solver [reuse]]
     3d400k) dim=3; corner2="1, 0.5, 0.5";   h=0.0125; solver=cg-amg; load="0, 0, -1e6"; mon="1, 0.25, 0.25" ;;
   esac
   [ -n "${4:-}" ] && solver=$4
-  local amg="once per step"
-  case $solver in *@every) solver=${solver%@every}; amg="every iteration" ;; esac
+  local amg="once per step" lintol=""
+  case $solver in
+    *@every) solver=${solver%@every}; amg="every iteration" ;;
+    *@[0-9]*) lintol=${solver#*@}; solver=${solver%@*} ;;
+  esac
   local zero="0, 0"; [ $dim = 3 ] && zero="0, 0, 0"
   cat > "$file" <<PRM
 set Dimension = $dim
@@ -53,6 +57,7 @@ end
 subsection Newton
   set Linear solver = $solver
   set AMG setup = $amg
+$([ -n "$lintol" ] && printf '  set Linear tolerance = %s' "$lintol")
 end
 subsection Meshing
   set Remesh = $remesh
@@ -111,7 +116,8 @@ if [ -n "${PFEM_SOLVERS:-}" ]; then
   modes=""
   for s in $PFEM_SOLVERS; do modes="$modes pfem-$s"; done
 fi
-# us/el: the build phase per element and assembly, build_time /
+# lin: the Krylov iterations of a step (summed over its Newton
+# iterations; 0 for a direct solver). us/el: the build phase per element and assembly, build_time /
 # (elements x (Newton iterations + 1)): an upper bound of the assembly
 # cost per element (it includes the step's set-up: geometry, sparsity).
 # slivers: the mesher's dropped slivers per step (median); kept: the
@@ -119,7 +125,7 @@ fi
 # all; dev%: the largest relative difference over the steps of the
 # monitored displacement (its largest component) from the FEM run of the
 # same repetition (mode fem), in percent.
-printf "%-7s %-18s %8s %6s %8s %8s %8s %8s %9s %6s %7s %7s %6s\n" size mode DoFs iters build solver mesh total "B/DoF" "us/el" slivers kept "dev%"
+printf "%-7s %-18s %8s %6s %6s %8s %8s %8s %8s %9s %6s %7s %7s %6s\n" size mode DoFs iters lin build solver mesh total "B/DoF" "us/el" slivers kept "dev%"
 for size in $sizes; do
   for r in $(seq 1 "$runs"); do
     for mode in $modes; do
@@ -158,8 +164,8 @@ for size in $sizes; do
          r=100*e[NR]/big[NR]; if(r>w)w=r}
         END{printf "%.2f", w}')
     fi
-    printf "%-7s %-18s %8s %6s %8.3f %8.3f %8.3f %8.3f %9.0f %6.2f %7s %7s %6s\n" "$size" "$mode" "$dofs" \
-      "$(median_col newton_iterations $csvs)" "$(median_col build_time $csvs)" \
+    printf "%-7s %-18s %8s %6s %6s %8.3f %8.3f %8.3f %8.3f %9.0f %6.2f %7s %7s %6s\n" "$size" "$mode" "$dofs" \
+      "$(median_col newton_iterations $csvs)" "$(median_col linear_iterations $csvs)" "$(median_col build_time $csvs)" \
       "$(median_col solver_time $csvs)" "$(median_col mesh_time $csvs)" \
       "$(median_col total_time $csvs)" "$(awk -v k=$rss -v n=$dofs 'BEGIN{print 1024*k/n}')" \
       "$usel" "$(median_col slivers $csvs)" "$kept" "$dev"

@@ -85,6 +85,10 @@ namespace pfem
     /// The tool's excavation law acting on the bodies it touches (null:
     /// none).
     std::unique_ptr<VolumeLossLaw> law;
+    /// With one Excavation coefficient per tool: the law of each of the
+    /// body's tools (the same law and strength, its own K); empty: `law`
+    /// for all.
+    std::vector<std::unique_ptr<VolumeLossLaw>> tool_laws;
     /// The acceleration factor of the Archard wear of this body's
     /// materials.
     double wear_acceleration = 1.;
@@ -291,6 +295,10 @@ namespace pfem
       /// int sum_p |F_N| |v_t| dt over the tool's particles: the F_N g_T of
       /// Eqs. (22)-(25) from the tool's side, N m (N m/m in 2D)
       double force_path = 0.;
+      /// The volume this tool excavated from the bodies it touched (by its
+      /// body's law), and the F_N g_T of those particles, from the ground's
+      /// side: its Eqs. (23)/(25) are excavated = K/S x this (x 1/(1-d)).
+      double excavated_volume = 0., excavation_force_path = 0.;
     };
 
     bool                             on = false, any_law = false;
@@ -362,11 +370,15 @@ namespace pfem
     prm.declare_entry("Excavation coefficient",
                       "",
                       Patterns::Anything(),
-                      "K_dp (drag pick) or K_d (disc cutter), -. Empty: "
-                      "from the geometry, K_dp = tan(beta + alpha) / pi "
-                      "(Eq. 24, Clearance angle + Rake angle) or K_d = k_p "
-                      "(w + s) / 10^3 (Eq. 26, Penetration coefficient, "
-                      "Edge width, Cutter spacing). > 0.");
+                      "K_dp (drag pick) or K_d (disc cutter), -: one "
+                      "value for the whole body, or one per tool "
+                      "separated by | in the order of Tools (the paper's "
+                      "K_d assigned for each disc; a particle of the body "
+                      "outside every tool excavates with the first). "
+                      "Empty: from the geometry, K_dp = tan(beta + alpha) "
+                      "/ pi (Eq. 24, Clearance angle + Rake angle) or K_d "
+                      "= k_p (w + s) / 10^3 (Eq. 26, Penetration "
+                      "coefficient, Edge width, Cutter spacing). > 0.");
     prm.declare_entry("Clearance angle",
                       "10",
                       Patterns::Double(),
@@ -562,22 +574,48 @@ namespace pfem
 
     const std::string law = prm.get("Excavation law");
     e.law.reset();
+    e.tool_laws.clear();
     if (law == "none")
       return;
     const std::string coefficient_text =
       Utilities::trim(prm.get("Excavation coefficient"));
-    double K = 0.;
+    // one value, or one per tool ("300 | 300 | 210")
+    std::vector<double> per_tool;
+    double              K = 0.;
     try
       {
         if (!coefficient_text.empty())
           {
-            std::size_t used = 0;
-            K                = std::stod(coefficient_text, &used);
-            if (used != coefficient_text.size())
-              throw std::invalid_argument("");
-            if (!(K > 0.))
-              throw InputError(body_path(b, "Excavation coefficient"),
-                               "must be > 0, got " + coefficient_text);
+            const auto values =
+              Utilities::split_string_list(coefficient_text, '|');
+            for (const std::string &v : values)
+              {
+                const std::string value = Utilities::trim(v);
+                std::size_t       used  = 0;
+                double            x     = 0.;
+                try
+                  {
+                    x = std::stod(value, &used);
+                  }
+                catch (const std::logic_error &)
+                  {
+                    used = std::string::npos;
+                  }
+                if (used != value.size())
+                  throw InputError(body_path(b, "Excavation coefficient"),
+                                   "'" + value + "' is not a number");
+                if (!(x > 0.))
+                  throw InputError(body_path(b, "Excavation coefficient"),
+                                   "must be > 0, got " + value);
+                per_tool.push_back(x);
+              }
+            if (per_tool.size() > 1 && per_tool.size() != e.tools.size())
+              throw InputError(
+                body_path(b, "Excavation coefficient"),
+                "lists " + std::to_string(per_tool.size()) +
+                  " values; give one, or one per tool (Tools lists " +
+                  std::to_string(e.tools.size()) + ")");
+            K = per_tool[0];
           }
         else if (law == "drag pick")
           K = drag_pick_coefficient(prm.get_double("Clearance angle"),
@@ -609,6 +647,9 @@ namespace pfem
                        "must be > 0 (Pa) for the " + law + " law, got " +
                          prm.get(strength_entry));
     e.law = create_excavation_law(law, K, S, factor);
+    if (per_tool.size() > 1)
+      for (const double k : per_tool)
+        e.tool_laws.push_back(create_excavation_law(law, k, S, factor));
   }
 
   // -------------------------------------------------------------------
@@ -754,8 +795,16 @@ namespace pfem
         const auto &e = bodies[b];
         if (e.law)
           out << "  body " << b + 1 << " excavates by the " << e.law->name()
-              << " law (" << e.law->equation()
-              << "): K = " << e.law->coefficient()
+              << " law (" << e.law->equation() << "): K = " <<
+            [&] {
+              if (e.tool_laws.empty())
+                return Utilities::to_string(e.law->coefficient());
+              std::string list;
+              for (const auto &l : e.tool_laws)
+                list += (list.empty() ? "" : " | ") +
+                        Utilities::to_string(l->coefficient());
+              return list + " (per tool)";
+            }()
               << ", strength = " << e.law->strength() << " Pa"
               << (e.law->acceleration() != 1. ?
                     ", acceleration factor " +
@@ -866,7 +915,10 @@ namespace pfem
       }
     // the body each particle touches: the other side of its contact
     // elements, by carried area
+    // and the tool (1-based, 0: none) of that element's node on the other
+    // side that carries the largest share
     std::vector<unsigned int> partner(n, numbers::invalid_unsigned_int);
+    std::vector<std::uint8_t> partner_tool(n, 0);
     std::vector<double>       weight(n, 0.);
     for (const auto &e : *ctx.contact_elements)
       for (unsigned int k = 0; k <= dim; ++k)
@@ -875,8 +927,16 @@ namespace pfem
           const double       w = e.area * std::abs(e.share[k]);
           if (w > weight[p])
             {
-              weight[p]  = w;
-              partner[p] = e.on_side_b[k] ? e.body_a : e.body_b;
+              weight[p]      = w;
+              partner[p]     = e.on_side_b[k] ? e.body_a : e.body_b;
+              double largest = -1.;
+              for (unsigned int j = 0; j <= dim; ++j)
+                if (e.on_side_b[j] != e.on_side_b[k] &&
+                    std::abs(e.share[j]) > largest)
+                  {
+                    largest         = std::abs(e.share[j]);
+                    partner_tool[p] = (*tool_field)[e.nodes[j]];
+                  }
             }
         }
 
@@ -920,9 +980,16 @@ namespace pfem
           q < bodies.size() && q != b && bodies[q].law && !bodies[b].law;
         if (by_tool)
           {
-            // Eqs. (23)/(25) with (27)-(29)
-            const VolumeLossLaw &law = *bodies[q].law;
-            const bool           damage =
+            // Eqs. (23)/(25) with (27)-(29), by the law of the tool that
+            // touches p
+            const unsigned int by = partner_tool[p];
+            const bool         of_q =
+              by > 0 && tools[by - 1].body == q &&
+              by - 1 - first_tool[q] < bodies[q].tool_laws.size();
+            const VolumeLossLaw &law =
+              of_q ? *bodies[q].tool_laws[by - 1 - first_tool[q]] :
+                     *bodies[q].law;
+            const bool damage =
               ctx.model.materials[cloud.material[p]]->has_damage();
             const double dV =
               law.volume_loss(F_N,
@@ -936,6 +1003,11 @@ namespace pfem
             excavation_force_path[b] += F_N * v_t * dt;
             excavated_step[b] += dV;
             excavated_physical[b] += law.physical_volume_loss(dV);
+            if (by > 0 && tools[by - 1].body == q)
+              {
+                tools[by - 1].excavated_volume += dV;
+                tools[by - 1].excavation_force_path += F_N * v_t * dt;
+              }
           }
         else if (archard[cloud.material[p]])
           {
@@ -1104,6 +1176,11 @@ namespace pfem
         row.add(s + "force_path", t.force_path);
         row.add(s + "wear_volume", t.wear_volume);
         row.add(s + "wear_rate", t.wear_rate);
+        if (bodies[t.body].law)
+          {
+            row.add(s + "excavated_volume", t.excavated_volume);
+            row.add(s + "excavation_force_path", t.excavation_force_path);
+          }
         if (bodies[t.body].admissible_wear > 0.)
           row.add(s + "life_used",
                   t.wear_physical / bodies[t.body].admissible_wear);
@@ -1158,7 +1235,10 @@ namespace pfem
             << ", tangential " << t.tangential_impulse / T << " / "
             << t.peak_tangential << ", sliding distance " << t.sliding_distance
             << " m, worn " << t.wear_volume << " (physical " << t.wear_physical
-            << "), rate " << t.wear_volume / T << unit << "/s\n";
+            << "), rate " << t.wear_volume / T << unit << "/s";
+        if (bodies[t.body].law)
+          out << ", excavated " << t.excavated_volume << unit;
+        out << "\n";
       }
     write_tool_changes(ctx, out);
   }
@@ -1282,6 +1362,14 @@ namespace pfem
       }
     if (!tools.empty())
       g.put("tools", t, 10 + 2 * dim);
+    std::vector<double> x;
+    for (const Tool &tool : tools)
+      {
+        x.push_back(tool.excavated_volume);
+        x.push_back(tool.excavation_force_path);
+      }
+    if (!tools.empty())
+      g.put("tool_excavation", x, 2);
   }
 
   template <int dim>
@@ -1337,6 +1425,17 @@ namespace pfem
         x.tangential_impulse = r[7];
         x.contact_time       = r[8];
         x.force_path         = r[9];
+      }
+    // written since the per-tool excavated volume (a checkpoint of an
+    // earlier pfem has none: the tools' excavation restarts from 0)
+    if (g.has("tool_excavation"))
+      {
+        const auto x = g.get("tool_excavation", 2, tools.size());
+        for (unsigned int k = 0; k < tools.size(); ++k)
+          {
+            tools[k].excavated_volume      = x[2 * k];
+            tools[k].excavation_force_path = x[2 * k + 1];
+          }
       }
   }
 

@@ -147,10 +147,16 @@ namespace pfem
                       "DoFs, the solves of a step 1.7 times faster), or "
                       "build it at every iteration.");
     prm.declare_entry("Linear tolerance",
-                      "1e-10",
+                      "1e-6",
                       Patterns::Double(0.),
                       "Relative residual reduction of the iterative "
-                      "solver.");
+                      "solver (cg-amg, gmres-amg) at each Newton "
+                      "iteration. Newton's own test (Residual tolerance) "
+                      "decides the accuracy of the step; the linear solve "
+                      "only has to make Newton converge. 3D roadheader, "
+                      "129 k DoFs: 1e-6 gives the same 3 Newton "
+                      "iterations as 1e-10 (the former default) "
+                      "with half the Krylov iterations (doc/performance.md).");
     prm.declare_entry("Linear maximum iterations",
                       "2000",
                       Patterns::Integer(1),
@@ -309,8 +315,10 @@ namespace pfem
       std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
     };
 
+    /// Solves matrix x = b; returns the iterations of the Krylov solver
+    /// (0 for a direct solver).
     template <int dim>
-    void
+    unsigned int
       solve_linear_system(const NewtonParameters              &newton,
                           const FESpace<dim>                  &space,
                           const ParticleCloud<dim>            &cloud,
@@ -321,7 +329,10 @@ namespace pfem
                           const TrilinosWrappers::MPI::Vector &b)
     {
       if (newton.linear_solver == "direct")
-        direct->solve(matrix, x, b);
+        {
+          direct->solve(matrix, x, b);
+          return 0;
+        }
       else if (newton.linear_solver == "klu" || newton.linear_solver == "mumps")
         {
           SolverControl                  control(1, 0);
@@ -331,6 +342,7 @@ namespace pfem
               false,
               newton.linear_solver == "mumps" ? "Amesos_Mumps" : "Amesos_Klu"));
           solver.solve(matrix, x, b);
+          return 0;
         }
       else
         {
@@ -368,6 +380,7 @@ namespace pfem
               SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
               cg.solve(matrix, x, b, amg);
             }
+          return control.last_step();
         }
     }
   } // namespace
@@ -1436,7 +1449,7 @@ namespace pfem
       std::string solver_failure;
       try
         {
-          solve_linear_system(
+          result.linear_iterations += solve_linear_system(
             newton, space, cloud, direct, amg, s.matrix, s.solution, s.rhs);
         }
       catch (const std::exception &e)

@@ -294,6 +294,7 @@ namespace pfem
     row.add("time", m.stepper.time());
     row.add("dt", s.dt);
     row.add("newton_iterations", s.result.newton_iterations);
+    row.add("linear_iterations", s.result.linear_iterations);
     row.add("step_cuts", s.cuts);
     row.add("particles", cloud.size());
     row.add("elements", s.topology.cells.size());

@@ -8,16 +8,16 @@
 # -5e-7 m passed with its sign flipped). The harness runs numdiff through
 # tests/numdiff.in instead, which keeps -r 1e-8 and replaces the absolute
 # tolerance by 1e-12: every printed number is compared to its 8 digits.
-# pfem prints a vector component below 1e-10 of the vector's largest as 0
-# (round-off, e.g. the x reaction of a y load, ~1e-10 N of 1000 N), so that
-# such zeros compare exactly.
+# pfem prints a vector's components no finer than the decade above 1e-10
+# of its largest (core/format.h): below that as 0 (round-off, e.g. the x
+# reaction of a y load, ~1e-10 N of 1000 N), a small one with fewer digits
+# (-0.1089 N of 1.1e5 N: its last digits are the order of a near-cancelling
+# sum), so that such numbers compare exactly.
 #
 # The mpirun=2 outputs are the serial outputs with "1 MPI rank" -> "2 MPI
 # ranks": with the direct solver the two runs agree in every printed digit
-# (checked when they were generated). Except roadheader_2d.mpirun=2.output,
-# generated on 2 ranks: two reaction components that are round-off of
-# near-cancelling sums (-0.1088754x N of 1.1e5 N, 0.000953x N of 4.2e4 N)
-# differ in their last digits; every other number is the serial run's.
+# (checked when they were generated: each is the 2-rank run's own output,
+# and differs from the serial one in the rank line only).
 #
 # Each run takes 1-2 s (roadheader_3d about 30 s, tbm_3d about 45 s alone and
 # up to 2 minutes beside other tests); the limit catches hangs (e.g. a rank waiting for

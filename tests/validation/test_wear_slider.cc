@@ -201,6 +201,53 @@ TEST(WearSlider, ToolsByPhysicalGroup)
   EXPECT_LT(share, 0.45);
 }
 
+// One excavation coefficient per tool (the paper's "K_d assigned for each
+// disc", §5.3): the slider made a drag-pick tool of two halves, K_dp =
+// 0.01 (rear) and 0.03 (front), H_dp = 1e5 Pa, excavating the plate (no
+// damage), quasi-static as (a). Each tool's excavated volume is its own
+// K / H_dp times the F_N g_T of the plate particles it touched, to 1e-9
+// (with the first K for both the front would be off by 3); the tools'
+// volumes add up to the plate's excavated volume (1e-9: every plate
+// particle in contact touches a tool). The load splits between the
+// halves as the worn volumes of ToolsByPhysicalGroup do: the rear half's
+// share of the F_N g_T, measured 35.09 %, within 1 % of that test's 35.08 %
+// (regions); and the plate loses (0.01 share + 0.03 (1 - share)) F_N s /
+// H_dp: measured 2e-6 off, tolerance 1e-3 (the slip's elastic lag of (a)).
+TEST(WearSlider, ExcavationCoefficientPerTool)
+{
+  const double    F = 1000., s = 0.2, H = 1e5;
+  const SliderRun r =
+    run("per_tool",
+        {{"Body 1/Material/Wear coefficient", "0"},
+         {"Body 1/Wear and excavation/Tools",
+          "box(0, -1; 0.15, 1) | box(0.15, -1; 1, 1)"},
+         {"Body 1/Wear and excavation/Excavation law", "drag pick"},
+         {"Body 1/Wear and excavation/Excavation coefficient", "0.01 | 0.03"},
+         {"Body 1/Wear and excavation/Rock hardness", "1e5"}});
+  const double K[2] = {0.01, 0.03};
+  double       sum = 0., path = 0.;
+  for (unsigned int t = 0; t < 2; ++t)
+    {
+      const std::string c = "tool_" + std::to_string(t + 1) + "_";
+      const double      V = last(r.csv, c + "excavated_volume");
+      const double      P = last(r.csv, c + "excavation_force_path");
+      EXPECT_GT(V, 0.) << t;
+      EXPECT_NEAR(V / (K[t] / H * P), 1., 1e-9) << t;
+      sum += V;
+      path += P;
+    }
+  const double plate = last(r.csv, "excavated_volume_2");
+  EXPECT_NEAR(sum / plate, 1., 1e-9);
+  const double share = last(r.csv, "tool_1_excavation_force_path") / path;
+  std::cout << "rear share of F_N g_T " << share << ", plate excavated "
+            << plate << " m^2 against "
+            << (K[0] * share + K[1] * (1. - share)) * F * s / H << std::endl;
+  EXPECT_NEAR(share, 0.3508, 0.01);
+  EXPECT_NEAR(plate / ((K[0] * share + K[1] * (1. - share)) * F * s / H),
+              1.,
+              1e-3);
+}
+
 int
   main(int argc, char **argv)
 {

@@ -22,6 +22,9 @@ namespace pfem
     /// not a failure, the step is to be abandoned, not cut.
     bool         abandoned         = false;
     unsigned int newton_iterations = 0;
+    /// Iterations of the Krylov solver summed over the step's Newton
+    /// iterations (cg-amg, gmres-amg; 0 for the direct solvers).
+    unsigned int linear_iterations = 0;
     /// Per particle (zero for particles not in the mesh).
     std::vector<Tensor<1, dim>> delta_u, velocity, acceleration;
     /// Per active cell: state at t (interpolated) and at t + dt.
