@@ -42,7 +42,7 @@ namespace pfem
       // dynamic teams OpenMP gives no more threads than there are idle
       // cores.
       omp_set_dynamic(1);
-      umfpack_di_defaults(umfpack_control);
+      umfpack_dl_defaults(umfpack_control);
     }
 
     ~Impl()
@@ -57,9 +57,9 @@ namespace pfem
       if (factor != nullptr)
         cholmod_free_factor(&factor, &common);
       if (numeric != nullptr)
-        umfpack_di_free_numeric(&numeric);
+        umfpack_dl_free_numeric(&numeric);
       if (symbolic != nullptr)
-        umfpack_di_free_symbolic(&symbolic);
+        umfpack_dl_free_symbolic(&symbolic);
       not_positive_definite = false;
       current               = Factor::none;
     }
@@ -203,19 +203,26 @@ namespace pfem
     /// LU of the extracted matrix. The compressed rows of A are the
     /// compressed columns of A^T: UMFPACK factors A^T and solves with its
     /// transpose.
+    ///
+    /// The 64-bit interface (umfpack_dl): the 32-bit one refuses a
+    /// factorization whose estimated memory exceeds 2^31 of its units
+    /// (status -1, "out of memory", with gigabytes free): the 3D
+    /// roadheader's tangent with contact at 129 k DoFs.
     void
       lu(const bool new_pattern)
     {
-      const int n = static_cast<int>(ptr.size()) - 1;
-      double    info[UMFPACK_INFO];
-      if (new_pattern || symbolic == nullptr)
+      const SuiteSparse_long n = static_cast<SuiteSparse_long>(ptr.size()) - 1;
+      double                 info[UMFPACK_INFO];
+      if (new_pattern || symbolic == nullptr || lptr.size() != ptr.size())
         {
+          lptr.assign(ptr.begin(), ptr.end());
+          lidx.assign(idx.begin(), idx.end());
           if (symbolic != nullptr)
-            umfpack_di_free_symbolic(&symbolic);
-          const int status = umfpack_di_symbolic(n,
+            umfpack_dl_free_symbolic(&symbolic);
+          const int status = umfpack_dl_symbolic(n,
                                                  n,
-                                                 ptr.data(),
-                                                 idx.data(),
+                                                 lptr.data(),
+                                                 lidx.data(),
                                                  values.data(),
                                                  &symbolic,
                                                  umfpack_control,
@@ -226,9 +233,9 @@ namespace pfem
                                      std::to_string(status) + ")");
         }
       if (numeric != nullptr)
-        umfpack_di_free_numeric(&numeric);
-      const int status = umfpack_di_numeric(ptr.data(),
-                                            idx.data(),
+        umfpack_dl_free_numeric(&numeric);
+      const int status = umfpack_dl_numeric(lptr.data(),
+                                            lidx.data(),
                                             values.data(),
                                             symbolic,
                                             &numeric,
@@ -246,9 +253,9 @@ namespace pfem
       lu_solve(const double *b, double *x)
     {
       double    info[UMFPACK_INFO];
-      const int status = umfpack_di_solve(UMFPACK_At,
-                                          ptr.data(),
-                                          idx.data(),
+      const int status = umfpack_dl_solve(UMFPACK_At,
+                                          lptr.data(),
+                                          lidx.data(),
                                           values.data(),
                                           x,
                                           b,
@@ -370,9 +377,11 @@ namespace pfem
     double          umfpack_control[UMFPACK_CONTROL];
     bool            not_positive_definite = false;
     // the compressed rows of the last matrix, and the next one's pattern
-    std::vector<int>    ptr, idx, new_ptr, new_idx;
-    std::vector<double> values;
-    Counters            counters;
+    std::vector<int> ptr, idx, new_ptr, new_idx;
+    /// ptr and idx for UMFPACK's 64-bit interface (lu)
+    std::vector<SuiteSparse_long> lptr, lidx;
+    std::vector<double>           values;
+    Counters                      counters;
   };
 
   SparseDirectSolver::SparseDirectSolver(const MPI_Comm comm)

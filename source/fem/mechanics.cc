@@ -161,6 +161,17 @@ namespace pfem
                       "2000",
                       Patterns::Integer(1),
                       "Iterations of the iterative solver.");
+    prm.declare_entry("Linear solver fallback",
+                      "direct",
+                      Patterns::Selection("direct|none"),
+                      "cg-amg and gmres-amg: when the Krylov solver does "
+                      "not reach the Linear tolerance in Linear maximum "
+                      "iterations (a pick striking the rock in the 3D "
+                      "roadheader), direct: solve that Newton iteration's "
+                      "system with the direct solver instead, and say so "
+                      "(the run's log, CSV linear_fallbacks); none: the "
+                      "step fails and is retried with half the time step, "
+                      "which rarely helps the iterative solver.");
   }
 
   void
@@ -173,6 +184,7 @@ namespace pfem
     linear_tolerance       = prm.get_double("Linear tolerance");
     linear_max_iterations  = prm.get_integer("Linear maximum iterations");
     amg_every_iteration    = prm.get("AMG setup") == "every iteration";
+    fallback_to_direct     = prm.get("Linear solver fallback") == "direct";
     // 0 can never be reached in floating point: every step would be cut to
     // the minimum time step before the run gives up
     for (const auto &[entry, value] :
@@ -208,7 +220,10 @@ namespace pfem
       cell_terms.push_back(create_inertia<dim>());
     if (gravity.norm() > 0.)
       cell_terms.push_back(create_gravity<dim>(gravity));
-    if (newton.linear_solver == "direct")
+    const bool iterative =
+      newton.linear_solver == "cg-amg" || newton.linear_solver == "gmres-amg";
+    if (newton.linear_solver == "direct" ||
+        (iterative && newton.fallback_to_direct))
       direct_solver = std::make_unique<SparseDirectSolver>(comm);
   }
 
@@ -316,10 +331,13 @@ namespace pfem
     };
 
     /// Solves matrix x = b; returns the iterations of the Krylov solver
-    /// (0 for a direct solver).
+    /// (0 for a direct solver). A Krylov solve that does not converge is
+    /// done again by `direct` when there is one (Linear solver fallback),
+    /// counted in `fallbacks`.
     template <int dim>
     unsigned int
       solve_linear_system(const NewtonParameters              &newton,
+                          unsigned int                        &fallbacks,
                           const FESpace<dim>                  &space,
                           const ParticleCloud<dim>            &cloud,
                           SparseDirectSolver                  *direct,
@@ -364,21 +382,34 @@ namespace pfem
           SolverControl control(newton.linear_max_iterations,
                                 newton.linear_tolerance * b.l2_norm());
           x = 0.;
-          if (newton.linear_solver == "gmres-amg")
+          try
             {
-              // right preconditioning: the convergence test sees the
-              // true residual (with left preconditioning it would see the
-              // preconditioned one, about 1/E of it, and stop at once)
-              SolverGMRES<TrilinosWrappers::MPI::Vector> gmres(
-                control,
-                SolverGMRES<TrilinosWrappers::MPI::Vector>::AdditionalData(
-                  50, /*right_preconditioning=*/true));
-              gmres.solve(matrix, x, b, amg);
+              if (newton.linear_solver == "gmres-amg")
+                {
+                  // right preconditioning: the convergence test sees the
+                  // true residual (with left preconditioning it would see
+                  // the preconditioned one, about 1/E of it, and stop at
+                  // once)
+                  SolverGMRES<TrilinosWrappers::MPI::Vector> gmres(
+                    control,
+                    SolverGMRES<TrilinosWrappers::MPI::Vector>::AdditionalData(
+                      50, /*right_preconditioning=*/true));
+                  gmres.solve(matrix, x, b, amg);
+                }
+              else
+                {
+                  SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+                  cg.solve(matrix, x, b, amg);
+                }
             }
-          else
+          catch (const SolverControl::NoConvergence &)
             {
-              SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
-              cg.solve(matrix, x, b, amg);
+              // every rank's Krylov solve ends at the same iteration: the
+              // ranks fall back together
+              if (direct == nullptr)
+                throw;
+              ++fallbacks;
+              direct->solve(matrix, x, b);
             }
           return control.last_step();
         }
@@ -1449,8 +1480,16 @@ namespace pfem
       std::string solver_failure;
       try
         {
-          result.linear_iterations += solve_linear_system(
-            newton, space, cloud, direct, amg, s.matrix, s.solution, s.rhs);
+          result.linear_iterations +=
+            solve_linear_system(newton,
+                                result.linear_fallbacks,
+                                space,
+                                cloud,
+                                direct,
+                                amg,
+                                s.matrix,
+                                s.solution,
+                                s.rhs);
         }
       catch (const std::exception &e)
         {

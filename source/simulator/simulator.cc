@@ -215,6 +215,11 @@ namespace pfem
                 << "; retrying with dt = " << s.dt << " s\n";
       }
     m.step_cuts += s.cuts;
+    if (s.result.linear_fallbacks > 0 && m.root)
+      m.out << "step " << m.stepper.step() + 1 << ": the iterative linear "
+            << "solver did not converge in " << s.result.linear_fallbacks
+            << " of the step's Newton iterations; the direct solver solved "
+               "those systems (Newton/Linear solver fallback)\n";
     if (s.result.active_set_unstable && m.root)
       m.out << "step " << m.stepper.step() + 1
             << ": the contact active set still changed in "
@@ -295,6 +300,7 @@ namespace pfem
     row.add("dt", s.dt);
     row.add("newton_iterations", s.result.newton_iterations);
     row.add("linear_iterations", s.result.linear_iterations);
+    row.add("linear_fallbacks", s.result.linear_fallbacks);
     row.add("step_cuts", s.cuts);
     row.add("particles", cloud.size());
     row.add("elements", s.topology.cells.size());

@@ -74,6 +74,49 @@ TEST(LinearSolvers, SameAnswerOnThe3dBlockUnderPressure)
                  {{"Meshing/Remesh", "false"}});
 }
 
+// Newton/Linear solver fallback = direct: a Krylov solve that does not
+// converge is done again by the direct solver. Forced here by Linear
+// maximum iterations = 1 (no AMG-GMRES solve of the thick cylinder
+// converges in one iteration): every Newton iteration falls back, the CSV
+// counts each (linear_fallbacks = newton_iterations at every step), the
+// run needs no time-step cut, and its displacements are the direct
+// solver's to 1e-10 (the same systems, solved the same way).
+// With the fallback off the same run cannot take a step.
+TEST(LinearSolvers, FallbackToTheDirectSolver)
+{
+  const std::string input =
+    std::string(PFEM_SOURCE_DIR) + "/prm/thick_cylinder_2d.prm";
+  const auto reference =
+    monitors<2>(input, "direct", "thick_cylinder_2d.csv", {});
+  const auto r = run_input<2>(input,
+                              "linear_solver_fallback",
+                              "thick_cylinder_2d.csv",
+                              {{"Newton/Linear solver", "gmres-amg"},
+                               {"Newton/Linear maximum iterations", "1"}});
+  EXPECT_EQ(r.summary.step_cuts, 0u);
+  ASSERT_FALSE(r.csv.rows.empty());
+  for (const auto &row : r.csv.rows)
+    {
+      EXPECT_GT(row[r.csv.column("newton_iterations")], 0.);
+      EXPECT_EQ(row[r.csv.column("linear_fallbacks")],
+                row[r.csv.column("newton_iterations")]);
+    }
+  const auto &u = r.summary.monitor_displacement;
+  ASSERT_EQ(u.size(), reference.size());
+  for (unsigned int k = 0; k < u.size(); ++k)
+    EXPECT_LE((u[k] - reference[k]).norm(), 1e-10 * reference[k].norm());
+
+  // without the fallback the first step fails at every time step down to
+  // the minimum
+  EXPECT_THROW(run_input<2>(input,
+                            "linear_solver_no_fallback",
+                            "thick_cylinder_2d.csv",
+                            {{"Newton/Linear solver", "gmres-amg"},
+                             {"Newton/Linear maximum iterations", "1"},
+                             {"Newton/Linear solver fallback", "none"}}),
+               std::exception);
+}
+
 int
   main(int argc, char **argv)
 {

@@ -44,10 +44,13 @@ namespace pfem
     double       residual_tolerance     = 1e-8;
     double       displacement_tolerance = 1e-8;
     std::string  linear_solver          = "direct";
-    double       linear_tolerance       = 1e-10;
+    double       linear_tolerance       = 1e-6;
     unsigned int linear_max_iterations  = 2000;
     /// AMG setup = every iteration (else once per step)
     bool amg_every_iteration = false;
+    /// Linear solver fallback = direct: a Krylov solve that does not
+    /// converge is done again by the direct solver
+    bool fallback_to_direct = true;
 
     static void
       declare_parameters(ParameterHandler &prm);

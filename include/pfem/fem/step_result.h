@@ -25,6 +25,9 @@ namespace pfem
     /// Iterations of the Krylov solver summed over the step's Newton
     /// iterations (cg-amg, gmres-amg; 0 for the direct solvers).
     unsigned int linear_iterations = 0;
+    /// Krylov solves of the step that did not converge and were done
+    /// again by the direct solver (Newton/Linear solver fallback).
+    unsigned int linear_fallbacks = 0;
     /// Per particle (zero for particles not in the mesh).
     std::vector<Tensor<1, dim>> delta_u, velocity, acceleration;
     /// Per active cell: state at t (interpolated) and at t + dt.
