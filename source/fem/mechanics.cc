@@ -1,4 +1,5 @@
 #include <pfem/core/input.h>
+#include <pfem/core/step_error.h>
 #include <pfem/fem/direct_solver.h>
 #include <pfem/fem/mechanics.h>
 #include <pfem/meshing/simplex_geometry.h>
@@ -550,7 +551,9 @@ namespace pfem
         Vector<double>     rhs;
         double             mass = 0., kinetic = 0., strain = 0., gravity = 0.;
         bool               ok = true;
-        std::string        why;
+        /// the failure is an UnrecoverableStepError
+        bool        fatal = false;
+        std::string why;
       };
       void
         compute_cell(const unsigned int c,
@@ -1198,6 +1201,7 @@ namespace pfem
       kinetic = strain = pe = mass = 0.;
       const unsigned int n_local   = dim * (dim + 1);
       bool               ok        = true;
+      bool               fatal     = false;
       std::string        local_why;
       // Cells in chunks: the element contributions of a chunk are
       // computed on the threads (Threads), then added in cell order on
@@ -1228,6 +1232,7 @@ namespace pfem
               if (!w.ok)
                 {
                   ok        = false;
+                  fatal     = w.fatal;
                   local_why = w.why;
                   break;
                 }
@@ -1280,6 +1285,8 @@ namespace pfem
         {
           why =
             local_why.empty() ? "an element failed on another rank" : local_why;
+          result.cut_cannot_help =
+            Utilities::MPI::max(fatal ? 1 : 0, comm) != 0;
           return false;
         }
       if (with_matrix)
@@ -1303,6 +1310,7 @@ namespace pfem
       const ElementGeometry<dim> &g       = s.geometry[c];
       const auto                 &dofs    = s.cell_dofs[c];
       w.ok                                = true;
+      w.fatal                             = false;
       cell.grad                           = g.grad;
       cell.volume                         = g.volume * thickness;
       cell.centroid                       = g.centroid;
@@ -1366,6 +1374,13 @@ namespace pfem
         {
           for (const auto &term : terms)
             term->add(cell, kind, out);
+        }
+      catch (const UnrecoverableStepError &e)
+        {
+          w.ok    = false;
+          w.fatal = true;
+          w.why   = e.what();
+          return;
         }
       catch (const std::exception &e)
         {

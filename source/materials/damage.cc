@@ -1,4 +1,5 @@
 // Isotropic damage laws (see damage.h for the equations).
+#include <pfem/core/step_error.h>
 #include <pfem/materials/damage.h>
 
 #include <deal.II/base/symmetric_tensor.h>
@@ -89,7 +90,8 @@ namespace pfem
                 << " m, so the crack band cannot dissipate G_f (the law "
                    "would snap back); refine the mesh or raise Fracture "
                    "energy";
-        throw std::runtime_error(message.str());
+        // the element sizes of this mesh do not change with the time step
+        throw UnrecoverableStepError(message.str());
       }
 
     const SymmetricTensor<2, dim> I = unit_symmetric_tensor<dim>();

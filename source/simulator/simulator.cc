@@ -197,6 +197,15 @@ namespace pfem
           return false;
         if (s.result.converged)
           break;
+        if (s.result.cut_cannot_help)
+          {
+            std::ostringstream why;
+            why << "step " << m.stepper.step() + 1
+                << " from t = " << m.stepper.time() << " s failed ("
+                << s.result.failure << ") with dt = " << s.dt
+                << " s; a smaller time step cannot help";
+            throw std::runtime_error(why.str());
+          }
         const double failed = s.dt;
         if (!m.stepper.cut(s.dt))
           {

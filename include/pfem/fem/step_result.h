@@ -20,7 +20,10 @@ namespace pfem
     std::string failure; ///< why not
     /// Newton stopped at a stop signal (MechanicsSolver::set_stop_check):
     /// not a failure, the step is to be abandoned, not cut.
-    bool         abandoned         = false;
+    bool abandoned = false;
+    /// The failure does not depend on the time step
+    /// (UnrecoverableStepError): the run stops instead of cutting it.
+    bool         cut_cannot_help   = false;
     unsigned int newton_iterations = 0;
     /// Iterations of the Krylov solver summed over the step's Newton
     /// iterations (cg-amg, gmres-amg; 0 for the direct solvers).
