@@ -982,13 +982,13 @@ namespace pfem
           {
             // Eqs. (23)/(25) with (27)-(29), by the law of the tool that
             // touches p
-            const unsigned int by = partner_tool[p];
-            const bool         of_q =
-              by > 0 && tools[by - 1].body == q &&
-              by - 1 - first_tool[q] < bodies[q].tool_laws.size();
+            // (tool_laws: none, or one per tool of q)
+            const unsigned int   by        = partner_tool[p];
+            const bool           by_q_tool = by > 0 && tools[by - 1].body == q;
             const VolumeLossLaw &law =
-              of_q ? *bodies[q].tool_laws[by - 1 - first_tool[q]] :
-                     *bodies[q].law;
+              by_q_tool && !bodies[q].tool_laws.empty() ?
+                *bodies[q].tool_laws[by - 1 - first_tool[q]] :
+                *bodies[q].law;
             const bool damage =
               ctx.model.materials[cloud.material[p]]->has_damage();
             const double dV =
@@ -1003,7 +1003,7 @@ namespace pfem
             excavation_force_path[b] += F_N * v_t * dt;
             excavated_step[b] += dV;
             excavated_physical[b] += law.physical_volume_loss(dV);
-            if (by > 0 && tools[by - 1].body == q)
+            if (by_q_tool)
               {
                 tools[by - 1].excavated_volume += dV;
                 tools[by - 1].excavation_force_path += F_N * v_t * dt;

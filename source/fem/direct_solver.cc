@@ -213,7 +213,7 @@ namespace pfem
     {
       const SuiteSparse_long n = static_cast<SuiteSparse_long>(ptr.size()) - 1;
       double                 info[UMFPACK_INFO];
-      if (new_pattern || symbolic == nullptr || lptr.size() != ptr.size())
+      if (new_pattern || symbolic == nullptr)
         {
           lptr.assign(ptr.begin(), ptr.end());
           lidx.assign(idx.begin(), idx.end());

@@ -197,26 +197,25 @@ namespace pfem
           return false;
         if (s.result.converged)
           break;
+        // the run stops: the failure, the time step it failed with, and
+        // why no smaller one is tried
+        const auto stop = [&](const std::string &reason) {
+          std::ostringstream why;
+          why << "step " << m.stepper.step() + 1
+              << " from t = " << m.stepper.time() << " s failed ("
+              << s.result.failure << ") with dt = " << s.dt << " s; " << reason;
+          throw std::runtime_error(why.str());
+        };
         if (s.result.cut_cannot_help)
-          {
-            std::ostringstream why;
-            why << "step " << m.stepper.step() + 1
-                << " from t = " << m.stepper.time() << " s failed ("
-                << s.result.failure << ") with dt = " << s.dt
-                << " s; a smaller time step cannot help";
-            throw std::runtime_error(why.str());
-          }
-        const double failed = s.dt;
+          stop("a smaller time step cannot help");
+        // (cut leaves dt as it is when it refuses)
         if (!m.stepper.cut(s.dt))
           {
-            std::ostringstream why;
-            why << "step " << m.stepper.step() + 1
-                << " from t = " << m.stepper.time() << " s failed ("
-                << s.result.failure << ") with dt = " << failed
-                << " s; half of it is below the minimum time step "
-                << m.stepper.minimum_time_step()
-                << " s (Time/Minimum time step)";
-            throw std::runtime_error(why.str());
+            std::ostringstream reason;
+            reason << "half of it is below the minimum time step "
+                   << m.stepper.minimum_time_step()
+                   << " s (Time/Minimum time step)";
+            stop(reason.str());
           }
         ++s.cuts;
         if (m.root)
