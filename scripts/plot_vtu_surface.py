@@ -61,6 +61,24 @@ def array(grid, name):
     return data
 
 
+def field_part(grid, spec):
+    """The point array of --field SPEC (NAME, NAME:mag or NAME:i) and the
+    function that takes one of its tuples to the value drawn: the
+    magnitude for NAME:mag and for a bare vector NAME, component i for
+    NAME:i. Refuses an unknown part or a component out of range."""
+    name, _, part = spec.partition(":")
+    field = array(grid, name)
+    ncomp = field.GetNumberOfComponents()
+    if part not in ("", "mag") and not part.isdigit():
+        sys.exit("--field %s: the part after ':' is 'mag' or a number" % spec)
+    if part.isdigit() and int(part) >= ncomp:
+        sys.exit("--field %s: %s has %d components" % (spec, name, ncomp))
+    if part == "mag" or (part == "" and ncomp > 1):
+        return field, lambda t: sum(c * c for c in t) ** 0.5
+    k = int(part) if part.isdigit() else 0
+    return field, lambda t: t[k]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("vtu")
@@ -80,14 +98,7 @@ def main():
     grid = read(args.vtu)
     body = array(grid, "body")
     surface = None if args.all else array(grid, "free_surface")
-    name, _, part = args.field.partition(":")
-    field = array(grid, name)
-    ncomp = field.GetNumberOfComponents()
-    if part not in ("", "mag") and not part.isdigit():
-        sys.exit("--field %s: the part after ':' is 'mag' or a number"
-                 % args.field)
-    if part.isdigit() and int(part) >= ncomp:
-        sys.exit("--field %s: %s has %d components" % (args.field, name, ncomp))
+    field, value_of = field_part(grid, args.field)
 
     axis = "xyz".index(args.view[1])
     sign = 1.0 if args.view[0] == "+" else -1.0
@@ -103,13 +114,7 @@ def main():
         if surface is not None and surface.GetTuple1(i) < 0.5:
             continue
         x = grid.GetPoint(i)
-        values = field.GetTuple(i)
-        if part == "mag" or (part == "" and ncomp > 1):
-            value = sum(c * c for c in values) ** 0.5
-        elif part.isdigit():
-            value = values[int(part)]
-        else:
-            value = values[0]
+        value = value_of(field.GetTuple(i))
         # depth towards the viewer: the viewer looks along sign * axis, so
         # the nearest points have the smallest sign * x[axis]
         points.append((-sign * x[axis], x[u_axis], x[v_axis], value))

@@ -43,13 +43,13 @@ endforeach()
 
 # The plot scripts, one test each: tests/scripts/test_<script>.py runs
 # scripts/<script>.py and says what it checks (plot_machine on a committed
-# CSV, plot_vtu_surface on a VTU the test writes with VTK). They need
-# python3-matplotlib and python3-vtk9 (scripts/pfem-setup installs them),
-# so Debian's own python3: a python3 earlier on the PATH may not see
-# Debian's modules.
+# CSV, plot_vtu_surface and plot_vtu_section on VTUs the tests write with
+# VTK). They need python3-matplotlib and python3-vtk9 (scripts/pfem-setup
+# installs them), so Debian's own python3: a python3 earlier on the PATH
+# may not see Debian's modules.
 find_program(PFEM_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(PFEM_DEBIAN_PYTHON3)
-  foreach(_script plot_machine plot_vtu_surface)
+  foreach(_script plot_machine plot_vtu_surface plot_vtu_section)
     add_test(NAME scripts/${_script}
       COMMAND ${PFEM_DEBIAN_PYTHON3}
         ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_${_script}.py
