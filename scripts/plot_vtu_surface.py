@@ -22,6 +22,10 @@ Options:
     --log           a logarithmic colour scale (values <= 0 drawn grey, at the
                     back): wear concentrates on few particles
     --all           every particle of the body, not only its surface
+    --xlim lo,hi    only the particles in this window of the picture's
+    --ylim lo,hi    horizontal / vertical axis (m), drawn larger: a zoom
+                    on a few tools of a large face (the count and range
+                    printed are of the window)
     --title TEXT    the title (default: file, body, field)
     -o FILE         the PNG (default surface.png)
 Reads the file with VTK's own reader (python3-vtk9) as ParaView does; needs
@@ -89,6 +93,8 @@ def main():
     parser.add_argument("--range")
     parser.add_argument("--log", action="store_true")
     parser.add_argument("--all", action="store_true")
+    parser.add_argument("--xlim")
+    parser.add_argument("--ylim")
     parser.add_argument("--title")
     parser.add_argument("-o", "--output", default="surface.png")
     args = parser.parse_args()
@@ -107,6 +113,19 @@ def main():
     if sign > 0:
         u_axis, v_axis = v_axis, u_axis
 
+    def window(text, option):
+        if text is None:
+            return -float("inf"), float("inf")
+        try:
+            lo, hi = (float(v) for v in text.split(","))
+        except ValueError:
+            sys.exit("%s %s: write lo,hi" % (option, text))
+        if not lo < hi:
+            sys.exit("%s %s: lo must be below hi" % (option, text))
+        return lo, hi
+
+    u_lim = window(args.xlim, "--xlim")
+    v_lim = window(args.ylim, "--ylim")
     points = []
     for i in range(grid.GetNumberOfPoints()):
         if int(round(body.GetTuple1(i))) + 1 != args.body:
@@ -114,13 +133,18 @@ def main():
         if surface is not None and surface.GetTuple1(i) < 0.5:
             continue
         x = grid.GetPoint(i)
+        if not (u_lim[0] <= x[u_axis] <= u_lim[1] and
+                v_lim[0] <= x[v_axis] <= v_lim[1]):
+            continue
         value = value_of(field.GetTuple(i))
         # depth towards the viewer: the viewer looks along sign * axis, so
         # the nearest points have the smallest sign * x[axis]
         points.append((-sign * x[axis], x[u_axis], x[v_axis], value))
     if not points:
-        sys.exit("no %sparticles of body %d in %s"
-                 % ("" if args.all else "surface ", args.body, args.vtu))
+        sys.exit("no %sparticles of body %d in %s%s"
+                 % ("" if args.all else "surface ", args.body, args.vtu,
+                    "" if args.xlim is None and args.ylim is None
+                    else " in the window"))
     points.sort()
     values = [p[3] for p in points]
     shown = [p for p in points if p[3] > 0.] if args.log else points
@@ -135,13 +159,15 @@ def main():
     norm = matplotlib.colors.LogNorm(lo, hi) if args.log else \
         matplotlib.colors.Normalize(lo, hi)
 
+    zoom = args.xlim is not None or args.ylim is not None
+    size = 16 if zoom else 4
     fig, ax = plt.subplots(figsize=(7, 6))
     if args.log:
         rest = [p for p in points if p[3] <= 0.]
-        ax.scatter([p[1] for p in rest], [p[2] for p in rest], s=4,
+        ax.scatter([p[1] for p in rest], [p[2] for p in rest], s=size,
                    color="0.8", linewidths=0)
     drawn = ax.scatter([p[1] for p in shown], [p[2] for p in shown],
-                       c=[p[3] for p in shown], s=4, cmap="viridis",
+                       c=[p[3] for p in shown], s=size, cmap="viridis",
                        norm=norm, linewidths=0)
     ax.set_aspect("equal")
     ax.set_xlabel("xyz"[u_axis] + " [m]")

@@ -10,9 +10,12 @@ wear_volume and a vector velocity. Checked:
 - --all draws its 6 particles (range 0 to 5e-06);
 - --log draws the same 4, the colour scale over the positive values;
 - velocity:mag is the magnitude (3-4-0: 5), velocity:1 a component;
+- --xlim 0.5,1.5 (seen along -x: the picture's horizontal axis is y)
+  keeps the 2 surface particles of body 2 at y = 1: 2e-06 to 3e-06;
 - the PNG is a PNG of 7 x 6 inches at 120 dpi: 840 x 720 pixels;
-- a missing field, a component out of range and a body without particles
-  are refused with a nonzero exit and a message.
+- a missing field, a component out of range, a body without particles,
+  an empty window and a reversed one are refused with a nonzero exit and
+  a message.
 Usage: test_plot_vtu_surface.py <source dir> <scratch dir>
 """
 import os
@@ -97,10 +100,14 @@ expect(["--body", "2", "--field", "velocity:mag", "--view=+y"],
 expect(["--body", "2", "--field", "velocity:1"],
        "4 particles, velocity:1 from 2 to 4")
 expect(["--body", "1"], "4 particles, wear_volume from 9e-06 to 9e-06")
+expect(["--body", "2", "--xlim", "0.5,1.5", "--ylim=-1,1"],
+       "2 particles, wear_volume from 2e-06 to 3e-06")
 
 for extra, message in ((["--field", "stress"], "no point field stress"),
                        (["--field", "velocity:3"], "has 3 components"),
-                       (["--body", "3"], "no surface particles of body 3")):
+                       (["--body", "3"], "no surface particles of body 3"),
+                       (["--body", "2", "--xlim", "5,6"], "in the window"),
+                       (["--xlim", "1,0"], "lo must be below hi")):
     r, _ = run(*extra)
     if r.returncode == 0 or message not in r.stderr:
         failed.append("%s: exit %d, '%s', expected '%s'"
