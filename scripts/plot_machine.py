@@ -93,7 +93,11 @@ def main():
         print("tools by wear: " + ", ".join("tool %d" % k for _, k in worn))
         axes[0].bar(range(len(worn)), [w for w, _ in worn], color="C3")
         axes[0].set_xticks(range(len(worn)))
-        axes[0].set_xticklabels([str(k) for _, k in worn], fontsize=8)
+        # many tools (the 3D roadheader's 50 picks): upright labels overlap
+        many = len(worn) > 20
+        axes[0].set_xticklabels([str(k) for _, k in worn],
+                                fontsize=6 if many else 8,
+                                rotation=90 if many else 0)
         axes[0].set_xlabel("tool, most worn first")
         axes[0].set_ylabel("worn volume at t = %g s" % t[-1])
         axes[0].grid(True, axis="y", lw=0.3)
