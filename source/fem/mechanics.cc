@@ -162,6 +162,24 @@ namespace pfem
                       "2000",
                       Patterns::Integer(1),
                       "Iterations of the iterative solver.");
+    prm.declare_entry("Maximum correction halvings",
+                      "4",
+                      Patterns::Integer(0),
+                      "A Newton correction that takes an element to det F "
+                      "<= 0 (an overshoot: the tangent of the iterate "
+                      "before it promised less) is halved and the iterate "
+                      "assembled again, at most this many times in a step; "
+                      "then the step fails and is retried with half the "
+                      "time step. The CSV counts them (newton_halvings). 0: "
+                      "the step fails at the first such correction.");
+    prm.declare_entry("Log iterations",
+                      "false",
+                      Patterns::Bool(),
+                      "true: each Newton iteration goes to the run's log "
+                      "(residual against its tolerance, the correction "
+                      "against the step's displacement, Krylov "
+                      "iterations, halvings), failed tries included: to "
+                      "see why a step does not converge.");
     prm.declare_entry("Linear solver fallback",
                       "direct",
                       Patterns::Selection("direct|none"),
@@ -186,6 +204,8 @@ namespace pfem
     linear_max_iterations  = prm.get_integer("Linear maximum iterations");
     amg_every_iteration    = prm.get("AMG setup") == "every iteration";
     fallback_to_direct     = prm.get("Linear solver fallback") == "direct";
+    max_halvings           = prm.get_integer("Maximum correction halvings");
+    log_iterations         = prm.get_bool("Log iterations");
     // 0 can never be reached in floating point: every step would be cut to
     // the minimum time step before the run gives up
     for (const auto &[entry, value] :
@@ -552,7 +572,9 @@ namespace pfem
         double             mass = 0., kinetic = 0., strain = 0., gravity = 0.;
         bool               ok = true;
         /// the failure is an UnrecoverableStepError
-        bool        fatal = false;
+        bool fatal = false;
+        /// the failure is an element at det F <= 0
+        bool        inverted = false;
         std::string why;
       };
       void
@@ -668,6 +690,12 @@ namespace pfem
       unsigned int              contact_changes = 0;
       double                    contact_energy  = 0.;
       double                    correction      = 0.;
+      /// the last Newton correction (free DoFs), halved when its iterate
+      /// inverts an element
+      Vector<double> last_delta;
+      /// the last assembly failed at an element with det F <= 0 (on any
+      /// rank)
+      bool inverted = false;
       /// Sum of the squares of the element force contributions to the free
       /// DoFs at the last assembly (this rank's): their magnitude before
       /// they cancel in the assembled residual.
@@ -1193,6 +1221,7 @@ namespace pfem
       StepSystem<dim>::assemble(const bool with_matrix, std::string &why)
     {
       ScopedPhase phase(result.timings.build);
+      inverted = false;
       if (with_matrix)
         s.matrix = 0.;
       s.rhs         = 0.;
@@ -1202,6 +1231,7 @@ namespace pfem
       const unsigned int n_local   = dim * (dim + 1);
       bool               ok        = true;
       bool               fatal     = false;
+      bool               flipped   = false;
       std::string        local_why;
       // Cells in chunks: the element contributions of a chunk are
       // computed on the threads (Threads), then added in cell order on
@@ -1233,6 +1263,7 @@ namespace pfem
                 {
                   ok        = false;
                   fatal     = w.fatal;
+                  flipped   = w.inverted;
                   local_why = w.why;
                   break;
                 }
@@ -1287,6 +1318,7 @@ namespace pfem
             local_why.empty() ? "an element failed on another rank" : local_why;
           result.cut_cannot_help =
             Utilities::MPI::max(fatal ? 1 : 0, comm) != 0;
+          inverted = Utilities::MPI::max(flipped ? 1 : 0, comm) != 0;
           return false;
         }
       if (with_matrix)
@@ -1311,6 +1343,7 @@ namespace pfem
       const auto                 &dofs    = s.cell_dofs[c];
       w.ok                                = true;
       w.fatal                             = false;
+      w.inverted                          = false;
       cell.grad                           = g.grad;
       cell.volume                         = g.volume * thickness;
       cell.centroid                       = g.centroid;
@@ -1362,8 +1395,9 @@ namespace pfem
           for (unsigned int d = 0; d < dim; ++d)
             where << (d > 0 ? ", " : "") << g.centroid[d];
           where << ")";
-          w.ok  = false;
-          w.why = where.str();
+          w.ok       = false;
+          w.inverted = true;
+          w.why      = where.str();
           return;
         }
       out.residual.assign(n_local, 0.);
@@ -1541,6 +1575,7 @@ namespace pfem
       use_lifting = false;
       correction  = delta.l2_norm();
       du += delta;
+      last_delta.swap(delta);
     }
 
     template <int dim>
@@ -1562,6 +1597,12 @@ namespace pfem
       double       reference = 0., floor = 0.;
       bool         converged = false;
       unsigned int it        = 0;
+      unsigned int halvings  = 0;
+      auto         log       = [&](const std::string &line) {
+        if (newton.log_iterations && !kind.initial)
+          result.newton_log.push_back("  newton " + std::to_string(it) + ": " +
+                                      line);
+      };
       for (; it <= newton.max_iterations; ++it)
         {
           if (!kind.initial && stop_check && stop_check())
@@ -1571,7 +1612,28 @@ namespace pfem
               break;
             }
           if (!assemble(/*with_matrix=*/true, why))
-            break;
+            {
+              // An overshoot: the correction took an element through det
+              // F = 0. Halve it (the free DoFs: the prescribed motion stays)
+              // and assemble the iterate again.
+              if (inverted && it > 0 && halvings < newton.max_halvings)
+                {
+                  for (types::global_dof_index i = 0; i < n_dofs; ++i)
+                    if (!s.prescribed[i])
+                      {
+                        last_delta[i] *= 0.5;
+                        du[i] -= last_delta[i];
+                      }
+                  correction *= 0.5;
+                  ++halvings;
+                  ++result.newton_halvings;
+                  log(why + "; the correction halved");
+                  --it; // the same iteration, at the halved iterate
+                  continue;
+                }
+              log(why);
+              break;
+            }
           const double residual = s.rhs.l2_norm();
           if (!std::isfinite(residual))
             {
@@ -1581,6 +1643,45 @@ namespace pfem
           if (it == 0)
             reference = std::max(residual, external_norm);
           const double tol = newton.residual_tolerance * reference;
+          if (newton.log_iterations)
+            {
+              std::ostringstream line;
+              line << std::setprecision(3) << "residual " << residual
+                   << " (tolerance " << tol << ")";
+              if (it > 0)
+                line << ", last correction "
+                     << correction / std::max(du.l2_norm(), 1e-300)
+                     << " of the step's displacement";
+              line << ", " << contact_changes << " contact changes, "
+                   << result.linear_iterations << " Krylov iterations so far";
+              // where the residual is largest (this rank's particles)
+              double       largest = 0.;
+              unsigned int where   = numbers::invalid_unsigned_int;
+              for (unsigned int p = 0; p < cloud.size(); ++p)
+                {
+                  const auto dof = space.particle_dofs[p][0];
+                  if (dof == numbers::invalid_dof_index)
+                    continue;
+                  double r2 = 0.;
+                  for (unsigned int d = 0; d < dim; ++d)
+                    {
+                      const auto i = space.particle_dofs[p][d];
+                      if (space.locally_owned_dofs.is_element(i) &&
+                          !s.prescribed[i])
+                        r2 += s.rhs[i] * s.rhs[i];
+                    }
+                  if (r2 > largest)
+                    {
+                      largest = r2;
+                      where   = p;
+                    }
+                }
+              if (where != numbers::invalid_unsigned_int)
+                line << "; largest at a particle of body "
+                     << cloud.body[where] + 1 << " at " << cloud.position[where]
+                     << ": " << std::sqrt(largest) << " N";
+              log(line.str());
+            }
           // The residual cannot fall below the round-off of summing the
           // element forces: about eps times their magnitude (times a
           // margin for the sum over the elements of a node and the linear

@@ -193,6 +193,10 @@ namespace pfem
                                m.contact_parameters.active_set_iterations);
         s.timings.build += s.result.timings.build;
         s.timings.solve += s.result.timings.solve;
+        if (m.root)
+          for (const auto &line : s.result.newton_log)
+            m.out << "step " << m.stepper.step() + 1 << " (dt = " << s.dt
+                  << " s)" << line << '\n';
         if (s.result.abandoned)
           return false;
         if (s.result.converged)
@@ -228,6 +232,11 @@ namespace pfem
             << "solver did not converge in " << s.result.linear_fallbacks
             << " of the step's Newton iterations; the direct solver solved "
                "those systems (Newton/Linear solver fallback)\n";
+    if (s.result.newton_halvings > 0 && m.root)
+      m.out << "step " << m.stepper.step() + 1 << ": "
+            << s.result.newton_halvings
+            << " Newton corrections halved: their iterate inverted an "
+               "element (Newton/Maximum correction halvings)\n";
     if (s.result.active_set_unstable && m.root)
       m.out << "step " << m.stepper.step() + 1
             << ": the contact active set still changed in "
@@ -309,6 +318,7 @@ namespace pfem
     row.add("newton_iterations", s.result.newton_iterations);
     row.add("linear_iterations", s.result.linear_iterations);
     row.add("linear_fallbacks", s.result.linear_fallbacks);
+    row.add("newton_halvings", s.result.newton_halvings);
     row.add("step_cuts", s.cuts);
     row.add("particles", cloud.size());
     row.add("elements", s.topology.cells.size());

@@ -51,6 +51,12 @@ namespace pfem
     /// Linear solver fallback = direct: a Krylov solve that does not
     /// converge is done again by the direct solver
     bool fallback_to_direct = true;
+    /// Maximum correction halvings: a Newton correction whose iterate
+    /// inverts an element is halved, at most this many times in a step
+    unsigned int max_halvings = 4;
+    /// Log iterations = true: each Newton iteration's residual, correction
+    /// and Krylov iterations go to the run's log (StepResult::newton_log)
+    bool log_iterations = false;
 
     static void
       declare_parameters(ParameterHandler &prm);

@@ -31,6 +31,12 @@ namespace pfem
     /// Krylov solves of the step that did not converge and were done
     /// again by the direct solver (Newton/Linear solver fallback).
     unsigned int linear_fallbacks = 0;
+    /// Newton corrections halved because the iterate inverted an element
+    /// (Newton/Maximum correction halvings).
+    unsigned int newton_halvings = 0;
+    /// With Newton/Log iterations: one line per Newton iteration of the
+    /// step (of a failed try too), for the run's log.
+    std::vector<std::string> newton_log;
     /// Per particle (zero for particles not in the mesh).
     std::vector<Tensor<1, dim>> delta_u, velocity, acceleration;
     /// Per active cell: state at t (interpolated) and at t + dt.
