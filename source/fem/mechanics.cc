@@ -1628,6 +1628,7 @@ namespace pfem
                   ++halvings;
                   ++result.newton_halvings;
                   log(why + "; the correction halved");
+                  why.clear();
                   --it; // the same iteration, at the halved iterate
                   continue;
                 }
