@@ -13,9 +13,10 @@
 // 1. The centre (Table 2's "roadheader center") is the core of the drum, a
 // material region of the input, and the picks are told apart by regions of
 // the input (their tips), not by groups: a fused volume has one group.
-// Parameters (Body/Geometry parameters): n, nf, h (mesh size), z0.
+// Parameters (Body/Geometry parameters): n, nf, h (mesh size), z0, rt (the
+// radius of the picks' flat tips).
 SetFactory("OpenCASCADE");
-DefineConstant[ n = 42, nf = 8, h = 0.04, z0 = 0.14, turns = 2.5 ];
+DefineConstant[ n = 42, nf = 8, h = 0.04, z0 = 0.14, turns = 2.5, rt = 0.015 ];
 R  = 0.35;
 L  = 0.6;
 rb = 0.035;
@@ -31,7 +32,7 @@ For k In {0 : n - 1}
   c  = newv;
   // a cone from inside the drum (0.02 m deep) out to its tip
   Cone(c) = {(R - 0.02) * Cos(th), (R - 0.02) * Sin(th), zc,
-             (hp + 0.02) * Cos(th), (hp + 0.02) * Sin(th), 0, rb, 0.015};
+             (hp + 0.02) * Cos(th), (hp + 0.02) * Sin(th), 0, rb, rt};
   picks[] += {c};
 EndFor
 For k In {0 : nf - 1}
@@ -40,7 +41,7 @@ For k In {0 : nf - 1}
   c  = newv;
   // from 0.02 m inside the drum's front out to the tip, along -z
   Cone(c) = {rf * Cos(th), rf * Sin(th), z0 + 0.02,
-             0, 0, -(hp + 0.02), rb, 0.015};
+             0, 0, -(hp + 0.02), rb, rt};
   picks[] += {c};
 EndFor
 head[] = BooleanUnion{ Volume{drum}; Delete; }{ Volume{picks[]}; Delete; };
