@@ -173,8 +173,9 @@ def main():
             mesh.set_mask([min(values[i] for i in t) <= 0. for t in triangles])
         filled = ax.tricontourf(mesh, shown, levels=levels, norm=norm,
                                 cmap="viridis", extend="neither")
-        ax.tricontour(mesh, shown, levels=levels, colors="k",
-                      linewidths=0.4)
+        if max(shown) > min(shown):  # a constant field has no lines
+            ax.tricontour(mesh, shown, levels=levels, colors="k",
+                          linewidths=0.4)
         ax.set_aspect("equal")
         ax.set_xlabel(u_name + " [m]")
         ax.set_ylabel(v_name + " [m]")

@@ -16,9 +16,10 @@ Usage: test_plot_machine.py <source dir> <scratch dir>
 """
 import csv
 import os
-import struct
 import subprocess
 import sys
+
+from script_check import png_size
 
 source, scratch = sys.argv[1], sys.argv[2]
 script = os.path.join(source, "scripts", "plot_machine.py")
@@ -26,14 +27,6 @@ data = os.path.join(source, "tests", "data", "plot_machine_disc_cutter.csv")
 os.makedirs(scratch, exist_ok=True)
 prefix = os.path.join(scratch, "disc")
 failed = []
-
-
-def png_size(path):
-    with open(path, "rb") as f:
-        head = f.read(24)
-    if head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
-        return None
-    return struct.unpack(">II", head[16:24])
 
 
 for suffix in ("_machine.png", "_tools.png", "_ground.png"):

@@ -21,18 +21,14 @@ Body 2): the first at the origin, the second at x = 2. PointData
   exit and a message.
 Usage: test_plot_vtu_section.py <source dir> <scratch dir>
 """
-import os
-import struct
-import subprocess
 import sys
 
 import vtk
 
-source, scratch = sys.argv[1], sys.argv[2]
-script = os.path.join(source, "scripts", "plot_vtu_section.py")
-os.makedirs(scratch, exist_ok=True)
-vtu = os.path.join(scratch, "two_cubes.vtu")
-failed = []
+from script_check import ScriptCheck, write_vtu
+
+check = ScriptCheck(sys.argv, "plot_vtu_section.py", "section.png")
+vtu = check.path("two_cubes.vtu")
 
 corners = [(i & 1, (i >> 1) & 1, (i >> 2) & 1) for i in range(8)]
 # the 6 tetrahedra of a cube about its diagonal 0-7 (Kuhn)
@@ -62,63 +58,33 @@ for b in (0, 1):
 for a in arrays.values():
     grid.GetPointData().AddArray(a)
 grid.GetCellData().AddArray(cell_body)
-writer = vtk.vtkXMLUnstructuredGridWriter()
-writer.SetFileName(vtu)
-writer.SetDataModeToAscii()
-writer.SetInputData(grid)
-writer.Write()
+write_vtu(grid, vtu)
 
 
-def run(files, *extra):
-    png = os.path.join(scratch, "section.png")
-    if os.path.exists(png):
-        os.remove(png)
-    r = subprocess.run([sys.executable, script] + files + ["-o", png] +
-                       list(extra), capture_output=True, text=True)
-    return r, png
+check.expect([vtu, "--body", "2", "--plane", "z=0.5", "--field", "pressure"],
+             "9 points on the section z = 0.5 of body 2, pressure from 4.5 to "
+             "9.5")
+check.expect([vtu, "--body", "1", "--plane", "z=0.5", "--field", "pressure"],
+             "9 points on the section z = 0.5 of body 1, pressure from 0.5 to "
+             "5.5")
+check.expect([vtu, "--body", "2", "--plane", "x=2.25", "--field", "pressure"],
+             "pressure from 4.5 to 8.5")
+check.expect([vtu, "--body", "2", "--plane", "y=0.5"],
+             "acceleration:mag from 5 to 5")
+check.expect([vtu, "--body", "2", "--plane", "y=0.5", "--field",
+              "acceleration:1"], "acceleration:1 from 4 to 4")
+check.expect([vtu, "--body", "2", "--plane", "z=0.5", "--field", "pressure",
+              "--log"], "pressure from 4.5 to 9.5")
+check.expect([vtu, vtu, "--body", "2", "--plane", "z=0.5", "--field",
+              "pressure", "--titles", "a,b"], "wrote")
+check.png_is(1100, 450)
 
-
-def expect(extra, text, files=None):
-    r, png = run(files or [vtu], *extra)
-    if r.returncode != 0 or text not in r.stdout:
-        failed.append("%s: exit %d, '%s', expected '%s'"
-                      % (" ".join(extra), r.returncode,
-                         (r.stdout + r.stderr).strip(), text))
-    return png
-
-
-expect(["--body", "2", "--plane", "z=0.5", "--field", "pressure"],
-       "9 points on the section z = 0.5 of body 2, pressure from 4.5 to 9.5")
-expect(["--body", "1", "--plane", "z=0.5", "--field", "pressure"],
-       "9 points on the section z = 0.5 of body 1, pressure from 0.5 to 5.5")
-expect(["--body", "2", "--plane", "x=2.25", "--field", "pressure"],
-       "pressure from 4.5 to 8.5")
-expect(["--body", "2", "--plane", "y=0.5"], "acceleration:mag from 5 to 5")
-expect(["--body", "2", "--plane", "y=0.5", "--field", "acceleration:1"],
-       "acceleration:1 from 4 to 4")
-expect(["--body", "2", "--plane", "z=0.5", "--field", "pressure", "--log"],
-       "pressure from 4.5 to 9.5")
-png = expect(["--body", "2", "--plane", "z=0.5", "--field", "pressure",
-              "--titles", "a,b"], "wrote", files=[vtu, vtu])
-with open(png, "rb") as f:
-    head = f.read(24)
-if head[:8] != b"\x89PNG\r\n\x1a\n" or \
-        struct.unpack(">II", head[16:24]) != (1100, 450):
-    failed.append("the PNG is not 1100 x 450 pixels")
-
-for extra, message in (
+for args, message in (
         (["--body", "2", "--plane", "z=5"], "does not cut body 2"),
         (["--plane", "w=1"], "write x=V, y=V or z=V"),
         (["--plane", "x=a"], "a is not a number"),
         (["--field", "stress"], "no point field stress"),
         (["--body", "3"], "no cells of body 3"),
         (["--titles", "a,b"], "2 titles for 1 files")):
-    r, png = run([vtu], *extra)
-    if r.returncode == 0 or message not in r.stderr or os.path.exists(png):
-        failed.append("%s: exit %d, '%s', expected '%s' and no PNG"
-                      % (" ".join(extra), r.returncode, r.stderr.strip(),
-                         message))
-
-for f in failed:
-    print("FAILED: " + f)
-sys.exit(1 if failed else 0)
+    check.refuse([vtu] + args, message)
+check.finish()

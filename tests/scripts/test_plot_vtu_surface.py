@@ -18,18 +18,14 @@ wear_volume and a vector velocity. Checked:
   a message.
 Usage: test_plot_vtu_surface.py <source dir> <scratch dir>
 """
-import os
-import struct
-import subprocess
 import sys
 
 import vtk
 
-source, scratch = sys.argv[1], sys.argv[2]
-script = os.path.join(source, "scripts", "plot_vtu_surface.py")
-os.makedirs(scratch, exist_ok=True)
-vtu = os.path.join(scratch, "two_bodies.vtu")
-failed = []
+from script_check import ScriptCheck, write_vtu
+
+check = ScriptCheck(sys.argv, "plot_vtu_surface.py", "surface.png")
+vtu = check.path("two_bodies.vtu")
 
 # body 0: 6 particles; body 1: 6 particles, 4 of them on the surface
 rows = [  # x, y, z, body, surface, wear, velocity
@@ -60,60 +56,29 @@ for i in range(len(rows)):
     grid.InsertNextCell(vtk.VTK_VERTEX, 1, [i])
 for a in arrays.values():
     grid.GetPointData().AddArray(a)
-writer = vtk.vtkXMLUnstructuredGridWriter()
-writer.SetFileName(vtu)
-writer.SetDataModeToAscii()
-writer.SetInputData(grid)
-writer.Write()
+write_vtu(grid, vtu)
 
 
-def run(*extra):
-    png = os.path.join(scratch, "surface.png")
-    if os.path.exists(png):
-        os.remove(png)
-    r = subprocess.run([sys.executable, script, vtu, "-o", png] + list(extra),
-                       capture_output=True, text=True)
-    return r, png
-
-
-def expect(extra, text):
-    r, png = run(*extra)
-    if r.returncode != 0 or text not in r.stdout:
-        failed.append("%s: exit %d, '%s', expected '%s'"
-                      % (" ".join(extra), r.returncode,
-                         (r.stdout + r.stderr).strip(), text))
-    return png
-
-
-png = expect(["--body", "2", "--field", "wear_volume", "--view=-x"],
+check.expect([vtu, "--body", "2", "--field", "wear_volume", "--view=-x"],
              "4 particles, wear_volume from 0 to 3e-06")
-with open(png, "rb") as f:
-    head = f.read(24)
-if head[:8] != b"\x89PNG\r\n\x1a\n" or \
-        struct.unpack(">II", head[16:24]) != (840, 720):
-    failed.append("the PNG is not 840 x 720 pixels")
-expect(["--body", "2", "--all"], "6 particles, wear_volume from 0 to 5e-06")
-expect(["--body", "2", "--log", "--view=+z"],
-       "4 particles, wear_volume from 0 to 3e-06")
-expect(["--body", "2", "--field", "velocity:mag", "--view=+y"],
-       "4 particles, velocity:mag from 2 to 5")
-expect(["--body", "2", "--field", "velocity:1"],
-       "4 particles, velocity:1 from 2 to 4")
-expect(["--body", "1"], "4 particles, wear_volume from 9e-06 to 9e-06")
-expect(["--body", "2", "--xlim", "0.5,1.5", "--ylim=-1,1"],
-       "2 particles, wear_volume from 2e-06 to 3e-06")
+check.png_is(840, 720)
+for args, text in (
+        (["--body", "2", "--all"], "6 particles, wear_volume from 0 to 5e-06"),
+        (["--body", "2", "--log", "--view=+z"],
+         "4 particles, wear_volume from 0 to 3e-06"),
+        (["--body", "2", "--field", "velocity:mag", "--view=+y"],
+         "4 particles, velocity:mag from 2 to 5"),
+        (["--body", "2", "--field", "velocity:1"],
+         "4 particles, velocity:1 from 2 to 4"),
+        (["--body", "1"], "4 particles, wear_volume from 9e-06 to 9e-06"),
+        (["--body", "2", "--xlim", "0.5,1.5", "--ylim=-1,1"],
+         "2 particles, wear_volume from 2e-06 to 3e-06")):
+    check.expect([vtu] + args, text)
 
-for extra, message in ((["--field", "stress"], "no point field stress"),
-                       (["--field", "velocity:3"], "has 3 components"),
-                       (["--body", "3"], "no surface particles of body 3"),
-                       (["--body", "2", "--xlim", "5,6"], "in the window"),
-                       (["--xlim", "1,0"], "lo must be below hi")):
-    r, _ = run(*extra)
-    if r.returncode == 0 or message not in r.stderr:
-        failed.append("%s: exit %d, '%s', expected '%s'"
-                      % (" ".join(extra), r.returncode, r.stderr.strip(),
-                         message))
-
-for f in failed:
-    print("FAILED: " + f)
-sys.exit(1 if failed else 0)
+for args, message in ((["--field", "stress"], "no point field stress"),
+                      (["--field", "velocity:3"], "has 3 components"),
+                      (["--body", "3"], "no surface particles of body 3"),
+                      (["--body", "2", "--xlim", "5,6"], "in the window"),
+                      (["--xlim", "1,0"], "lo must be below hi")):
+    check.refuse([vtu] + args, message)
+check.finish()
