@@ -45,14 +45,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.tri  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_vtu_surface import array, field_part, read, vtk  # noqa: E402
+from plot_vtu_surface import field_part, read, vtk  # noqa: E402
 
 
 def section(path, body, axis, value, spec):
     """The triangles of body `body` (numbered from 1) cut by the plane
     x[axis] = value: (u, v, values, triangles) in the plane's coordinates."""
     grid = read(path)
-    array(grid, "body")
     field_part(grid, spec)  # refuse a bad field before cutting
     if grid.GetCellData().GetArray("body") is None:
         sys.exit("no cell field body in " + path)

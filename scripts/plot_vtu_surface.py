@@ -124,6 +124,7 @@ def main():
             sys.exit("%s %s: lo must be below hi" % (option, text))
         return lo, hi
 
+    zoom = args.xlim is not None or args.ylim is not None
     u_lim = window(args.xlim, "--xlim")
     v_lim = window(args.ylim, "--ylim")
     points = []
@@ -143,8 +144,7 @@ def main():
     if not points:
         sys.exit("no %sparticles of body %d in %s%s"
                  % ("" if args.all else "surface ", args.body, args.vtu,
-                    "" if args.xlim is None and args.ylim is None
-                    else " in the window"))
+                    " in the window" if zoom else ""))
     points.sort()
     values = [p[3] for p in points]
     shown = [p for p in points if p[3] > 0.] if args.log else points
@@ -159,7 +159,6 @@ def main():
     norm = matplotlib.colors.LogNorm(lo, hi) if args.log else \
         matplotlib.colors.Normalize(lo, hi)
 
-    zoom = args.xlim is not None or args.ylim is not None
     size = 16 if zoom else 4
     fig, ax = plt.subplots(figsize=(7, 6))
     if args.log:

@@ -602,6 +602,11 @@ namespace pfem
     private:
       bool
         assemble(const bool with_matrix, std::string &why);
+      /// Newton/Log iterations: where the last assembly's residual is
+      /// largest on this rank's free DoFs ("; largest at a particle of
+      /// body B at x: R N"; empty when no particle has a free DoF)
+      std::string
+        largest_residual() const;
       void
         assemble_contact(const bool with_matrix);
       void
@@ -1327,6 +1332,35 @@ namespace pfem
       return true;
     }
 
+    template <int dim>
+    std::string
+      StepSystem<dim>::largest_residual() const
+    {
+      double       largest = 0.;
+      unsigned int where   = numbers::invalid_unsigned_int;
+      for (unsigned int p = 0; p < cloud.size(); ++p)
+        {
+          if (space.particle_dofs[p][0] == numbers::invalid_dof_index)
+            continue;
+          double r2 = 0.;
+          for (const auto i : space.particle_dofs[p])
+            if (space.locally_owned_dofs.is_element(i) && !s.prescribed[i])
+              r2 += s.rhs[i] * s.rhs[i];
+          if (r2 > largest)
+            {
+              largest = r2;
+              where   = p;
+            }
+        }
+      if (where == numbers::invalid_unsigned_int)
+        return "";
+      std::ostringstream text;
+      text << std::setprecision(3) << "; largest at a particle of body "
+           << cloud.body[where] + 1 << " at " << cloud.position[where] << ": "
+           << std::sqrt(largest) << " N";
+      return text.str();
+    }
+
     /// The contributions of owned cell c at the iterate (on a thread):
     /// rhs = -residual, the matrix, the energies, the new state.
     template <int dim>
@@ -1624,7 +1658,7 @@ namespace pfem
                         last_delta[i] *= 0.5;
                         du[i] -= last_delta[i];
                       }
-                  correction *= 0.5;
+                  correction = last_delta.l2_norm();
                   ++halvings;
                   ++result.newton_halvings;
                   log(why + "; the correction halved");
@@ -1655,32 +1689,7 @@ namespace pfem
                      << " of the step's displacement";
               line << ", " << contact_changes << " contact changes, "
                    << result.linear_iterations << " Krylov iterations so far";
-              // where the residual is largest (this rank's particles)
-              double       largest = 0.;
-              unsigned int where   = numbers::invalid_unsigned_int;
-              for (unsigned int p = 0; p < cloud.size(); ++p)
-                {
-                  const auto dof = space.particle_dofs[p][0];
-                  if (dof == numbers::invalid_dof_index)
-                    continue;
-                  double r2 = 0.;
-                  for (unsigned int d = 0; d < dim; ++d)
-                    {
-                      const auto i = space.particle_dofs[p][d];
-                      if (space.locally_owned_dofs.is_element(i) &&
-                          !s.prescribed[i])
-                        r2 += s.rhs[i] * s.rhs[i];
-                    }
-                  if (r2 > largest)
-                    {
-                      largest = r2;
-                      where   = p;
-                    }
-                }
-              if (where != numbers::invalid_unsigned_int)
-                line << "; largest at a particle of body "
-                     << cloud.body[where] + 1 << " at " << cloud.position[where]
-                     << ": " << std::sqrt(largest) << " N";
+              line << largest_residual();
               log(line.str());
             }
           // The residual cannot fall below the round-off of summing the
