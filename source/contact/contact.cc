@@ -1,6 +1,7 @@
 // Contact (§3): detection, the CCM law with Coulomb friction, results.
 // The formulation is summarised in include/pfem/contact/contact.h.
 #include <pfem/contact/contact.h>
+#include <pfem/contact/simplex_distance.h>
 #include <pfem/core/input.h>
 #include <pfem/meshing/simplex_geometry.h>
 
@@ -257,6 +258,25 @@ namespace pfem
       return norm > 0. ? n / norm : Tensor<1, dim>();
     }
 
+    /// Unit right-hand normal of a free-surface facet (MeshTopology::
+    /// boundary_faces: out of its body); zero when degenerate.
+    template <int dim>
+    Tensor<1, dim>
+      face_normal(const std::vector<Point<dim>> &f)
+    {
+      Tensor<1, dim> n;
+      if constexpr (dim == 2)
+        {
+          const Tensor<1, 2> e = f[1] - f[0];
+          n[0]                 = e[1];
+          n[1]                 = -e[0];
+        }
+      else
+        n = cross_product_3d(f[1] - f[0], f[2] - f[0]);
+      const double norm = n.norm();
+      return norm > 0. ? n / norm : Tensor<1, dim>();
+    }
+
     /// The volumetric Hencky energy of Eq. (11) and its derivatives,
     /// psi = K/2 (ln J)^2 for J < 1, zero above. Below J_min the stress
     /// continues linearly (a closed or crossed gap must still push back
@@ -368,6 +388,73 @@ namespace pfem
                                 std::make_pair(std::min(i, j), std::max(i, j)));
     };
 
+    // For the gap of a node beside a facet (form): the free-surface facets
+    // at each particle and each particle's neighbours in other bodies
+    // across the interface elements (both CSR), and the node's signed
+    // distance from the surface of body A around it, computed once per
+    // node.
+    const unsigned int        n_particles = cloud.size();
+    std::vector<unsigned int> faces_at_start(n_particles + 1, 0), faces_at;
+    for (const auto &face : topology.boundary_faces)
+      for (const unsigned int q : face)
+        ++faces_at_start[q + 1];
+    for (unsigned int p = 0; p < n_particles; ++p)
+      faces_at_start[p + 1] += faces_at_start[p];
+    faces_at.resize(faces_at_start.back());
+    {
+      std::vector<unsigned int> fill(faces_at_start.begin(),
+                                     faces_at_start.end() - 1);
+      for (unsigned int f = 0; f < topology.boundary_faces.size(); ++f)
+        for (const unsigned int q : topology.boundary_faces[f])
+          faces_at[fill[q]++] = f;
+    }
+    std::vector<std::vector<unsigned int>> across;
+    std::vector<double>                    surface_gap_of;
+    std::vector<unsigned int>              surface_gap_body;
+    auto surface_gap = [&](const unsigned int p, const unsigned int body_a) {
+      if (across.empty())
+        {
+          across.resize(n_particles);
+          for (const auto &c : topology.interface_cells)
+            for (const unsigned int a : c)
+              for (const unsigned int b : c)
+                if (cloud.body[a] != cloud.body[b])
+                  across[a].push_back(b);
+          for (auto &v : across)
+            {
+              std::sort(v.begin(), v.end());
+              v.erase(std::unique(v.begin(), v.end()), v.end());
+            }
+          surface_gap_of.assign(n_particles, 0.);
+          surface_gap_body.assign(n_particles, numbers::invalid_unsigned_int);
+        }
+      if (surface_gap_body[p] == body_a)
+        return surface_gap_of[p];
+      const Point<dim>       &y       = cloud.position[p];
+      double                  surface = -std::numeric_limits<double>::max();
+      bool                    found   = false;
+      std::vector<Point<dim>> fx(dim);
+      for (const unsigned int q : across[p])
+        if (cloud.body[q] == body_a)
+          for (unsigned int f = faces_at_start[q]; f < faces_at_start[q + 1];
+               ++f)
+            {
+              const auto &face = topology.boundary_faces[faces_at[f]];
+              for (unsigned int k = 0; k < dim; ++k)
+                fx[k] = cloud.position[face[k]];
+              double       distance = simplex::hull_distance<dim>({y}, fx);
+              const double height   = (y - fx[0]) * face_normal<dim>(fx);
+              if (height < 0. && distance <= -height * (1. + 1e-9))
+                distance = height; // behind the facet, over it
+              if (!found || distance < surface)
+                surface = distance;
+              found = true;
+            }
+      surface_gap_of[p]   = surface;
+      surface_gap_body[p] = body_a;
+      return surface;
+    };
+
     // Forms the element from a cell whose nodes are split into sides;
     // false when it fails the gap tests.
     auto form = [&](const std::array<unsigned int, dim + 1> &cell,
@@ -438,7 +525,36 @@ namespace pfem
           d += n * grad[k];
       if (!(std::abs(d) * h > 1e-8))
         return false;
-      const double g0 = 1. / d;
+      // The gap along n: the height of side B over the plane of side A.
+      // For a node over a facet (3 + 1, 2D 2 + 1) whose foot lies outside
+      // the facet, that height may not be the node's distance from body A:
+      // a pick's tip in its groove beside the untouched face, level with
+      // the face's plane, is not in contact with the face, though its
+      // height over the plane is zero. There the gap is the node's signed
+      // distance from A's surface around the facet (the free-surface
+      // facets at the facet's nodes), when that is larger. Where A's
+      // surface is plane under the node (two non-matching flat blocks) the
+      // two are the same and the elements tile the gap exactly.
+      const double g_normal = 1. / d;
+      double       g0       = g_normal;
+      if (n_b == 1 && !self)
+        {
+          unsigned int b_node = 0;
+          for (unsigned int k = 0; k <= dim; ++k)
+            if (side_b[k])
+              b_node = k;
+          bool foot_inside = true;
+          for (unsigned int k = 0; k <= dim; ++k)
+            if (!side_b[k])
+              foot_inside = foot_inside && g_normal * (n * grad[k]) <= 1e-12;
+          if (!foot_inside)
+            g0 = std::max(g0,
+                          surface_gap(cell[b_node],
+                                      cloud.body[cell[0]] ==
+                                          cloud.body[cell[b_node]] ?
+                                        cloud.body[cell[1]] :
+                                        cloud.body[cell[0]]));
+        }
       if (!(g0 < parameters.detection_distance * h) || g0 < -0.5 * h)
         return false;
 
@@ -459,7 +575,7 @@ namespace pfem
       // contact zone).
       for (unsigned int k = 0; k <= dim; ++k)
         {
-          e.share[k]          = g0 * (n * grad[k]);
+          e.share[k]          = g_normal * (n * grad[k]);
           const double lambda = side_b[k] ? e.share[k] : -e.share[k];
           if (lambda < -maximum_foot_offset ||
               lambda > 1. + maximum_foot_offset)

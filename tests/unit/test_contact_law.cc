@@ -4,6 +4,7 @@
 // of its forces (open, stick, slip; 2D and 3D), and the balance of its
 // forces (contact conserves momentum).
 #include <pfem/contact/contact.h>
+#include <pfem/contact/simplex_distance.h>
 
 #include <gtest/gtest.h>
 
@@ -311,4 +312,130 @@ TEST(ContactDetection, GapBetweenNonMatchingBlocksIsTiledExactly2D)
 TEST(ContactDetection, GapBetweenNonMatchingBlocksIsTiledExactly3D)
 {
   check_gap_tiling<3>(6, 8);
+}
+
+// A node beside a facet, level with the facet's plane, is not in contact
+// with it: a tip (body B) in a notch of block A, a distance delta from the
+// notch's right wall and eps below A's top face. The element joining the
+// tip to the top facet right of the notch has a height over the facet's
+// plane of -eps (a deep penetration, to Eq. 11); its gap must be the tip's
+// distance from A's surface, delta (the wall). Before the detection
+// measured it so, such an element carried a pressure of some 60 K: a
+// pick's tip in its groove beside the untouched face, the 3D roadheader
+// at t = 5.12 s (doc/cases.md). The mesh is given (from_cells): a
+// Delaunay mesh has this element only where the void under the facet's
+// plane lets it, as beside a 3D groove.
+TEST(ContactDetection, NodeBesideAFacetLevelWithItIsNotPenetrating)
+{
+  ParticleCloud<2> cloud;
+  const double     h = 0.05, delta = 0.4 * h, eps = 0.05 * h;
+  // A: the lattice [0, 1] x [0, 0.5] without the notch x in (0.4, 0.6),
+  // y > 0.35 (columns 8-11 of rows 8-10 gone)
+  std::vector<std::array<unsigned int, 3>> cells;
+  std::vector<int>                         id(21 * 11, -1);
+  auto in_notch = [](const unsigned int i, const unsigned int j) {
+    return i >= 8 && i <= 11 && j >= 8;
+  };
+  for (unsigned int j = 0; j <= 10; ++j)
+    for (unsigned int i = 0; i <= 20; ++i)
+      if (!in_notch(i, j))
+        {
+          id[j * 21 + i] = cloud.size();
+          cloud.add_particle(Point<2>(i * h, j * h), 0, 0, 1.16 * h);
+        }
+  for (unsigned int j = 0; j < 10; ++j)
+    for (unsigned int i = 0; i < 20; ++i)
+      {
+        const int a = id[j * 21 + i], b = id[j * 21 + i + 1],
+                  c = id[(j + 1) * 21 + i + 1], d = id[(j + 1) * 21 + i];
+        if (a < 0 || b < 0 || c < 0 || d < 0)
+          continue;
+        cells.push_back({{unsigned(a), unsigned(b), unsigned(c)}});
+        cells.push_back({{unsigned(a), unsigned(c), unsigned(d)}});
+      }
+  // B: one triangle, its tip at (0.6 - delta, 0.5 - eps)
+  const unsigned int tip = cloud.size();
+  cloud.add_particle(Point<2>(0.6 - delta, 0.5 - eps), 1, 1, 1.16 * h);
+  cloud.add_particle(Point<2>(0.6 - delta + 0.5 * h, 0.5 + 1.5 * h),
+                     1,
+                     1,
+                     1.16 * h);
+  cloud.add_particle(Point<2>(0.6 - delta - 0.5 * h, 0.5 + 1.5 * h),
+                     1,
+                     1,
+                     1.16 * h);
+  cells.push_back({{tip, tip + 1, tip + 2}});
+  // the gap elements at the tip: to the top facet right of the notch
+  // (0.6, 0.5)-(0.65, 0.5) and to the wall facet (0.6, 0.45)-(0.6, 0.5)
+  const unsigned int top0 = id[10 * 21 + 12], top1 = id[10 * 21 + 13],
+                     wall0 = id[9 * 21 + 12];
+  cells.push_back({{top0, tip, top1}});
+  cells.push_back({{wall0, top0, tip}});
+  AlphaShapeMesher<2> mesher;
+  // twice: the second has the surface normals of the first
+  mesher.from_cells(cloud, cells);
+  const MeshTopology<2> topology = mesher.from_cells(cloud, cells);
+  ASSERT_EQ(topology.interface_cells.size(), 2u);
+
+  ContactParameters parameters;
+  parameters.self_contact       = false;
+  parameters.detection_distance = 2.5;
+  Contact<2> contact;
+  contact.set_parameters(parameters);
+  contact.setup_bodies(cloud, {1e9, 1e9});
+  ContactStatistics statistics;
+  const auto        elements = contact.detect(cloud, topology, statistics);
+  unsigned int      over_top = 0;
+  for (const auto &e : elements)
+    if (std::abs(e.normal[1]) > 0.99)
+      {
+        ++over_top;
+        // measured to A's surface: the wall, delta away (the height over
+        // the facet's plane is -eps)
+        EXPECT_NEAR(e.gap0, delta, 1e-12);
+      }
+  // the element was formed, so the assertion above bites (the one on the
+  // wall is refused: the tip's normal does not face the wall)
+  EXPECT_EQ(over_top, 1u) << statistics.rejected << " rejected";
+}
+
+// The distance between two small simplices against distances worked by
+// hand: point-point, point-segment (foot inside and beyond an end),
+// point-triangle (over it, beside an edge, beyond a vertex), crossing and
+// skew segments, parallel segments.
+TEST(SimplexDistance, HullDistanceMatchesHandValues)
+{
+  using P3                  = Point<3>;
+  const std::vector<P3> tri = {P3(0, 0, 0), P3(1, 0, 0), P3(0, 1, 0)};
+  EXPECT_NEAR(simplex::hull_distance<3>({P3(0.2, 0.2, 0.3)}, tri), 0.3, 1e-14);
+  EXPECT_NEAR(simplex::hull_distance<3>({P3(0.2, 0.2, -0.3)}, tri), 0.3, 1e-14);
+  // beside the hypotenuse x + y = 1, 0.1 above the plane
+  EXPECT_NEAR(simplex::hull_distance<3>({P3(1, 1, 0.1)}, tri),
+              std::sqrt(0.5 + 0.01),
+              1e-14);
+  // beyond vertex (1, 0, 0)
+  EXPECT_NEAR(simplex::hull_distance<3>({P3(2, -1, 0)}, tri),
+              std::sqrt(2.),
+              1e-14);
+  // segment-segment: crossing seen from above, 0.5 apart
+  const std::vector<P3> s1 = {P3(-1, 0, 0), P3(1, 0, 0)};
+  EXPECT_NEAR(simplex::hull_distance<3>(s1, {P3(0, -1, 0.5), P3(0, 1, 0.5)}),
+              0.5,
+              1e-14);
+  // skew, not crossing: closest points are the ends (1,0,0), (2,0,0.5)
+  EXPECT_NEAR(simplex::hull_distance<3>(s1, {P3(2, 0, 0.5), P3(2, 1, 0.5)}),
+              std::sqrt(1.25),
+              1e-14);
+  // parallel, overlapping: 0.5
+  EXPECT_NEAR(simplex::hull_distance<3>(s1, {P3(0, 0, 0.5), P3(3, 0, 0.5)}),
+              0.5,
+              1e-14);
+  // 2D point-segment
+  const std::vector<Point<2>> e = {Point<2>(0, 0), Point<2>(1, 0)};
+  EXPECT_NEAR(simplex::hull_distance<2>({Point<2>(0.5, 0.2)}, e), 0.2, 1e-14);
+  EXPECT_NEAR(simplex::hull_distance<2>({Point<2>(1.3, 0.4)}, e), 0.5, 1e-14);
+  EXPECT_NEAR(simplex::hull_distance<2>({Point<2>(0.3, 0.)},
+                                        {Point<2>(0.3, 0.)}),
+              0.,
+              1e-14);
 }

@@ -30,9 +30,14 @@
 //
 // (3) The 1/(1 - d) effect, Eq. (28): with the elastic contact layer off
 // (so that the surface particles the pick reaches carry damage), the run
-// with the coupling (Damage cap 0.99) excavates 1.43 times the volume of
-// the run without (cap 0), and its volume is 1.42 times K_dp / H_dp times
-// its own force path: the mean 1 / (1 - d) over the load. Bound: 1.2.
+// with the coupling (Damage cap 0.99) excavates 1.13 times the volume of
+// the run without (cap 0), and its volume is 1.11 times K_dp / H_dp times
+// its own force path: the mean 1 / (1 - d) over the load. Bound: 1.05.
+// (Until the contact measured the gap of a node beside a facet as its
+// distance from the surface, doc/theory.md, these were 1.43 and 1.42 with
+// a bound of 1.2: the pick's nodes level with the top face beside the
+// groove's edge got elements of nearly zero gap, whose forces damaged the
+// rock more.)
 #include <pfem/core/input.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
 #include <pfem/meshing/simplex_geometry.h>
@@ -143,8 +148,8 @@ TEST(PickGroove, DamageAmplifiesTheExcavation)
          {"Body 1/Wear and excavation/Elastic contact layer", "false"}});
   const double V_on  = last(on.csv, "excavated_volume_1");
   const double V_off = last(off.csv, "excavated_volume_1");
-  EXPECT_GT(V_on / V_off, 1.2);
-  EXPECT_GT(V_on / (K_over_H * last(on.csv, "excavation_force_path_1")), 1.2);
+  EXPECT_GT(V_on / V_off, 1.05);
+  EXPECT_GT(V_on / (K_over_H * last(on.csv, "excavation_force_path_1")), 1.05);
 }
 
 // Removed particles = debris: the excavated particles stay as free
