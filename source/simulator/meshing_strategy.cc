@@ -121,7 +121,8 @@ namespace pfem
           cloud,
           space,
           transfer.deformation_gradient_from_reference,
-          &damage_memory);
+          &damage_memory,
+          transfer.reference_tolerance);
       }
 
       void
@@ -195,7 +196,11 @@ namespace pfem
       {
         if (cache.states.empty()) // the first step: from the particles
           return particles_to_integration_points(
-            cloud, space, transfer.deformation_gradient_from_reference);
+            cloud,
+            space,
+            transfer.deformation_gradient_from_reference,
+            static_cast<const ElementDamageMemory<dim> *>(nullptr),
+            transfer.reference_tolerance);
         return cache.for_space(space);
       }
 

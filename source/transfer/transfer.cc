@@ -45,6 +45,25 @@ namespace pfem
       "particles' F, which carry the increments of the elements around "
       "them (smooths F near stress concentrations at every remesh).");
     prm.declare_entry(
+      "Deformation gradient tolerance",
+      "1",
+      Patterns::Double(0.),
+      "Deformation gradient = reference positions: an element takes the F "
+      "of its particles' reference positions only where it differs from the "
+      "mean of its particles' F (Box 1) by at most this, in the Frobenius "
+      "norm; otherwise the mean. Where the two differ much, the element "
+      "joins particles whose relative motion since t = 0 their own F does "
+      "not know: in the 3D roadheader a face particle dragged 3 cm along "
+      "the face by a pick, meshed anew with the rock under it, got a "
+      "reference F with a shear of 0.14 (about 1 GPa of stress where its "
+      "particles carried 0.3 MPa), and every Newton correction inverted the "
+      "element; cases/roadheader_3d.prm sets 0.05 (the rock's elastic "
+      "strains are near 1e-3). The default 1 leaves bodies in large "
+      "deformation to the reference F: with 0.05 the squeezed ring of "
+      "tests/validation/test_self_contact.cc (bending, Box 1 smoothing F "
+      "there by more than 0.05) came 0.69 g^ close instead of 0.78 g^ and "
+      "gained an element across its gap.");
+    prm.declare_entry(
       "Carry states of an unchanged mesh",
       "false",
       Patterns::Bool(),
@@ -71,7 +90,8 @@ namespace pfem
                                StressTransfer::volume_average;
     deformation_gradient_from_reference =
       prm.get("Deformation gradient") == "reference positions";
-    carry_unchanged = prm.get_bool("Carry states of an unchanged mesh");
+    reference_tolerance = prm.get_double("Deformation gradient tolerance");
+    carry_unchanged     = prm.get_bool("Carry states of an unchanged mesh");
   }
 
   /// Principal stretch of F = Dx DX^-1 beyond which (or below whose
@@ -85,7 +105,8 @@ namespace pfem
     particles_to_integration_points(const ParticleCloud<dim> &cloud,
                                     const FESpace<dim>       &space,
                                     const bool from_reference_positions,
-                                    const ElementDamageMemory<dim> *memory)
+                                    const ElementDamageMemory<dim> *memory,
+                                    const double reference_tolerance)
   {
     const unsigned int                   n_cells = space.cell_particles.size();
     std::vector<MaterialPointState<dim>> states(n_cells);
@@ -158,6 +179,8 @@ namespace pfem
                     bool usable = true;
                     for (const double l2 : c2)
                       usable = usable && l2 <= k2 && l2 * k2 >= 1.;
+                    usable = usable && (F - s.deformation_gradient).norm() <=
+                                         reference_tolerance;
                     if (usable)
                       s.deformation_gradient = F;
                   }
@@ -660,12 +683,14 @@ namespace pfem
     particles_to_integration_points(const ParticleCloud<2> &,
                                     const FESpace<2> &,
                                     const bool,
-                                    const ElementDamageMemory<2> *);
+                                    const ElementDamageMemory<2> *,
+                                    const double);
   template std::vector<MaterialPointState<3>>
     particles_to_integration_points(const ParticleCloud<3> &,
                                     const FESpace<3> &,
                                     const bool,
-                                    const ElementDamageMemory<3> *);
+                                    const ElementDamageMemory<3> *,
+                                    const double);
   template TransferStatistics
     integration_points_to_particles(const StepResult<2> &,
                                     const FESpace<2> &,

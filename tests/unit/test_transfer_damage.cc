@@ -433,7 +433,79 @@ namespace
           }
       }
   }
+
+  /// Deformation gradient = reference positions against the particles' F:
+  /// all particles mapped by x = A X and carrying F = A (times a scatter of
+  /// 1e-3, so that the mean differs from A), then one particle dragged by
+  /// 0.3 of the spacing without its F knowing. Elements away from it take
+  /// the exact reference F = A; elements at it, whose reference F now
+  /// differs from the mean of their particles' F by about 0.3, take the
+  /// mean with a tolerance of 0.05 (as cases/roadheader_3d.prm), and the
+  /// reference F with the default 1.
+  template <int dim>
+  void
+    check_reference_tolerance(const InitialMesh<dim> &mesh)
+  {
+    Lattice<dim>   lattice(mesh);
+    auto          &cloud = lattice.cloud;
+    Tensor<2, dim> A     = unit_symmetric_tensor<dim>();
+    A[0][1]              = 0.2; // a shear of 0.2
+    A[1][1]              = 0.9;
+    for (unsigned int p = 0; p < cloud.size(); ++p)
+      {
+        cloud.position[p] = Point<dim>(A * cloud.initial_position[p]);
+        cloud.deformation_gradient[p] = A;
+        cloud.deformation_gradient[p][0][0] += 1e-3 * (p % 3);
+      }
+    const auto  &first = lattice.space.cell_particles[0];
+    const double h     = cloud.initial_position[first[0]].distance(
+      cloud.initial_position[first[1]]);
+    const unsigned int dragged = first[0];
+    cloud.position[dragged][0] += 0.3 * h;
+
+    for (const double tolerance : {0.05, 1.})
+      {
+        const auto states = particles_to_integration_points(
+          cloud,
+          lattice.space,
+          true,
+          static_cast<const ElementDamageMemory<dim> *>(nullptr),
+          tolerance);
+        unsigned int at_dragged = 0;
+        for (unsigned int c = 0; c < lattice.n_cells(); ++c)
+          {
+            const auto    &nodes = lattice.space.cell_particles[c];
+            Tensor<2, dim> mean;
+            for (const unsigned int p : nodes)
+              mean += cloud.deformation_gradient[p] / double(dim + 1);
+            const bool has =
+              std::find(nodes.begin(), nodes.end(), dragged) != nodes.end();
+            const Tensor<2, dim> &F = states[c].deformation_gradient;
+            if (!has)
+              EXPECT_LT((F - A).norm(), 1e-12) << "cell " << c;
+            else
+              {
+                ++at_dragged;
+                if (tolerance < 0.3)
+                  EXPECT_LT((F - mean).norm(), 1e-12) << "cell " << c;
+                else
+                  EXPECT_GT((F - A).norm(), 0.05) << "cell " << c;
+              }
+          }
+        EXPECT_GT(at_dragged, 0u);
+      }
+  }
 } // namespace
+
+TEST(TransferReference, DraggedParticleKeepsTheInterpolatedF2D)
+{
+  check_reference_tolerance<2>(rectangle());
+}
+
+TEST(TransferReference, DraggedParticleKeepsTheInterpolatedF3D)
+{
+  check_reference_tolerance<3>(box());
+}
 
 TEST(TransferDamage, OneSoundParticleMakesTheElementSound2D)
 {

@@ -34,6 +34,9 @@ namespace pfem
     patch_recovery
   };
 
+  /// Default of `Meshing/Deformation gradient tolerance`.
+  constexpr double default_reference_tolerance = 1.;
+
   /// The entry `Stress transfer` of subsection "Meshing".
   struct TransferParameters
   {
@@ -42,6 +45,9 @@ namespace pfem
     /// element is computed from its particles' initial and current
     /// positions instead of interpolated from the particles' F.
     bool deformation_gradient_from_reference = true;
+    /// `Deformation gradient tolerance`: the largest |F_reference -
+    /// F_interpolated| (Frobenius) at which the reference F is used.
+    double reference_tolerance = default_reference_tolerance;
     /// `Carry states of an unchanged mesh`: when a remesh gives exactly
     /// the last step's elements, their integration-point states are
     /// carried instead of mapped from the particles.
@@ -124,7 +130,11 @@ namespace pfem
   /// particles carry X, §2.2). Where that map is unusable -- the particles
   /// were not neighbours at t = 0 (a principal stretch of F outside [1/4,
   /// 4], e.g. an element across surfaces that met or a closed crack) or
-  /// inserted particles made the reference simplex flat -- the
+  /// inserted particles made the reference simplex flat -- or where it
+  /// differs from the interpolated F by more than reference_tolerance
+  /// (Frobenius norm: the element joins particles whose relative motion
+  /// since t = 0 their own F does not know, e.g. a surface particle
+  /// dragged along by a tool and now meshed with the rock under it), the
   /// interpolated F is kept.
   template <int dim>
   std::vector<MaterialPointState<dim>>
@@ -132,7 +142,8 @@ namespace pfem
       const ParticleCloud<dim>       &cloud,
       const FESpace<dim>             &space,
       const bool                      from_reference_positions = false,
-      const ElementDamageMemory<dim> *memory                   = nullptr);
+      const ElementDamageMemory<dim> *memory                   = nullptr,
+      const double reference_tolerance = default_reference_tolerance);
 
   /// Box 1 steps 4-5: sigma_p += Delta sigma_p, with Delta sigma_p from the
   /// increments of the elements around p by the given rule; the same for
