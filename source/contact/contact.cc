@@ -388,32 +388,32 @@ namespace pfem
                                 std::make_pair(std::min(i, j), std::max(i, j)));
     };
 
-    // For the gap of a node beside a facet (form): the free-surface facets
-    // at each particle and each particle's neighbours in other bodies
-    // across the interface elements (both CSR), and the node's signed
-    // distance from the surface of body A around it, computed once per
-    // node.
-    const unsigned int        n_particles = cloud.size();
-    std::vector<unsigned int> faces_at_start(n_particles + 1, 0), faces_at;
-    for (const auto &face : topology.boundary_faces)
-      for (const unsigned int q : face)
-        ++faces_at_start[q + 1];
-    for (unsigned int p = 0; p < n_particles; ++p)
-      faces_at_start[p + 1] += faces_at_start[p];
-    faces_at.resize(faces_at_start.back());
-    {
-      std::vector<unsigned int> fill(faces_at_start.begin(),
-                                     faces_at_start.end() - 1);
-      for (unsigned int f = 0; f < topology.boundary_faces.size(); ++f)
-        for (const unsigned int q : topology.boundary_faces[f])
-          faces_at[fill[q]++] = f;
-    }
+    // For the gap of a node beside a facet (form): the node's signed
+    // distance from the surface of body A around it, over the free-surface
+    // facets at its neighbours in A across the interface elements; built
+    // on the first such node of the detection, computed once per node.
+    const unsigned int                     n_particles = cloud.size();
+    std::vector<unsigned int>              faces_at_start, faces_at;
     std::vector<std::vector<unsigned int>> across;
     std::vector<double>                    surface_gap_of;
     std::vector<unsigned int>              surface_gap_body;
     auto surface_gap = [&](const unsigned int p, const unsigned int body_a) {
       if (across.empty())
         {
+          // the free-surface facets at each particle (CSR)
+          faces_at_start.assign(n_particles + 1, 0);
+          for (const auto &face : topology.boundary_faces)
+            for (const unsigned int q : face)
+              ++faces_at_start[q + 1];
+          for (unsigned int q = 0; q < n_particles; ++q)
+            faces_at_start[q + 1] += faces_at_start[q];
+          faces_at.resize(faces_at_start.back());
+          std::vector<unsigned int> fill(faces_at_start.begin(),
+                                         faces_at_start.end() - 1);
+          for (unsigned int f = 0; f < topology.boundary_faces.size(); ++f)
+            for (const unsigned int q : topology.boundary_faces[f])
+              faces_at[fill[q]++] = f;
+          // each particle's neighbours in other bodies
           across.resize(n_particles);
           for (const auto &c : topology.interface_cells)
             for (const unsigned int a : c)
@@ -531,29 +531,26 @@ namespace pfem
       // a pick's tip in its groove beside the untouched face, level with
       // the face's plane, is not in contact with the face, though its
       // height over the plane is zero. There the gap is the node's signed
-      // distance from A's surface around the facet (the free-surface
-      // facets at the facet's nodes), when that is larger. Where A's
+      // distance from A's surface around it (surface_gap), when that is
+      // larger. Where A's
       // surface is plane under the node (two non-matching flat blocks) the
       // two are the same and the elements tile the gap exactly.
       const double g_normal = 1. / d;
       double       g0       = g_normal;
       if (n_b == 1 && !self)
         {
-          unsigned int b_node = 0;
+          unsigned int b_node = 0, body_a = 0;
+          bool         foot_inside = true;
           for (unsigned int k = 0; k <= dim; ++k)
             if (side_b[k])
               b_node = k;
-          bool foot_inside = true;
-          for (unsigned int k = 0; k <= dim; ++k)
-            if (!side_b[k])
-              foot_inside = foot_inside && g_normal * (n * grad[k]) <= 1e-12;
+            else
+              {
+                body_a      = cloud.body[cell[k]];
+                foot_inside = foot_inside && g_normal * (n * grad[k]) <= 1e-12;
+              }
           if (!foot_inside)
-            g0 = std::max(g0,
-                          surface_gap(cell[b_node],
-                                      cloud.body[cell[0]] ==
-                                          cloud.body[cell[b_node]] ?
-                                        cloud.body[cell[1]] :
-                                        cloud.body[cell[0]]));
+            g0 = std::max(g0, surface_gap(cell[b_node], body_a));
         }
       if (!(g0 < parameters.detection_distance * h) || g0 < -0.5 * h)
         return false;
