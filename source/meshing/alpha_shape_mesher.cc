@@ -127,8 +127,9 @@ namespace pfem
     std::vector<Facet<dim>>
       sorted_facets(const std::size_t n, const ElementOf &element)
     {
-      std::vector<Facet<dim>> facets;
-      facets.reserve(n * (dim + 1));
+      std::vector<Facet<dim>> unsorted;
+      unsorted.reserve(n * (dim + 1));
+      unsigned int largest = 0;
       for (std::size_t e = 0; e < n; ++e)
         for (unsigned int k = 0; k <= dim; ++k)
           {
@@ -140,13 +141,31 @@ namespace pfem
             std::sort(f.key.begin(), f.key.end());
             f.cell     = e;
             f.opposite = k;
-            facets.push_back(f);
+            largest    = std::max(largest, f.key[0]);
+            unsorted.push_back(f);
           }
-      std::sort(facets.begin(),
-                facets.end(),
-                [](const Facet<dim> &a, const Facet<dim> &b) {
-                  return a.key < b.key || (a.key == b.key && a.cell < b.cell);
-                });
+      // A counting sort by the smallest node (stable: each bucket keeps the
+      // elements in order), then each bucket (a node's few facets) by the
+      // rest of the key: the same order as one comparison sort by (key,
+      // element), in linear time (a kept 2D remesh spent most of its mesher
+      // time in the two sorts of a step's facets).
+      std::vector<std::size_t> start(unsorted.empty() ? 1 : largest + 2, 0);
+      for (const Facet<dim> &f : unsorted)
+        ++start[f.key[0] + 1];
+      for (std::size_t b = 1; b < start.size(); ++b)
+        start[b] += start[b - 1];
+      std::vector<Facet<dim>>  facets(unsorted.size());
+      std::vector<std::size_t> next(start.begin(), start.end() - 1);
+      for (const Facet<dim> &f : unsorted)
+        facets[next[f.key[0]]++] = f;
+      for (std::size_t b = 0; b + 1 < start.size(); ++b)
+        if (start[b + 1] - start[b] > 1)
+          std::sort(facets.begin() + start[b],
+                    facets.begin() + start[b + 1],
+                    [](const Facet<dim> &a, const Facet<dim> &c) {
+                      return a.key < c.key ||
+                             (a.key == c.key && a.cell < c.cell);
+                    });
       return facets;
     }
 
