@@ -1,6 +1,7 @@
 #include <pfem/core/input.h>
 #include <pfem/core/step_error.h>
 #include <pfem/fem/direct_solver.h>
+#include <pfem/fem/hypre_solver.h>
 #include <pfem/fem/mechanics.h>
 #include <pfem/meshing/simplex_geometry.h>
 
@@ -116,31 +117,41 @@ namespace pfem
                       "... and |correction| <= this * |displacement "
                       "increment of the step|. A residual 1000 times below "
                       "its tolerance is accepted without this test.");
-    prm.declare_entry("Linear solver",
-                      "direct",
-                      Patterns::Selection("direct|klu|mumps|cg-amg|gmres-amg"),
-                      "direct: sparse Cholesky (SuiteSparse CHOLMOD) when "
-                      "the tangent is symmetric and positive definite, "
-                      "else sparse LU (UMFPACK), on rank 0, the ordering "
-                      "kept while the sparsity pattern does not change, "
-                      "and a matrix of that pattern first solved by "
-                      "iterative refinement with the last factorization "
-                      "(to 1e-12 of the right-hand side, else factored); "
-                      "klu: sparse LU by Trilinos Amesos KLU (the default "
-                      "before pfem 0.13, slower); "
-                      "mumps: sparse LU by MUMPS (Amesos), distributed "
-                      "over the MPI ranks; "
-                      "cg-amg: conjugate gradients preconditioned by "
-                      "Trilinos ML algebraic multigrid with the rigid-body "
-                      "modes as near-null space, for large 3D problems "
-                      "(the tangent with friction or pressure is not "
-                      "symmetric, which CG assumes); gmres-amg: the same "
-                      "preconditioner with GMRES, which does not assume "
-                      "symmetry (doc/performance.md compares them).");
+    prm.declare_entry(
+      "Linear solver",
+      "direct",
+      Patterns::Selection(
+        "direct|klu|mumps|cg-amg|gmres-amg|cg-hypre|gmres-hypre"),
+      "direct: sparse Cholesky (SuiteSparse CHOLMOD) when "
+      "the tangent is symmetric and positive definite, "
+      "else sparse LU (UMFPACK), on rank 0, the ordering "
+      "kept while the sparsity pattern does not change, "
+      "and a matrix of that pattern first solved by "
+      "iterative refinement with the last factorization "
+      "(to 1e-12 of the right-hand side, else factored); "
+      "klu: sparse LU by Trilinos Amesos KLU (the default "
+      "before pfem 0.13, slower); "
+      "mumps: sparse LU by MUMPS (Amesos), distributed "
+      "over the MPI ranks; "
+      "cg-amg: conjugate gradients preconditioned by "
+      "Trilinos ML algebraic multigrid with the rigid-body "
+      "modes as near-null space, for large 3D problems "
+      "(the tangent with friction or pressure is not "
+      "symmetric, which CG assumes); gmres-amg: the same "
+      "preconditioner with GMRES, which does not assume "
+      "symmetry; cg-hypre and gmres-hypre: the same Krylov "
+      "solvers (PETSc's) preconditioned by hypre's "
+      "BoomerAMG with nodal coarsening, the matrix copied "
+      "into PETSc at each Newton iteration; 2.8 times slower "
+      "than cg-amg on the 3D bench of 162 k DoFs, offered to "
+      "compare (the environment variable PFEM_PETSC_OPTIONS "
+      "passes PETSc options, prefix -pfem_). "
+      "doc/performance.md compares them all.");
     prm.declare_entry("AMG setup",
                       "once per step",
                       Patterns::Selection("once per step|every iteration"),
-                      "cg-amg and gmres-amg: build the multigrid hierarchy "
+                      "cg-amg, gmres-amg, cg-hypre, gmres-hypre: build the "
+                      "multigrid hierarchy "
                       "at the first Newton iteration of a step and keep it "
                       "for the step's other iterations (the tangent "
                       "changes little within a step, and the Krylov solver "
@@ -151,7 +162,8 @@ namespace pfem
                       "1e-6",
                       Patterns::Double(0.),
                       "Relative residual reduction of the iterative "
-                      "solver (cg-amg, gmres-amg) at each Newton "
+                      "solver (cg-amg, gmres-amg, cg-hypre, gmres-hypre) at "
+                      "each Newton "
                       "iteration. Newton's own test (Residual tolerance) "
                       "decides the accuracy of the step; the linear solve "
                       "only has to make Newton converge. 3D roadheader, "
@@ -183,7 +195,7 @@ namespace pfem
     prm.declare_entry("Linear solver fallback",
                       "direct",
                       Patterns::Selection("direct|none"),
-                      "cg-amg and gmres-amg: when the Krylov solver does "
+                      "The iterative solvers: when the Krylov solver does "
                       "not reach the Linear tolerance in Linear maximum "
                       "iterations (a pick striking the rock in the 3D "
                       "roadheader), direct: solve that Newton iteration's "
@@ -241,8 +253,9 @@ namespace pfem
       cell_terms.push_back(create_inertia<dim>());
     if (gravity.norm() > 0.)
       cell_terms.push_back(create_gravity<dim>(gravity));
-    const bool iterative =
-      newton.linear_solver == "cg-amg" || newton.linear_solver == "gmres-amg";
+    const bool iterative = newton.linear_solver != "direct" &&
+                           newton.linear_solver != "klu" &&
+                           newton.linear_solver != "mumps";
     if (newton.linear_solver == "direct" ||
         (iterative && newton.fallback_to_direct))
       direct_solver = std::make_unique<SparseDirectSolver>(comm);
@@ -349,6 +362,9 @@ namespace pfem
     {
       std::unique_ptr<Epetra_MultiVector>                modes;
       std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
+      /// cg-hypre, gmres-hypre: the PETSc copy of the matrix, the Krylov
+      /// solver and its BoomerAMG preconditioner
+      std::unique_ptr<HypreSolver> hypre;
     };
 
     /// Solves matrix x = b; returns the iterations of the Krylov solver
@@ -382,6 +398,35 @@ namespace pfem
               newton.linear_solver == "mumps" ? "Amesos_Mumps" : "Amesos_Klu"));
           solver.solve(matrix, x, b);
           return 0;
+        }
+      else if (newton.linear_solver == "cg-hypre" ||
+               newton.linear_solver == "gmres-hypre")
+        {
+          const bool first = !cache.hypre;
+          if (first)
+            cache.hypre =
+              std::make_unique<HypreSolver>(matrix.get_mpi_communicator(),
+                                            dim,
+                                            newton.linear_solver ==
+                                              "gmres-hypre");
+          x = 0.;
+          try
+            {
+              return cache.hypre->solve(matrix,
+                                        x,
+                                        b,
+                                        newton.linear_tolerance,
+                                        newton.linear_max_iterations,
+                                        first || newton.amg_every_iteration);
+            }
+          catch (const SolverControl::NoConvergence &)
+            {
+              if (direct == nullptr)
+                throw;
+              ++fallbacks;
+              direct->solve(matrix, x, b);
+              return newton.linear_max_iterations;
+            }
         }
       else
         {

@@ -2,10 +2,11 @@
 // cylinder (prm/thick_cylinder_2d.prm: 2398 DoFs, a pressure load, whose
 // tangent is not symmetric) and the 3D Neo-Hookean block under pressure
 // (tests/validation/pressure_block_3d.prm, without remeshing) with
-// direct (KLU), mumps, cg-amg and gmres-amg. Each must converge without a
+// direct, klu, mumps, cg-amg, gmres-amg, cg-hypre and gmres-hypre (hypre's
+// BoomerAMG through PETSc). Each must converge without a
 // time-step cut, and its monitored displacements must equal the direct
 // solver's to 1e-7 relative: the iterative solves stop at a relative
-// residual of 1e-10 and Newton at its own tolerance (1e-8 of the residual),
+// residual of 1e-6 and Newton at its own tolerance (1e-8 of the residual),
 // so the answers agree to about 1e-8 (measured: 8e-16, Newton takes each
 // to round-off). gmres-amg preconditions from the right: preconditioned
 // from the left its test saw about 1/E of the residual and stopped at
@@ -40,7 +41,8 @@ namespace
   {
     const auto reference = monitors<dim>(input, "direct", csv, overrides);
     ASSERT_FALSE(reference.empty());
-    for (const std::string solver : {"klu", "mumps", "cg-amg", "gmres-amg"})
+    for (const std::string solver :
+         {"klu", "mumps", "cg-amg", "gmres-amg", "cg-hypre", "gmres-hypre"})
       {
         const auto u = monitors<dim>(input, solver, csv, overrides);
         ASSERT_EQ(u.size(), reference.size()) << solver;
