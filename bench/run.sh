@@ -11,7 +11,7 @@
 # input run by that binary, alternating with this build's in the same run,
 # so that a change can be timed before/after side by side.
 #
-# PFEM_SOLVERS="direct klu mumps cg-amg gmres-amg" replaces the modes by
+# PFEM_SOLVERS="direct klu mumps cg-amg gmres-amg cg-hypre" replaces the modes by
 # PFEM with each of these Newton/Linear solver values (pfem-<solver>),
 # alternating in the same run: the solver comparison of doc/performance.md.
 # A value with @every (cg-amg@every) also sets Newton/AMG setup = every

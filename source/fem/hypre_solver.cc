@@ -133,18 +133,20 @@ namespace pfem
       // Measured on the 3D bench (162 k DoFs, doc/performance.md): HMIS
       // coarsening with ext+i interpolation (at most 4 entries a row),
       // nodal coarsening on a node's block of unknowns, one level of
-      // aggressive coarsening and a strong threshold of 0.5 were the
-      // fastest of the variants tried (9 s of solver a step against 26 s
-      // without the aggressive level; the rigid-body modes as
-      // interpolation vectors cost more than they saved). Trilinos ML
-      // (cg-amg) is still 2.8 times faster there.
+      // aggressive coarsening, a strong threshold of 0.7 and the
+      // l1-scaled symmetric hybrid Gauss-Seidel smoother were the fastest
+      // of the variants tried (the rigid-body modes as interpolation
+      // vectors cost more than they saved). Trilinos ML (cg-amg) is still
+      // 2.6 times faster there.
       for (const auto &[option, value] :
-           {std::make_pair("-pfem_pc_hypre_boomeramg_strong_threshold", "0.5"),
+           {std::make_pair("-pfem_pc_hypre_boomeramg_strong_threshold", "0.7"),
             std::make_pair("-pfem_pc_hypre_boomeramg_coarsen_type", "HMIS"),
             std::make_pair("-pfem_pc_hypre_boomeramg_interp_type", "ext+i"),
             std::make_pair("-pfem_pc_hypre_boomeramg_P_max", "4"),
             std::make_pair("-pfem_pc_hypre_boomeramg_nodal_coarsen", "4"),
-            std::make_pair("-pfem_pc_hypre_boomeramg_agg_nl", "1")})
+            std::make_pair("-pfem_pc_hypre_boomeramg_agg_nl", "1"),
+            std::make_pair("-pfem_pc_hypre_boomeramg_relax_type_all",
+                           "l1scaled-SOR/Jacobi")})
         check(PetscOptionsSetValue(nullptr, option, value),
               "PetscOptionsSetValue");
       // PETSc options of this solver, given in the environment

@@ -142,7 +142,7 @@ namespace pfem
       "symmetry; cg-hypre and gmres-hypre: the same Krylov "
       "solvers (PETSc's) preconditioned by hypre's "
       "BoomerAMG with nodal coarsening, the matrix copied "
-      "into PETSc at each Newton iteration; 2.8 times slower "
+      "into PETSc at each Newton iteration; 2.6 times slower "
       "than cg-amg on the 3D bench of 162 k DoFs, offered to "
       "compare (the environment variable PFEM_PETSC_OPTIONS "
       "passes PETSc options, prefix -pfem_). "
