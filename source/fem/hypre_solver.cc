@@ -24,6 +24,23 @@ namespace pfem
                                  " failed (error " + std::to_string(code) +
                                  ")");
     }
+
+    /// Row i (local) of M: its entries (returned, M's storage) and their
+    /// global column indices (in `columns`).
+    const double *
+      global_row(const Epetra_CrsMatrix &M,
+                 const int               i,
+                 std::vector<PetscInt>  &columns)
+    {
+      int     length  = 0;
+      double *entries = nullptr;
+      int    *local   = nullptr;
+      M.ExtractMyRowView(i, length, entries, local);
+      columns.resize(length);
+      for (int k = 0; k < length; ++k)
+        columns[k] = M.ColMap().GID(local[k]);
+      return entries;
+    }
   } // namespace
 
   struct HypreSolver::Impl
@@ -60,18 +77,12 @@ namespace pfem
           throw std::logic_error("hypre solver: a rank's rows are not "
                                  "consecutive global DoFs");
       const int             last = first_row + n_rows;
-      std::vector<PetscInt> diagonal(n_rows, 0), off(n_rows, 0);
+      std::vector<PetscInt> diagonal(n_rows, 0), off(n_rows, 0), columns;
       for (int i = 0; i < n_rows; ++i)
         {
-          int     length  = 0;
-          double *entries = nullptr;
-          int    *columns = nullptr;
-          M.ExtractMyRowView(i, length, entries, columns);
-          for (int k = 0; k < length; ++k)
-            {
-              const int j = M.ColMap().GID(columns[k]);
-              ++((j >= first_row && j < last) ? diagonal[i] : off[i]);
-            }
+          global_row(M, i, columns);
+          for (const PetscInt j : columns)
+            ++((j >= first_row && j < last) ? diagonal[i] : off[i]);
         }
       const PetscInt n = n_rows, N = M.NumGlobalRows();
       check(MatCreate(comm, &A), "MatCreate");
@@ -90,19 +101,18 @@ namespace pfem
     void
       copy_values(const Epetra_CrsMatrix &M)
     {
-      std::vector<PetscInt> global;
+      std::vector<PetscInt> columns;
       for (int i = 0; i < n_rows; ++i)
         {
-          int     length  = 0;
-          double *entries = nullptr;
-          int    *columns = nullptr;
-          M.ExtractMyRowView(i, length, entries, columns);
-          global.resize(length);
-          for (int k = 0; k < length; ++k)
-            global[k] = M.ColMap().GID(columns[k]);
-          const PetscInt row = first_row + i;
-          check(MatSetValues(
-                  A, 1, &row, length, global.data(), entries, INSERT_VALUES),
+          const double  *entries = global_row(M, i, columns);
+          const PetscInt row     = first_row + i;
+          check(MatSetValues(A,
+                             1,
+                             &row,
+                             columns.size(),
+                             columns.data(),
+                             entries,
+                             INSERT_VALUES),
                 "MatSetValues");
         }
       check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");

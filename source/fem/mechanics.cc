@@ -399,8 +399,19 @@ namespace pfem
           solver.solve(matrix, x, b);
           return 0;
         }
-      else if (newton.linear_solver == "cg-hypre" ||
-               newton.linear_solver == "gmres-hypre")
+      // A Krylov solve that did not converge (called from its handler):
+      // the direct solver solves the system, when there is one. Every
+      // rank's Krylov solve ends at the same iteration: the ranks fall back
+      // together.
+      const auto fall_back = [&](const unsigned int iterations) {
+        if (direct == nullptr)
+          throw;
+        ++fallbacks;
+        direct->solve(matrix, x, b);
+        return iterations;
+      };
+      if (newton.linear_solver == "cg-hypre" ||
+          newton.linear_solver == "gmres-hypre")
         {
           const bool first = !cache.hypre;
           if (first)
@@ -421,11 +432,7 @@ namespace pfem
             }
           catch (const SolverControl::NoConvergence &)
             {
-              if (direct == nullptr)
-                throw;
-              ++fallbacks;
-              direct->solve(matrix, x, b);
-              return newton.linear_max_iterations;
+              return fall_back(newton.linear_max_iterations);
             }
         }
       else
@@ -470,12 +477,7 @@ namespace pfem
             }
           catch (const SolverControl::NoConvergence &)
             {
-              // every rank's Krylov solve ends at the same iteration: the
-              // ranks fall back together
-              if (direct == nullptr)
-                throw;
-              ++fallbacks;
-              direct->solve(matrix, x, b);
+              return fall_back(control.last_step());
             }
           return control.last_step();
         }
