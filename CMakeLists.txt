@@ -21,6 +21,13 @@ endif()
 deal_ii_initialize_cached_variables()
 project(pfem CXX)
 
+# Link only the libraries a binary names. deal.II's link interface lists
+# every Trilinos package (Tpetra, Stokhos, Kokkos, MueLu, ...), about 120
+# libraries pfem never calls; loaded, their symbol relocations took 0.8 s of
+# the 1.2 s start of every pfem run (doc/performance.md, "Start-up").
+string(APPEND CMAKE_SHARED_LINKER_FLAGS " -Wl,--as-needed")
+string(APPEND CMAKE_EXE_LINKER_FLAGS " -Wl,--as-needed")
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
@@ -96,9 +103,11 @@ pfem_add_room(simulator core geometry meshing materials bodies contact fem
 # The step modules register themselves when their room's library is loaded
 # (PFEM_REGISTER_STEP_MODULE): the libraries of the module rooms must be
 # loaded by everything that runs the loop, though nothing names a symbol of
-# theirs.
+# theirs. libpfem_simulator.so lists them as needed whatever --as-needed
+# says; whatever links it loads them with it.
 if(TARGET pfem_simulator)
-  target_link_options(pfem_simulator PUBLIC "LINKER:--no-as-needed")
+  target_link_libraries(pfem_simulator "-Wl,--no-as-needed" pfem_contact
+    pfem_excavation pfem_postprocess "-Wl,--as-needed")
 endif()
 
 if(TARGET pfem_simulator)
