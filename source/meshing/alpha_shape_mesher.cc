@@ -454,35 +454,65 @@ namespace pfem
                             const ParticleCloud<dim>        &cloud,
                             const double                     tolerance)
     {
-      std::vector<std::pair<std::uint64_t, unsigned int>> by_id;
-      by_id.reserve(index.size());
-      for (const unsigned int p : index)
-        by_id.emplace_back(cloud.id[p], p);
-      std::sort(by_id.begin(), by_id.end());
-
-      std::vector<std::uint64_t> nodes;
-      nodes.reserve(of_body.size() * (dim + 1));
-      for (const unsigned int t : of_body)
-        for (const std::uint64_t id : previous.tessellation[t])
-          nodes.push_back(id);
-      std::sort(nodes.begin(), nodes.end());
-      nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-      // the same particles: none inserted, released, removed or worn away
-      if (nodes.size() != by_id.size())
+      if (index.empty())
         return {};
-      for (std::size_t k = 0; k < nodes.size(); ++k)
-        if (nodes[k] != by_id[k].first)
-          return {};
+      // The body's particles by id: a table over the ids' range where the
+      // ids are dense (as the cloud numbers them), else a sorted list.
+      std::uint64_t lo = cloud.id[index[0]], hi = lo;
+      for (const unsigned int p : index)
+        {
+          lo = std::min(lo, cloud.id[p]);
+          hi = std::max(hi, cloud.id[p]);
+        }
+      const bool dense = hi - lo < 4 * static_cast<std::uint64_t>(index.size());
+      constexpr unsigned int    absent = numbers::invalid_unsigned_int;
+      std::vector<unsigned int> table; // id - lo -> position in index
+      std::vector<std::pair<std::uint64_t, unsigned int>> by_id;
+      if (dense)
+        {
+          table.assign(hi - lo + 1, absent);
+          for (unsigned int k = 0; k < index.size(); ++k)
+            table[cloud.id[index[k]] - lo] = k;
+        }
+      else
+        {
+          by_id.reserve(index.size());
+          for (unsigned int k = 0; k < index.size(); ++k)
+            by_id.emplace_back(cloud.id[index[k]], k);
+          std::sort(by_id.begin(), by_id.end());
+        }
+      const auto position = [&](const std::uint64_t id) -> unsigned int {
+        if (id < lo || id > hi)
+          return absent;
+        if (dense)
+          return table[id - lo];
+        const auto it =
+          std::lower_bound(by_id.begin(), by_id.end(), std::make_pair(id, 0u));
+        return (it != by_id.end() && it->first == id) ? it->second : absent;
+      };
 
+      // The same particles: every node of the last tessellation is a
+      // particle of the body now and every particle of the body is a node
+      // (none inserted, released, removed or worn away).
       std::vector<std::array<unsigned int, dim + 1>> cells(of_body.size());
+      std::vector<bool> is_node(index.size(), false);
+      std::size_t       n_nodes = 0;
       for (std::size_t c = 0; c < of_body.size(); ++c)
         for (unsigned int k = 0; k <= dim; ++k)
-          cells[c][k] =
-            std::lower_bound(
-              by_id.begin(),
-              by_id.end(),
-              std::make_pair(previous.tessellation[of_body[c]][k], 0u))
-              ->second;
+          {
+            const unsigned int q =
+              position(previous.tessellation[of_body[c]][k]);
+            if (q == absent)
+              return {};
+            if (!is_node[q])
+              {
+                is_node[q] = true;
+                ++n_nodes;
+              }
+            cells[c][k] = index[q];
+          }
+      if (n_nodes != index.size())
+        return {};
       double worst = 0.;
       if (still_delaunay<dim>(cells, cloud, tolerance, worst) !=
           DelaunayDefect::none)
@@ -914,21 +944,53 @@ namespace pfem
   }
 
   template <int dim>
+  std::vector<std::pair<unsigned int, unsigned int>>
+    unique_edges(const std::vector<std::array<unsigned int, dim + 1>> &cells)
+  {
+    unsigned int largest = 0;
+    for (const auto &cell : cells)
+      for (const unsigned int i : cell)
+        largest = std::max(largest, i);
+    // the far ends j of the edges from each node i < j, bucketed by i
+    std::vector<std::size_t> start(cells.empty() ? 1 : largest + 2, 0);
+    for (const auto &cell : cells)
+      for (unsigned int a = 0; a <= dim; ++a)
+        for (unsigned int b = a + 1; b <= dim; ++b)
+          ++start[std::min(cell[a], cell[b]) + 1];
+    for (std::size_t i = 1; i < start.size(); ++i)
+      start[i] += start[i - 1];
+    std::vector<unsigned int> far(start.back());
+    {
+      std::vector<std::size_t> next(start.begin(), start.end() - 1);
+      for (const auto &cell : cells)
+        for (unsigned int a = 0; a <= dim; ++a)
+          for (unsigned int b = a + 1; b <= dim; ++b)
+            far[next[std::min(cell[a], cell[b])]++] =
+              std::max(cell[a], cell[b]);
+    }
+    std::vector<std::pair<unsigned int, unsigned int>> edges;
+    edges.reserve(far.size() / 2);
+    for (std::size_t i = 0; i + 1 < start.size(); ++i)
+      {
+        const auto first = far.begin() + start[i],
+                   last  = far.begin() + start[i + 1];
+        std::sort(first, last);
+        for (auto j = first; j != last; ++j)
+          if (j == first || *j != *(j - 1))
+            edges.emplace_back(i, *j);
+      }
+    return edges;
+  }
+
+  template <int dim>
   void
     compute_alpha_sizes(const MeshTopology<dim> &topology,
                         ParticleCloud<dim>      &cloud)
   {
     // Eq. (1) counts each neighbour once, however many elements it shares
-    // with j: collect the unique edges of the body elements.
-    std::vector<std::pair<unsigned int, unsigned int>> edges;
-    edges.reserve(topology.cells.size() * dim * (dim + 1) / 2);
-    for (const auto &cell : topology.cells)
-      for (unsigned int a = 0; a <= dim; ++a)
-        for (unsigned int b = a + 1; b <= dim; ++b)
-          edges.emplace_back(std::min(cell[a], cell[b]),
-                             std::max(cell[a], cell[b]));
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    // with j: the unique edges of the body elements.
+    const std::vector<std::pair<unsigned int, unsigned int>> edges =
+      unique_edges<dim>(topology.cells);
 
     std::vector<double>       sum(cloud.size(), 0.);
     std::vector<unsigned int> count(cloud.size(), 0);
@@ -982,6 +1044,10 @@ namespace pfem
   template struct MeshTopology<3>;
   template class AlphaShapeMesher<2>;
   template class AlphaShapeMesher<3>;
+  template std::vector<std::pair<unsigned int, unsigned int>>
+    unique_edges<2>(const std::vector<std::array<unsigned int, 3>> &);
+  template std::vector<std::pair<unsigned int, unsigned int>>
+    unique_edges<3>(const std::vector<std::array<unsigned int, 4>> &);
   template void
     sort_cells_spatially<2>(std::vector<std::array<unsigned int, 3>> &,
                             const ParticleCloud<2> &);

@@ -65,14 +65,8 @@ namespace pfem
 
     // Neighbours in the sense of Eq. (1): particles sharing a body element
     // (so always of the same body), as unique edges and as an adjacency.
-    std::vector<std::pair<unsigned int, unsigned int>> edges;
-    for (const auto &cell : topology.cells)
-      for (unsigned int a = 0; a <= dim; ++a)
-        for (unsigned int b = a + 1; b <= dim; ++b)
-          edges.emplace_back(std::min(cell[a], cell[b]),
-                             std::max(cell[a], cell[b]));
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    const std::vector<std::pair<unsigned int, unsigned int>> edges =
+      unique_edges<dim>(topology.cells);
     std::vector<unsigned int> offset(n + 1, 0), adjacent(2 * edges.size());
     for (const auto &[i, j] : edges)
       {

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
 #include <set>
 
 using namespace pfem;
@@ -147,7 +149,77 @@ namespace
     EXPECT_EQ(u.n_bodies_reused, 0u);
     EXPECT_EQ(u.cells, m.mesher.build(copy).cells);
   }
+
+  /// Ids far apart (a cloud numbered by another program, or after most of
+  /// its particles were removed): the body's particles are looked up by a
+  /// sorted list instead of a table over the ids' range; the same
+  /// elements are kept, and a missing particle is still noticed.
+  template <int dim>
+  void
+    sparse_ids_keep_the_elements()
+  {
+    Lattice<dim> l;
+    for (auto &id : l.cloud.id)
+      id = 1000 * id + 7;
+    for (auto &cell : l.first.tessellation)
+      for (auto &id : cell)
+        id = 1000 * id + 7;
+    jitter(l.cloud, 1e-3, 1);
+    ParticleCloud<dim>      copy = l.cloud;
+    const MeshTopology<dim> kept = l.mesher.build(l.cloud, &l.first);
+    EXPECT_EQ(kept.n_bodies_reused, 1u);
+    EXPECT_EQ(kept.cells, l.cells);
+
+    std::vector<bool> remove(copy.size(), false);
+    remove[copy.size() / 3] = true;
+    copy.remove_particles(remove);
+    EXPECT_EQ(l.mesher.build(copy, &l.first).n_bodies_reused, 0u);
+  }
+
+  /// unique_edges against sorting all edges and removing the duplicates.
+  template <int dim>
+  void
+    unique_edges_are_the_sorted_distinct_edges()
+  {
+    Lattice<dim> l;
+    // the elements in a shuffled order, each with its nodes rotated
+    Cells<dim>   cells = l.cells;
+    std::mt19937 random(3);
+    std::shuffle(cells.begin(), cells.end(), random);
+    for (auto &cell : cells)
+      std::rotate(cell.begin(),
+                  cell.begin() + random() % (dim + 1),
+                  cell.end());
+    std::vector<std::pair<unsigned int, unsigned int>> expected;
+    for (const auto &cell : cells)
+      for (unsigned int a = 0; a <= dim; ++a)
+        for (unsigned int b = a + 1; b <= dim; ++b)
+          expected.emplace_back(std::min(cell[a], cell[b]),
+                                std::max(cell[a], cell[b]));
+    std::sort(expected.begin(), expected.end());
+    expected.erase(std::unique(expected.begin(), expected.end()),
+                   expected.end());
+    EXPECT_EQ(unique_edges<dim>(cells), expected);
+    EXPECT_TRUE(unique_edges<dim>(Cells<dim>()).empty());
+  }
 } // namespace
+
+TEST(MeshingReuse, SparseIdsKeepTheElements2D)
+{
+  sparse_ids_keep_the_elements<2>();
+}
+TEST(MeshingReuse, SparseIdsKeepTheElements3D)
+{
+  sparse_ids_keep_the_elements<3>();
+}
+TEST(MeshingReuse, UniqueEdges2D)
+{
+  unique_edges_are_the_sorted_distinct_edges<2>();
+}
+TEST(MeshingReuse, UniqueEdges3D)
+{
+  unique_edges_are_the_sorted_distinct_edges<3>();
+}
 
 TEST(MeshingReuse, SmallMotionKeepsTheElements2D)
 {

@@ -115,6 +115,13 @@ namespace pfem
                    const double tolerance,
                    double      &worst);
 
+  /// The distinct edges (i, j), i < j, of `cells`, in increasing (i, j)
+  /// order: the order of sorting all edges and removing duplicates, made
+  /// in linear time (a counting sort by i, then each node's few j).
+  template <int dim>
+  std::vector<std::pair<unsigned int, unsigned int>>
+    unique_edges(const std::vector<std::array<unsigned int, dim + 1>> &cells);
+
   /// Eq. (1): alpha size h_j = mean distance from particle j to the
   /// particles it shares a body element with. Particles in no element keep
   /// their h.
