@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -1009,15 +1010,69 @@ namespace pfem
     void
       StepSystem<dim>::setup_matrix()
     {
-      ScopedPhase                          phase(result.timings.build);
-      DynamicSparsityPattern               dsp(space.locally_relevant_dofs);
-      std::vector<types::global_dof_index> dofs(space.fe.n_dofs_per_cell());
-      for (const auto &cell : space.dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
+      ScopedPhase            phase(result.timings.build);
+      DynamicSparsityPattern dsp(space.locally_relevant_dofs);
+      // What AffineConstraints::add_entries_local_to_global(cell DoFs, dsp,
+      // false) adds over the owned cells, for constraints that only fix
+      // DoFs (the prescribed ones): a free DoF is coupled with each free
+      // DoF of the particles it shares an owned cell with, a prescribed DoF
+      // with itself. Built per particle from the cells' unique edges, a
+      // sorted row at a time (the per-cell insertion was 0.25 s a step at
+      // 162k DoFs).
+      {
+        std::vector<std::array<unsigned int, dim + 1>> owned_cells;
+        for (unsigned int c = 0; c < n_cells; ++c)
+          if (s.owned[c])
+            owned_cells.push_back(space.cell_particles[c]);
+        const std::vector<std::pair<unsigned int, unsigned int>> edges =
+          unique_edges<dim>(owned_cells);
+        const unsigned int        n_particles = space.particle_dofs.size();
+        std::vector<unsigned int> start(n_particles + 1, 0);
+        std::vector<bool>         in_owned_cell(n_particles, false);
+        for (const auto &cell : owned_cells)
+          for (const unsigned int p : cell)
+            in_owned_cell[p] = true;
+        for (const auto &[p, q] : edges)
           {
-            cell->get_dof_indices(dofs);
-            s.constraints.add_entries_local_to_global(dofs, dsp, false);
+            ++start[p + 1];
+            ++start[q + 1];
           }
+        for (unsigned int p = 0; p < n_particles; ++p)
+          start[p + 1] += start[p];
+        std::vector<unsigned int> neighbour(start.back());
+        {
+          std::vector<unsigned int> next(start.begin(), start.end() - 1);
+          for (const auto &[p, q] : edges)
+            {
+              neighbour[next[p]++] = q;
+              neighbour[next[q]++] = p;
+            }
+        }
+        std::vector<types::global_dof_index> columns;
+        for (unsigned int p = 0; p < n_particles; ++p)
+          {
+            if (!in_owned_cell[p])
+              continue;
+            columns.clear();
+            const auto add_free = [&](const unsigned int q) {
+              for (unsigned int b = 0; b < dim; ++b)
+                if (!s.prescribed[space.particle_dofs[q][b]])
+                  columns.push_back(space.particle_dofs[q][b]);
+            };
+            add_free(p);
+            for (unsigned int k = start[p]; k < start[p + 1]; ++k)
+              add_free(neighbour[k]);
+            std::sort(columns.begin(), columns.end());
+            for (unsigned int a = 0; a < dim; ++a)
+              {
+                const auto row = space.particle_dofs[p][a];
+                if (s.prescribed[row])
+                  dsp.add(row, row);
+                else
+                  dsp.add_entries(row, columns.begin(), columns.end(), true);
+              }
+          }
+      }
       // Contact elements couple particles that share no body element. Each
       // rank assembles the rows it owns of every contact element (all ranks
       // hold all of them), so only owned rows get entries here.
@@ -1065,12 +1120,12 @@ namespace pfem
     // The position of every entry of every owned cell's matrix in the
     // matrix's value array, found once per step: the assembly then adds
     // an element matrix without a search per entry (the index lookups of
-    // Epetra's SumIntoGlobalValues were half of the assembly).
+    // Epetra's SumIntoGlobalValues were half of the assembly). Timed as
+    // part of setup_matrix, its caller.
     template <int dim>
     void
       StepSystem<dim>::locate_cell_entries()
     {
-      ScopedPhase             phase(result.timings.build);
       const Epetra_CrsMatrix &M       = s.matrix.trilinos_matrix();
       int                    *offsets = nullptr, *columns = nullptr;
       if (M.ExtractCrsDataPointers(offsets, columns, s.values) != 0)
@@ -1091,42 +1146,78 @@ namespace pfem
           s.entry_cell[c] = n_owned++;
       s.entry.assign(std::size_t(n_owned) * n_local * n_local, dropped_entry);
       s.entry_row.assign(std::size_t(n_owned) * n_local, -1);
-      std::vector<int> local_column(n_local);
-      for (unsigned int c = 0; c < n_cells; ++c)
+      // Each cell's entries are its own: the cells are located on the
+      // threads. A node's DoFs are consecutive columns of a row, so an
+      // entry is first looked for right after the one found before it.
+      // the local row and column of each DoF of an owned cell, looked up
+      // once per DoF instead of once per cell it is in
+      std::vector<int> local_row(n_dofs, -1), local_col(n_dofs, -1);
+      for (const auto dof : space.locally_relevant_dofs)
         {
-          if (!s.owned[c])
-            continue;
-          const auto &dofs = s.cell_dofs[c];
-          for (unsigned int j = 0; j < n_local; ++j)
-            local_column[j] = M.LCID(static_cast<int>(dofs[j]));
-          int *e = &s.entry[std::size_t(s.entry_cell[c]) * n_local * n_local];
-          for (unsigned int i = 0; i < n_local; ++i)
+          local_row[dof] = M.LRID(static_cast<int>(dof));
+          local_col[dof] = M.LCID(static_cast<int>(dof));
+        }
+      std::atomic<bool> missing{false};
+      parallel::apply_to_subranges(
+        0u,
+        n_cells,
+        [&](const unsigned int first, const unsigned int last) {
+          std::vector<int> local_column(n_local);
+          for (unsigned int c = first; c < last; ++c)
             {
-              const int row = M.LRID(static_cast<int>(dofs[i]));
-              s.entry_row[std::size_t(s.entry_cell[c]) * n_local + i] = row;
+              if (!s.owned[c])
+                continue;
+              const auto &dofs = s.cell_dofs[c];
               for (unsigned int j = 0; j < n_local; ++j)
+                local_column[j] = local_col[dofs[j]];
+              int *e =
+                &s.entry[std::size_t(s.entry_cell[c]) * n_local * n_local];
+              for (unsigned int i = 0; i < n_local; ++i)
                 {
-                  int &where = e[i * n_local + j];
-                  // a constrained row keeps its diagonal only
-                  if (s.prescribed[dofs[i]] ? i != j : s.prescribed[dofs[j]])
-                    continue;
-                  if (row < 0)
+                  const int row = local_row[dofs[i]];
+                  s.entry_row[std::size_t(s.entry_cell[c]) * n_local + i] = row;
+                  const int *begin = nullptr, *end = nullptr;
+                  if (row >= 0)
                     {
-                      where = remote_entry;
-                      continue;
+                      begin = columns + offsets[row];
+                      end   = columns + offsets[row + 1];
                     }
-                  const int *begin = columns + offsets[row];
-                  const int *end   = columns + offsets[row + 1];
-                  const int *it =
-                    sorted ? std::lower_bound(begin, end, local_column[j]) :
-                             std::find(begin, end, local_column[j]);
-                  if (it == end || *it != local_column[j])
-                    throw std::logic_error("an element's entry is not in "
-                                           "the sparsity pattern");
-                  where = static_cast<int>(it - columns);
+                  const int *last_found = nullptr;
+                  for (unsigned int j = 0; j < n_local; ++j)
+                    {
+                      int &where = e[i * n_local + j];
+                      // a constrained row keeps its diagonal only
+                      if (s.prescribed[dofs[i]] ? i != j :
+                                                  s.prescribed[dofs[j]])
+                        continue;
+                      if (row < 0)
+                        {
+                          where = remote_entry;
+                          continue;
+                        }
+                      const int *it;
+                      if (last_found != nullptr && last_found + 1 < end &&
+                          last_found[1] == local_column[j])
+                        it = last_found + 1;
+                      else
+                        it = sorted ?
+                               std::lower_bound(begin, end, local_column[j]) :
+                               std::find(begin, end, local_column[j]);
+                      if (it == end || *it != local_column[j])
+                        {
+                          missing = true;
+                          return;
+                        }
+                      where      = static_cast<int>(it - columns);
+                      last_found = it;
+                    }
                 }
             }
-        }
+        },
+        64);
+      if (missing)
+        throw std::logic_error("an element's entry is not in the sparsity "
+                               "pattern");
     }
 
     /// Adds an owned cell's right-hand side as AffineConstraints::
