@@ -32,6 +32,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -288,13 +289,17 @@ namespace pfem
       TrilinosWrappers::SparseMatrix matrix;
       TrilinosWrappers::MPI::Vector  rhs, solution;
       /// Where the entries of the owned cells' matrices go: per owned
-      /// cell (in cell order) and local entry (i, j), the index in the
-      /// matrix's value array (this rank's rows, compressed), dropped (a
-      /// constrained row or column) or another rank's row. Empty when
-      /// the matrix does not store its values in one array.
-      std::vector<int>          entry;
-      std::vector<unsigned int> entry_cell; // owned cell -> its block
-      double                   *values = nullptr;
+      /// cell (in cell order) and local entry (i, j), the position in its
+      /// row of the matrix's value array (this rank's rows, compressed;
+      /// the row starts at row_start[row]), dropped (a constrained row or
+      /// column) or another rank's row. 16 bits an entry: 144 a
+      /// tetrahedron, their reading and writing bound the assembly's adds
+      /// and the search of the positions. Empty when the matrix does not
+      /// store its values in one array (or a row is longer than 65533).
+      std::vector<std::uint16_t> entry;
+      std::vector<unsigned int>  entry_cell; // owned cell -> its block
+      double                    *values    = nullptr;
+      const int                 *row_start = nullptr;
       /// per owned cell and local DoF: this rank's row of the DoF (-1:
       /// another rank's)
       std::vector<int> entry_row;
@@ -302,7 +307,7 @@ namespace pfem
 
     /// StepSetup::entry: not in the matrix (a constrained row or column),
     /// and a row another rank owns.
-    constexpr int dropped_entry = -1, remote_entry = -2;
+    constexpr std::uint16_t dropped_entry = 0xFFFF, remote_entry = 0xFFFE;
 
     /// Volume of a simplex from its vertices.
     template <int dim>
@@ -1133,6 +1138,7 @@ namespace pfem
           s.values = nullptr; // the deal.II path
           return;
         }
+      s.row_start                = offsets;
       const unsigned int n_local = space.fe.n_dofs_per_cell();
       // Epetra sorts the columns of a row when it fills the matrix
       // (checked: a binary search needs it)
@@ -1157,7 +1163,7 @@ namespace pfem
           local_row[dof] = M.LRID(static_cast<int>(dof));
           local_col[dof] = M.LCID(static_cast<int>(dof));
         }
-      std::atomic<bool> missing{false};
+      std::atomic<bool> missing{false}, too_long{false};
       parallel::apply_to_subranges(
         0u,
         n_cells,
@@ -1170,7 +1176,7 @@ namespace pfem
               const auto &dofs = s.cell_dofs[c];
               for (unsigned int j = 0; j < n_local; ++j)
                 local_column[j] = local_col[dofs[j]];
-              int *e =
+              std::uint16_t *e =
                 &s.entry[std::size_t(s.entry_cell[c]) * n_local * n_local];
               for (unsigned int i = 0; i < n_local; ++i)
                 {
@@ -1185,7 +1191,7 @@ namespace pfem
                   const int *last_found = nullptr;
                   for (unsigned int j = 0; j < n_local; ++j)
                     {
-                      int &where = e[i * n_local + j];
+                      std::uint16_t &where = e[i * n_local + j];
                       // a constrained row keeps its diagonal only
                       if (s.prescribed[dofs[i]] ? i != j :
                                                   s.prescribed[dofs[j]])
@@ -1208,7 +1214,12 @@ namespace pfem
                           missing = true;
                           return;
                         }
-                      where      = static_cast<int>(it - columns);
+                      if (it - begin >= remote_entry)
+                        {
+                          too_long = true;
+                          return;
+                        }
+                      where      = static_cast<std::uint16_t>(it - begin);
                       last_found = it;
                     }
                 }
@@ -1218,6 +1229,11 @@ namespace pfem
       if (missing)
         throw std::logic_error("an element's entry is not in the sparsity "
                                "pattern");
+      if (too_long) // the deal.II path
+        {
+          s.values = nullptr;
+          s.entry.clear();
+        }
     }
 
     /// Adds an owned cell's right-hand side as AffineConstraints::
@@ -1258,28 +1274,34 @@ namespace pfem
       StepSystem<dim>::add_cell_matrix(const unsigned int        c,
                                        const FullMatrix<double> &cell_matrix)
     {
-      const auto        &dofs    = s.cell_dofs[c];
-      const unsigned int n_local = dofs.size();
-      const int *e = &s.entry[std::size_t(s.entry_cell[c]) * n_local * n_local];
+      const auto          &dofs    = s.cell_dofs[c];
+      const unsigned int   n_local = dofs.size();
+      const std::uint16_t *e =
+        &s.entry[std::size_t(s.entry_cell[c]) * n_local * n_local];
+      const int *row     = &s.entry_row[std::size_t(s.entry_cell[c]) * n_local];
       double     average = 0.;
       for (unsigned int i = 0; i < n_local; ++i)
         average += std::abs(cell_matrix(i, i));
       average /= n_local;
       for (unsigned int i = 0; i < n_local; ++i)
-        for (unsigned int j = 0; j < n_local; ++j)
-          {
-            const int where = e[i * n_local + j];
-            if (where == dropped_entry)
-              continue;
-            double value = cell_matrix(i, j);
-            if (s.prescribed[dofs[i]])
-              value =
-                std::abs(value) != 0. ? std::abs(value) : average; // i == j
-            if (where == remote_entry)
-              s.matrix.add(dofs[i], dofs[j], value);
-            else
-              s.values[where] += value;
-          }
+        {
+          double *row_values =
+            row[i] >= 0 ? s.values + s.row_start[row[i]] : nullptr;
+          for (unsigned int j = 0; j < n_local; ++j)
+            {
+              const std::uint16_t where = e[i * n_local + j];
+              if (where == dropped_entry)
+                continue;
+              double value = cell_matrix(i, j);
+              if (s.prescribed[dofs[i]])
+                value =
+                  std::abs(value) != 0. ? std::abs(value) : average; // i == j
+              if (where == remote_entry)
+                s.matrix.add(dofs[i], dofs[j], value);
+              else
+                row_values[where] += value;
+            }
+        }
     }
 
     template <int dim>
