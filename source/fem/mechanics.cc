@@ -1031,28 +1031,12 @@ namespace pfem
             owned_cells.push_back(space.cell_particles[c]);
         const std::vector<std::pair<unsigned int, unsigned int>> edges =
           unique_edges<dim>(owned_cells);
-        const unsigned int        n_particles = space.particle_dofs.size();
-        std::vector<unsigned int> start(n_particles + 1, 0);
-        std::vector<bool>         in_owned_cell(n_particles, false);
+        const unsigned int  n_particles = space.particle_dofs.size();
+        const NodeAdjacency adjacency(edges, n_particles);
+        std::vector<bool>   in_owned_cell(n_particles, false);
         for (const auto &cell : owned_cells)
           for (const unsigned int p : cell)
             in_owned_cell[p] = true;
-        for (const auto &[p, q] : edges)
-          {
-            ++start[p + 1];
-            ++start[q + 1];
-          }
-        for (unsigned int p = 0; p < n_particles; ++p)
-          start[p + 1] += start[p];
-        std::vector<unsigned int> neighbour(start.back());
-        {
-          std::vector<unsigned int> next(start.begin(), start.end() - 1);
-          for (const auto &[p, q] : edges)
-            {
-              neighbour[next[p]++] = q;
-              neighbour[next[q]++] = p;
-            }
-        }
         std::vector<types::global_dof_index> columns;
         for (unsigned int p = 0; p < n_particles; ++p)
           {
@@ -1065,8 +1049,10 @@ namespace pfem
                   columns.push_back(space.particle_dofs[q][b]);
             };
             add_free(p);
-            for (unsigned int k = start[p]; k < start[p + 1]; ++k)
-              add_free(neighbour[k]);
+            for (unsigned int k = adjacency.start[p];
+                 k < adjacency.start[p + 1];
+                 ++k)
+              add_free(adjacency.neighbour[k]);
             std::sort(columns.begin(), columns.end());
             for (unsigned int a = 0; a < dim; ++a)
               {
@@ -1152,17 +1138,17 @@ namespace pfem
           s.entry_cell[c] = n_owned++;
       s.entry.assign(std::size_t(n_owned) * n_local * n_local, dropped_entry);
       s.entry_row.assign(std::size_t(n_owned) * n_local, -1);
-      // Each cell's entries are its own: the cells are located on the
-      // threads. A node's DoFs are consecutive columns of a row, so an
-      // entry is first looked for right after the one found before it.
-      // the local row and column of each DoF of an owned cell, looked up
-      // once per DoF instead of once per cell it is in
+      // The local row and column of each DoF, looked up in Epetra's maps
+      // once, before the threads (and not once per cell the DoF is in).
       std::vector<int> local_row(n_dofs, -1), local_col(n_dofs, -1);
       for (const auto dof : space.locally_relevant_dofs)
         {
           local_row[dof] = M.LRID(static_cast<int>(dof));
           local_col[dof] = M.LCID(static_cast<int>(dof));
         }
+      // Each cell's entries are its own: the cells are located on the
+      // threads. A node's DoFs are consecutive columns of a row, so an
+      // entry is first looked for right after the one found before it.
       std::atomic<bool> missing{false}, too_long{false};
       parallel::apply_to_subranges(
         0u,

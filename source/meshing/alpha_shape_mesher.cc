@@ -982,6 +982,27 @@ namespace pfem
     return edges;
   }
 
+  NodeAdjacency::NodeAdjacency(
+    const std::vector<std::pair<unsigned int, unsigned int>> &edges,
+    const unsigned int                                        n_nodes)
+      : start(n_nodes + 1, 0)
+      , neighbour(2 * edges.size())
+  {
+    for (const auto &[i, j] : edges)
+      {
+        ++start[i + 1];
+        ++start[j + 1];
+      }
+    for (unsigned int i = 0; i < n_nodes; ++i)
+      start[i + 1] += start[i];
+    std::vector<unsigned int> next(start.begin(), start.end() - 1);
+    for (const auto &[i, j] : edges)
+      {
+        neighbour[next[i]++] = j;
+        neighbour[next[j]++] = i;
+      }
+  }
+
   template <int dim>
   void
     compute_alpha_sizes(const MeshTopology<dim> &topology,

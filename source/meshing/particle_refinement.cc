@@ -67,22 +67,9 @@ namespace pfem
     // (so always of the same body), as unique edges and as an adjacency.
     const std::vector<std::pair<unsigned int, unsigned int>> edges =
       unique_edges<dim>(topology.cells);
-    std::vector<unsigned int> offset(n + 1, 0), adjacent(2 * edges.size());
-    for (const auto &[i, j] : edges)
-      {
-        ++offset[i + 1];
-        ++offset[j + 1];
-      }
-    for (unsigned int i = 0; i < n; ++i)
-      offset[i + 1] += offset[i];
-    {
-      std::vector<unsigned int> fill(offset.begin(), offset.end() - 1);
-      for (const auto &[i, j] : edges)
-        {
-          adjacent[fill[i]++] = j;
-          adjacent[fill[j]++] = i;
-        }
-    }
+    const NodeAdjacency adjacency(edges, n);
+    const auto         &offset   = adjacency.start;
+    const auto         &adjacent = adjacency.neighbour;
 
     // ---- release ----
     // Close pairs, closest first (ties by index, so the result does not

@@ -122,6 +122,17 @@ namespace pfem
   std::vector<std::pair<unsigned int, unsigned int>>
     unique_edges(const std::vector<std::array<unsigned int, dim + 1>> &cells);
 
+  /// The nodes adjacent to each node of `n_nodes` through `edges` (both
+  /// ends of each edge): node p's are neighbour[start[p]] to
+  /// neighbour[start[p + 1] - 1], in the order of the edges.
+  struct NodeAdjacency
+  {
+    NodeAdjacency(
+      const std::vector<std::pair<unsigned int, unsigned int>> &edges,
+      const unsigned int                                        n_nodes);
+    std::vector<unsigned int> start, neighbour;
+  };
+
   /// Eq. (1): alpha size h_j = mean distance from particle j to the
   /// particles it shares a body element with. Particles in no element keep
   /// their h.
