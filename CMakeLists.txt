@@ -87,8 +87,10 @@ endif()
 pfem_add_room(meshing core)
 pfem_add_room(materials core)
 pfem_add_room(bodies core geometry materials)
-pfem_add_room(contact core meshing)
-pfem_add_room(fem core meshing materials bodies contact)
+pfem_add_room(fem core meshing materials bodies)
+# contact sits above fem: it adds its term through fem's contribution
+# interface (fem/contribution.h)
+pfem_add_room(contact core meshing fem)
 # CHOLMOD (Linear solver = direct) runs OpenMP teams: pfem_fem sets them
 # dynamic (source/fem/direct_solver.cc)
 if(TARGET pfem_fem)

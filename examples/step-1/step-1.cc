@@ -252,10 +252,18 @@ namespace step1
         //
         // solve_step() assembles the residual of the weak form (Eq. 6) on
         // the configuration at t and solves for the displacement increment
-        // of the step with Newton-Raphson on the consistent tangent. The
+        // of the step with Newton-Raphson on the consistent tangent. What
+        // it reads is one StepInput: the mesh, the states at t, the time
+        // (and the terms other rooms add, such as contact: none here). The
         // cloud is not modified; everything comes back in a StepResult.
-        const StepResult<2> result =
-          solver.solve_step(cloud, topology, space, states, time, dt);
+        StepInput<2> input;
+        input.cloud                = &cloud;
+        input.topology             = &topology;
+        input.space                = &space;
+        input.old_states           = &states;
+        input.time                 = time;
+        input.dt                   = dt;
+        const StepResult<2> result = solver.solve_step(input);
         if (!result.converged)
           {
             std::cerr << "step " << step << " failed: " << result.failure

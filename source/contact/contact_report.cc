@@ -1,8 +1,9 @@
-// The contact room's step module: after each converged step it writes the
-// per-particle contact results (ContactFields) from the step's contact
-// elements, and reports the contact statistics and the resultant contact
-// force on every body.
+// The contact room's step module: it hands the step's contact elements to
+// each solve (ContactContribution), after each converged step it writes the
+// per-particle contact results (ContactFields) from them, and reports the
+// contact statistics and the resultant contact force on every body.
 #include <pfem/contact/contact.h>
+#include <pfem/contact/contact_contribution.h>
 #include <pfem/core/format.h>
 #include <pfem/core/step_module.h>
 #include <pfem/fem/step_result.h>
@@ -80,6 +81,13 @@ namespace pfem
     }
 
     void
+      add_contributions(const StepContext<dim>                 &ctx,
+                        std::vector<SystemContribution<dim> *> &list) override
+    {
+      contribution.set_elements(*ctx.contact_elements);
+      list.push_back(&contribution);
+    }
+    void
       after_solve(StepContext<dim> &ctx) override
     {
       summary      = ctx.model.contact.update_particles(*ctx.contact_elements,
@@ -142,10 +150,11 @@ namespace pfem
     }
 
   private:
-    bool                on = false;
-    ContactSummary<dim> summary;
-    unsigned int        self_contact = 0, active_set_iterations = 0;
-    double              energy = 0.;
+    bool                     on = false;
+    ContactSummary<dim>      summary;
+    unsigned int             self_contact = 0, active_set_iterations = 0;
+    double                   energy = 0.;
+    ContactContribution<dim> contribution;
   };
 
   PFEM_REGISTER_STEP_MODULE(ContactReport,

@@ -23,6 +23,7 @@
 #include <pfem/core/input.h>
 #include <pfem/core/step_module.h>
 #include <pfem/excavation/damage_release.h>
+#include <pfem/excavation/elastic_layer.h>
 #include <pfem/excavation/wear_laws.h>
 #include <pfem/fem/fe_space.h>
 #include <pfem/meshing/mesh_topology.h>
@@ -216,6 +217,16 @@ namespace pfem
     }
     void
       before_mesh(StepContext<dim> &ctx) override;
+    /// §4.3: the elastic contact layer of the bodies that have one.
+    void
+      add_contributions(const StepContext<dim>                 &ctx,
+                        std::vector<SystemContribution<dim> *> &list) override
+    {
+      if (std::find(layer.begin(), layer.end(), true) == layer.end())
+        return;
+      elastic_layer.set_elements(*ctx.contact_elements);
+      list.push_back(&elastic_layer);
+    }
     void
       after_solve(StepContext<dim> &ctx) override;
     void
@@ -306,6 +317,7 @@ namespace pfem
     /// Archard law of each material (null: it does not wear).
     std::vector<std::unique_ptr<VolumeLossLaw>> archard;
     std::vector<bool>                           followed, layer;
+    ElasticLayer<dim>                           elastic_layer;
     /// Some law acting on the body runs at a factor other than 1.
     std::vector<bool> accelerated;
     std::vector<Tool> tools;

@@ -245,8 +245,21 @@ namespace pfem
           contact_parameters.enabled ?
                    contact.detect(cloud, topology, statistics) :
                    std::vector<ContactElement<dim>>();
-        initial = solver->initial_state(
-          cloud, topology, space, states, 0., contact_elements);
+        StepContext<dim> c  = context();
+        c.step              = 0;
+        c.topology          = &topology;
+        c.space             = &space;
+        c.contact_elements  = &contact_elements;
+        c.contact_detection = &statistics;
+        StepInput<dim> input;
+        input.cloud      = &cloud;
+        input.topology   = &topology;
+        input.space      = &space;
+        input.old_states = &states;
+        input.time       = 0.;
+        for (auto &module : modules)
+          module.second->add_contributions(c, input.contributions);
+        initial = solver->initial_state(input);
         for (unsigned int p = 0; p < cloud.size(); ++p)
           cloud.acceleration[p] = topology.particle_in_mesh[p] ?
                                     initial.acceleration[p] :

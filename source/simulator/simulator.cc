@@ -182,15 +182,7 @@ namespace pfem
       m.check_bodies_held(s.contact_elements);
     while (true)
       {
-        s.result =
-          m.solver->solve_step(cloud,
-                               s.topology,
-                               *s.space,
-                               s.states,
-                               m.stepper.time(),
-                               s.dt,
-                               s.contact_elements,
-                               m.contact_parameters.active_set_iterations);
+        s.result = m.solver->solve_step(m.step_input(s.states));
         s.timings.build += s.result.timings.build;
         s.timings.solve += s.result.timings.solve;
         if (m.root)

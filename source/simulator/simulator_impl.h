@@ -178,6 +178,24 @@ namespace pfem
         c.result = &step.result;
       return c;
     }
+    /// What the solve of the step in `step` reads: its mesh, the states
+    /// at t, the time and the modules' contributions (add_contributions).
+    StepInput<dim>
+      step_input(const std::vector<MaterialPointState<dim>> &states)
+    {
+      StepInput<dim> input;
+      input.cloud                 = &cloud;
+      input.topology              = &step.topology;
+      input.space                 = step.space.get();
+      input.old_states            = &states;
+      input.time                  = stepper.time();
+      input.dt                    = step.dt;
+      input.active_set_iterations = contact_parameters.active_set_iterations;
+      call([&](StepModule<dim> &module, StepContext<dim> &c) {
+        module.add_contributions(c, input.contributions);
+      });
+      return input;
+    }
     /// The clock has moved past the step in `step` (true between steps).
     bool advanced = true;
 

@@ -24,10 +24,17 @@ foreach(_file ${_unit_tests})
     PROPERTIES LABELS unit)
 endforeach()
 
-# Also on 2 ranks: the toy step module, where the output is a PVTU with
+# The checkpoint test writes the contact room's particle fields too (io
+# does not read contact: a room above fem).
+if(TARGET unit_io_checkpoint_fields AND TARGET pfem_contact)
+  target_link_libraries(unit_io_checkpoint_fields pfem_contact)
+endif()
+
+# Also on 2 ranks: the toy step module and the toy contribution, where the output is a PVTU with
 # pieces (the test compares their arrays), and the direct solver (the
 # matrix gathered on rank 0).
-foreach(_target unit_simulator_toy_module unit_fem_direct_solver)
+foreach(_target unit_simulator_toy_module unit_simulator_toy_contribution
+    unit_fem_direct_solver)
   if(TARGET ${_target})
     add_test(NAME ${_target}_mpi2
       COMMAND ${DEAL_II_MPIEXEC} -np 2 $<TARGET_FILE:${_target}>)

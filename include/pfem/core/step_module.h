@@ -48,6 +48,8 @@ namespace pfem
   template <int dim>
   struct StepResult;
   template <int dim>
+  class SystemContribution;
+  template <int dim>
   class Contact;
   template <int dim>
   struct ContactElement;
@@ -123,7 +125,8 @@ namespace pfem
    *   write_header               -- fresh runs: with the run's header
    *   at_start                   -- fresh runs: t = 0, after the initial mesh
    *   load                       -- resumed runs, instead of at_start
-   *   per step: before_mesh, after_solve, after_update, add_statistics
+   *   per step: before_mesh, add_contributions (each try of the solve),
+   *             after_solve, after_update, add_statistics
    *   save                       -- at every checkpoint
    *   write_summary, fill_summary -- at the end
    */
@@ -172,6 +175,17 @@ namespace pfem
       before_mesh(StepContext<dim> &)
     {
     }
+    /// Box 4 step 5: the terms the module adds to this step's equations
+    /// (fem's SystemContribution, fem/contribution.h), owned by the module
+    /// and valid until the solve returns. Called before every try of a
+    /// step's solve (the step's mesh and contact elements in the context)
+    /// and, in a dynamic run, for the initial state at t = 0.
+    virtual void
+      add_contributions(const StepContext<dim> &,
+                        std::vector<SystemContribution<dim> *> &)
+    {
+    }
+
     /// End of Box 4 step 5: the step converged; the cloud is still at t.
     virtual void
       after_solve(StepContext<dim> &)

@@ -1,0 +1,130 @@
+// The Newton driver of a step (Box 4 step 5), with the shape of deal.II's
+// nonlinear-solver callbacks (sundials/kinsol.h): the problem assembles the
+// residual and the Jacobian at its iterate, solves with the Jacobian and
+// applies the correction; the driver owns the iteration, the convergence
+// test (relative residual, its round-off floor, the correction, a stable
+// active set), the halving of a correction whose iterate inverted an
+// element, and the log of each iteration.
+#pragma once
+
+#include <pfem/fem/parameters.h>
+
+#include <string>
+#include <vector>
+
+namespace pfem
+{
+  /// What the driver asks of the problem. Every call is collective.
+  class NewtonProblem
+  {
+  public:
+    virtual ~NewtonProblem() = default;
+    /// Residual and Jacobian at the iterate. False when the iterate
+    /// cannot be evaluated (why says why; inverted(): an element at det
+    /// F <= 0).
+    virtual bool
+      assemble(std::string &why) = 0;
+    /// The last failed assembly was an element at det F <= 0.
+    virtual bool
+      inverted() const
+    {
+      return false;
+    }
+    /// |rhs| on the free DoFs at the last assembly.
+    virtual double
+      residual_norm() const = 0;
+    /// |the element forces before they cancel| at the last assembly (all
+    /// ranks): the round-off floor of the residual is 1e3 eps of it.
+    virtual double
+      force_scale() const = 0;
+    /// State changes of the contributions (the contact active set) at the
+    /// last assembly.
+    virtual unsigned int
+      state_changes() const
+    {
+      return 0;
+    }
+    /// Solve with the Jacobian and apply the correction. False on failure
+    /// (why says why).
+    virtual bool
+      solve_and_correct(std::string &why) = 0;
+    /// |the last correction|, and |the iterate| (the step's increment).
+    virtual double
+      correction_norm() const = 0;
+    virtual double
+      iterate_norm() const = 0;
+    /// Take back half of the last correction (its iterate inverted an
+    /// element).
+    virtual void
+      halve_correction() = 0;
+    /// Stop the step at once (a signal); the same on every rank.
+    virtual bool
+      stop_requested()
+    {
+      return false;
+    }
+    /// For the log: where the residual is largest ("" if unknown), and
+    /// the Krylov iterations of the step so far.
+    virtual std::string
+      describe_residual() const
+    {
+      return "";
+    }
+    virtual unsigned int
+      linear_iterations() const
+    {
+      return 0;
+    }
+  };
+
+  /// What the driver found.
+  struct NewtonOutcome
+  {
+    bool         converged = false;
+    bool         abandoned = false; ///< at a stop signal
+    std::string  failure;           ///< why not converged
+    unsigned int iterations = 0;
+    unsigned int halvings   = 0;
+    /// Iterations in which the contributions' state changed.
+    unsigned int active_set_iterations = 0;
+    /// State changes of the accepted iterate's last iteration.
+    unsigned int active_set_changes = 0;
+    /// Accepted on the residual with the state still changing.
+    bool                     active_set_unstable = false;
+    std::vector<std::string> log;
+  };
+
+  class NewtonDriver
+  {
+  public:
+    /// `external_norm`: |the external forces on the free DoFs| (the
+    /// residual's reference at least); `active_set_iterations`: how many
+    /// iterations with a changing state a step may take before it is
+    /// accepted on its residual alone.
+    NewtonDriver(const NewtonParameters &parameters,
+                 const double            external_norm,
+                 const unsigned int      active_set_iterations);
+
+    /// Newton's iteration on the problem.
+    NewtonOutcome
+      solve(NewtonProblem &problem) const;
+
+    /// One assembly and one linear solve (a linear problem, e.g. the
+    /// initial acceleration with the mass matrix); converged unless either
+    /// fails.
+    NewtonOutcome
+      solve_linear(NewtonProblem &problem) const;
+
+  private:
+    /// The message of a step that did not converge in the iterations.
+    std::string
+      not_converged(const double residual,
+                    const double tol,
+                    const double floor,
+                    const double relative_correction) const;
+
+    NewtonParameters parameters;
+    double           external_norm;
+    unsigned int     active_set_iterations;
+  };
+} // namespace pfem

@@ -1,0 +1,180 @@
+#include <pfem/fem/newton.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace pfem
+{
+  namespace
+  {
+    /// The round-off floor of the Newton residual and of its correction,
+    /// in units of eps times their scale: the sum over the elements of a
+    /// node and the solve's own error fit well within it (measured: the
+    /// residual of a converged linear step sits at 1-30 eps of the element
+    /// forces).
+    constexpr double round_off_margin = 1e3;
+    constexpr double eps              = std::numeric_limits<double>::epsilon();
+  } // namespace
+
+  NewtonDriver::NewtonDriver(const NewtonParameters &parameters,
+                             const double            external_norm,
+                             const unsigned int      active_set_iterations)
+      : parameters(parameters)
+      , external_norm(external_norm)
+      , active_set_iterations(active_set_iterations)
+  {
+  }
+
+  NewtonOutcome
+    NewtonDriver::solve_linear(NewtonProblem &problem) const
+  {
+    NewtonOutcome outcome;
+    outcome.iterations = 1;
+    if (!problem.assemble(outcome.failure))
+      return outcome;
+    if (!std::isfinite(problem.residual_norm()))
+      {
+        outcome.failure = "the residual is not finite";
+        return outcome;
+      }
+    outcome.converged = problem.solve_and_correct(outcome.failure);
+    return outcome;
+  }
+
+  std::string
+    NewtonDriver::not_converged(const double residual,
+                                const double tol,
+                                const double floor,
+                                const double relative_correction) const
+  {
+    std::ostringstream message;
+    message << std::setprecision(3) << "Newton did not converge in "
+            << parameters.max_iterations << " iterations: the residual "
+            << residual << " is "
+            << residual / std::max(std::max(tol, floor), 1e-300)
+            << " times its tolerance " << std::max(tol, floor) << " ("
+            << (floor > tol ? "the round-off floor; relative "
+                              "tolerance " :
+                              "relative tolerance x reference; "
+                              "round-off floor ")
+            << (floor > tol ? tol : floor) << "), the last correction "
+            << relative_correction << " of the step's displacement (tolerance "
+            << parameters.displacement_tolerance << ")";
+    return message.str();
+  }
+
+  NewtonOutcome
+    NewtonDriver::solve(NewtonProblem &problem) const
+  {
+    NewtonOutcome outcome;
+    std::string  &why       = outcome.failure;
+    double        reference = 0., floor = 0.;
+    unsigned int  it  = 0;
+    const auto    log = [&](const std::string &line) {
+      if (parameters.log_iterations)
+        outcome.log.push_back("  newton " + std::to_string(it) + ": " + line);
+    };
+    const auto relative_correction = [&]() {
+      return problem.correction_norm() /
+             std::max(problem.iterate_norm(), 1e-300);
+    };
+    for (; it <= parameters.max_iterations; ++it)
+      {
+        if (problem.stop_requested())
+          {
+            outcome.abandoned = true;
+            why               = "abandoned at a stop signal";
+            break;
+          }
+        if (!problem.assemble(why))
+          {
+            // An overshoot: the correction took an element through det F
+            // = 0. Halve it (the free DoFs: the prescribed motion stays)
+            // and assemble the iterate again.
+            if (problem.inverted() && it > 0 &&
+                outcome.halvings < parameters.max_halvings)
+              {
+                problem.halve_correction();
+                ++outcome.halvings;
+                log(why + "; the correction halved");
+                why.clear();
+                --it; // the same iteration, at the halved iterate
+                continue;
+              }
+            log(why);
+            break;
+          }
+        const double residual = problem.residual_norm();
+        if (!std::isfinite(residual))
+          {
+            why = "the residual is not finite";
+            break;
+          }
+        if (it == 0)
+          reference = std::max(residual, external_norm);
+        const double       tol     = parameters.residual_tolerance * reference;
+        const unsigned int changes = problem.state_changes();
+        if (parameters.log_iterations)
+          {
+            std::ostringstream line;
+            line << std::setprecision(3) << "residual " << residual
+                 << " (tolerance " << tol << ")";
+            if (it > 0)
+              line << ", last correction " << relative_correction()
+                   << " of the step's displacement";
+            line << ", " << changes << " contact changes, "
+                 << problem.linear_iterations() << " Krylov iterations so far";
+            line << problem.describe_residual();
+            log(line.str());
+          }
+        // The residual cannot fall below the round-off of summing the
+        // element forces: about eps times their magnitude (times a margin
+        // for the sum over the elements of a node and the linear solve). A
+        // body at rest, a stiff body under a small load or a fine mesh
+        // reach it before the relative tolerance.
+        floor = round_off_margin * eps * problem.force_scale();
+        if (changes > 0 && it > 0)
+          ++outcome.active_set_iterations;
+        // Box 4 step 5h: the contact active set must be stable, unless it
+        // has kept changing for the allowed number of iterations.
+        const bool active_set_ok =
+          changes == 0 || it == 0 ||
+          outcome.active_set_iterations >= active_set_iterations;
+        // a correction at machine precision: nothing left to gain
+        const bool correction_at_round_off =
+          it > 0 && problem.correction_norm() <=
+                      round_off_margin * eps * problem.iterate_norm();
+        if ((residual <= std::max(tol, floor) || correction_at_round_off) &&
+            active_set_ok)
+          {
+            outcome.active_set_changes  = (it == 0) ? 0 : changes;
+            outcome.active_set_unstable = (it > 0 && changes > 0);
+            if (it == 0 || residual <= std::max(1e-3 * tol, floor) ||
+                correction_at_round_off ||
+                problem.correction_norm() <=
+                  parameters.displacement_tolerance * problem.iterate_norm())
+              {
+                outcome.converged = true;
+                break;
+              }
+          }
+        if (it == parameters.max_iterations)
+          {
+            why = not_converged(residual, tol, floor, relative_correction());
+            break;
+          }
+        if (it > 0 && residual > 1e6 * reference)
+          {
+            why = "Newton diverged";
+            break;
+          }
+        if (!problem.solve_and_correct(why))
+          break;
+      }
+    outcome.iterations = it;
+    return outcome;
+  }
+} // namespace pfem
