@@ -121,7 +121,8 @@ TEST(MaterialsParameters, RejectsUnknownModelInInput)
 {
   // The Selection pattern already refuses it when the input is read.
   MaterialInput input;
-  EXPECT_ANY_THROW(input.set("Model", "Mohr-Coulomb"));
+  EXPECT_THROW(input.set("Model", "Mohr-Coulomb"),
+               ParameterHandler::ExcValueDoesNotMatchPattern);
 }
 
 TEST(MaterialsParameters, ParseLeavesPropertiesUntouchedOnError)

@@ -109,14 +109,14 @@ TEST(LinearSolvers, FallbackToTheDirectSolver)
     EXPECT_LE((u[k] - reference[k]).norm(), 1e-10 * reference[k].norm());
 
   // without the fallback the first step fails at every time step down to
-  // the minimum
+  // the minimum: the run stops with the step's failure (runtime_error)
   EXPECT_THROW(run_input<2>(input,
                             "linear_solver_no_fallback",
                             "thick_cylinder_2d.csv",
                             {{"Newton/Linear solver", "gmres-amg"},
                              {"Newton/Linear maximum iterations", "1"},
                              {"Newton/Linear solver fallback", "none"}}),
-               std::exception);
+               std::runtime_error);
 }
 
 int
