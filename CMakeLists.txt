@@ -99,6 +99,10 @@ endif()
 pfem_add_room(transfer core fem)
 pfem_add_room(io core meshing fem)
 pfem_add_room(excavation core meshing materials bodies contact fem)
+# postprocess also reads excavation's typed parts (excavation_summary.h),
+# which are header-only: it does not link the excavation room (a link would
+# move libpfem_excavation.so out of the simulator's --no-as-needed list below
+# and its step modules would not be registered)
 pfem_add_room(postprocess core bodies contact fem)
 pfem_add_room(simulator core geometry meshing materials bodies contact fem
   transfer io excavation postprocess)

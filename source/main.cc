@@ -23,6 +23,8 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -92,6 +94,182 @@ namespace
     // requeue the run with --resume)
     return summary.interrupted ? 3 : 0;
   }
+  /// --help: the usage and the registered step modules.
+  int
+    print_help(const bool root)
+  {
+    if (root)
+      {
+        std::cout << usage
+                  << "\nStep modules (each runs where the input enables "
+                     "it; doc/architecture.md):\n";
+        for (const auto &module : pfem::registered_step_modules())
+          std::cout << "  " << std::left << std::setw(13) << module.name
+                    << module.description << "\n";
+      }
+    return 0;
+  }
+
+  /// --print-parameters [N B C]: every entry for that layout.
+  int
+    print_parameters(const bool root, const std::vector<std::string> &args)
+  {
+    using namespace dealii;
+    pfem::InputLayout layout;
+    // the counts as the input's entries allow them (Number of bodies
+    // 1-64, Number of boundary conditions 0-64)
+    int counts[3] = {2, 1, 1};
+    try
+      {
+        for (unsigned int k = 1; k < args.size() && k <= 3; ++k)
+          {
+            std::size_t used = 0;
+            counts[k - 1]    = std::stoi(args[k], &used);
+            if (used != args[k].size())
+              throw std::invalid_argument(args[k]);
+          }
+      }
+    catch (const std::exception &)
+      {
+        if (root)
+          std::cerr << "pfem: --print-parameters takes numbers\n";
+        return 2;
+      }
+    if (counts[0] != 2 && counts[0] != 3)
+      {
+        if (root)
+          std::cerr << "pfem: the dimension must be 2 or 3\n";
+        return 2;
+      }
+    if (counts[1] < 1 || counts[1] > 64 || counts[2] < 0 || counts[2] > 64)
+      {
+        if (root)
+          std::cerr << "pfem: --print-parameters N B C: the number of "
+                       "bodies B must lie in 1-64 and the number of "
+                       "boundary conditions C in 0-64\n";
+        return 2;
+      }
+    layout.dimension    = counts[0];
+    layout.n_bodies     = counts[1];
+    layout.n_conditions = counts[2];
+    ParameterHandler prm;
+    pfem::declare_all_parameters(prm, layout);
+    if (root)
+      prm.print_parameters(std::cout, ParameterHandler::PRM);
+    return 0;
+  }
+
+  /// What the file says before any entry is converted: an entry set twice
+  /// (ParameterHandler would take the second silently), a number without a
+  /// double value (1e-320, 1e400: refused here rather than where an entry
+  /// is converted, far from the input). Returns the error line, or "".
+  std::string
+    check_input_text(const pfem::InputFile &input)
+  {
+    std::ostringstream error;
+    const auto         twice = input.duplicate_entry();
+    if (!twice.path.empty())
+      error << "pfem: error in " << pfem::InputFile::describe(twice.second)
+            << ": entry '" << twice.path << "' is set twice (also "
+            << (twice.first.file == twice.second.file ?
+                  "line " + std::to_string(twice.first.line) :
+                  pfem::InputFile::describe(twice.first))
+            << "); set each entry once\n";
+    else
+      {
+        const auto bad = input.out_of_range_number();
+        if (!bad.path.empty())
+          error << "pfem: error in " << pfem::InputFile::describe(bad.where)
+                << ": entry '" << bad.path << "': the number " << bad.number
+                << " has no double-precision value (it lies outside "
+                   "2.2e-308 ... 1.8e308 in magnitude, or is "
+                   "denormal); write 0 or a representable number\n";
+      }
+    return error.str();
+  }
+
+  /// A listed body or boundary condition must be described: defaults would
+  /// silently put a unit block into the model. Returns the error line, or
+  /// "".
+  std::string
+    check_listed_subsections(const pfem::InputFile   &input,
+                             const pfem::InputLayout &layout,
+                             const std::string       &filename)
+  {
+    std::vector<std::string> required;
+    for (unsigned int b = 1; b <= layout.n_bodies; ++b)
+      required.push_back("Body " + std::to_string(b));
+    for (unsigned int c = 1; c <= layout.n_conditions; ++c)
+      required.push_back("Boundary condition " + std::to_string(c));
+    for (const auto &name : required)
+      if (input.subsection(name).line == 0)
+        return "pfem: error in " + filename + ": subsection '" + name +
+               "' is missing (the Number of ... entries ask for it)\n";
+    return "";
+  }
+
+  /// A relative mesh file is found beside the file that names it: an
+  /// included file's mesh beside that file, as its includes are.
+  void
+    resolve_mesh_files(const pfem::InputFile    &input,
+                       const pfem::InputLayout  &layout,
+                       const std::string        &filename,
+                       dealii::ParameterHandler &prm)
+  {
+    for (unsigned int b = 1; b <= layout.n_bodies; ++b)
+      {
+        const std::string section = "Body " + std::to_string(b);
+        const auto        where   = input.entry(section + "/Mesh file");
+        prm.enter_subsection(section);
+        const std::string mesh = prm.get("Mesh file");
+        if (where.line > 0 && !mesh.empty() &&
+            std::filesystem::path(mesh).is_relative() &&
+            std::filesystem::absolute(where.file).parent_path() !=
+              std::filesystem::absolute(filename).parent_path())
+          prm.set("Mesh file",
+                  (std::filesystem::absolute(where.file).parent_path() / mesh)
+                    .lexically_normal()
+                    .string());
+        prm.leave_subsection();
+      }
+  }
+
+  /// ParameterHandler says "Line <N> of file <F>: why" of the text with the
+  /// includes expanded; say it our way, with the file and line the text
+  /// came from. (No std::regex over the message: it holds the user's text,
+  /// of any length, and libstdc++'s matcher recurses per character.)
+  std::string
+    parse_error_line(const std::string     &what,
+                     const pfem::InputFile &input,
+                     const std::string     &filename)
+  {
+    std::string message = clean_message(what);
+    // an entry of tens of kB is quoted by its start
+    constexpr std::size_t longest = 600;
+    if (message.size() > longest)
+      message = message.substr(0, longest) + "... (" +
+                std::to_string(message.size()) + " characters)";
+    const std::string head       = "Line <";
+    const std::size_t number_end = message.rfind(head, 0) == 0 ?
+                                     message.find('>', head.size()) :
+                                     std::string::npos;
+    const std::string file_part  = "> of file <";
+    const std::size_t reason =
+      (number_end != std::string::npos &&
+       message.compare(number_end, file_part.size(), file_part) == 0) ?
+        message.find(">: ", number_end + file_part.size()) :
+        std::string::npos;
+    const std::string number =
+      number_end == std::string::npos ?
+        std::string() :
+        message.substr(head.size(), number_end - head.size());
+    if (reason != std::string::npos && !number.empty() && number.size() < 10 &&
+        number.find_first_not_of("0123456789") == std::string::npos)
+      return "pfem: error in " +
+             pfem::InputFile::describe(input.origin(std::stoul(number))) +
+             ": " + message.substr(reason + 3) + "\n";
+    return "pfem: error in " + filename + ": " + message + "\n";
+  }
 } // namespace
 
 int
@@ -110,63 +288,9 @@ int
       return 2;
     }
   if (args[0] == "-h" || args[0] == "--help")
-    {
-      if (root)
-        {
-          std::cout << usage
-                    << "\nStep modules (each runs where the input enables "
-                       "it; doc/architecture.md):\n";
-          for (const auto &module : pfem::registered_step_modules())
-            std::cout << "  " << std::left << std::setw(13) << module.name
-                      << module.description << "\n";
-        }
-      return 0;
-    }
+    return print_help(root);
   if (args[0] == "--print-parameters")
-    {
-      pfem::InputLayout layout;
-      // the counts as the input's entries allow them (Number of bodies
-      // 1-64, Number of boundary conditions 0-64)
-      int counts[3] = {2, 1, 1};
-      try
-        {
-          for (unsigned int k = 1; k < args.size() && k <= 3; ++k)
-            {
-              std::size_t used = 0;
-              counts[k - 1]    = std::stoi(args[k], &used);
-              if (used != args[k].size())
-                throw std::invalid_argument(args[k]);
-            }
-        }
-      catch (const std::exception &)
-        {
-          if (root)
-            std::cerr << "pfem: --print-parameters takes numbers\n";
-          return 2;
-        }
-      if (counts[0] != 2 && counts[0] != 3)
-        {
-          if (root)
-            std::cerr << "pfem: the dimension must be 2 or 3\n";
-          return 2;
-        }
-      if (counts[1] < 1 || counts[1] > 64 || counts[2] < 0 || counts[2] > 64)
-        {
-          if (root)
-            std::cerr << "pfem: --print-parameters N B C: the number of "
-                         "bodies B must lie in 1-64 and the number of "
-                         "boundary conditions C in 0-64\n";
-          return 2;
-        }
-      layout.dimension    = counts[0];
-      layout.n_bodies     = counts[1];
-      layout.n_conditions = counts[2];
-      ParameterHandler prm;
-      pfem::declare_all_parameters(prm, layout);
-      if (root)
-        prm.print_parameters(std::cout, ParameterHandler::PRM);
-      return 0;
-    }
+    return print_parameters(root, args);
   bool resume = false;
   for (auto a = args.begin(); a != args.end();)
     if (*a == "--resume")
@@ -203,39 +327,12 @@ int
         }
       return 2;
     }
-
-  // an entry set twice: ParameterHandler would take the second silently
-  {
-    const auto twice = input->duplicate_entry();
-    if (!twice.path.empty())
-      {
-        if (root)
-          std::cerr << "pfem: error in "
-                    << pfem::InputFile::describe(twice.second) << ": entry '"
-                    << twice.path << "' is set twice (also "
-                    << (twice.first.file == twice.second.file ?
-                          "line " + std::to_string(twice.first.line) :
-                          pfem::InputFile::describe(twice.first))
-                    << "); set each entry once\n";
-        return 2;
-      }
-  }
-
-  // a number without a double value (1e-320, 1e400): refused here rather
-  // than where an entry is converted, far from the input
-  {
-    const auto bad = input->out_of_range_number();
-    if (!bad.path.empty())
-      {
-        if (root)
-          std::cerr << "pfem: error in " << pfem::InputFile::describe(bad.where)
-                    << ": entry '" << bad.path << "': the number " << bad.number
-                    << " has no double-precision value (it lies outside "
-                       "2.2e-308 ... 1.8e308 in magnitude, or is "
-                       "denormal); write 0 or a representable number\n";
-        return 2;
-      }
-  }
+  if (const std::string error = check_input_text(*input); !error.empty())
+    {
+      if (root)
+        std::cerr << error;
+      return 2;
+    }
 
   pfem::InputLayout layout;
   ParameterHandler  prm;
@@ -245,82 +342,20 @@ int
       pfem::declare_all_parameters(prm, layout);
       std::istringstream text(input->text());
       prm.parse_input(text, filename);
-      // A listed body or boundary condition must be described: defaults
-      // would silently put a unit block into the model.
-      std::vector<std::string> required;
-      for (unsigned int b = 1; b <= layout.n_bodies; ++b)
-        required.push_back("Body " + std::to_string(b));
-      for (unsigned int c = 1; c <= layout.n_conditions; ++c)
-        required.push_back("Boundary condition " + std::to_string(c));
-      for (const auto &name : required)
-        if (input->subsection(name).line == 0)
-          {
-            if (root)
-              std::cerr << "pfem: error in " << filename << ": subsection '"
-                        << name
-                        << "' is missing (the Number of ... entries ask for "
-                           "it)\n";
-            return 2;
-          }
-      // A relative mesh file is found beside the file that names it: an
-      // included file's mesh beside that file, as its includes are.
-      for (unsigned int b = 1; b <= layout.n_bodies; ++b)
+      const std::string missing =
+        check_listed_subsections(*input, layout, filename);
+      if (!missing.empty())
         {
-          const std::string section = "Body " + std::to_string(b);
-          const auto        where   = input->entry(section + "/Mesh file");
-          prm.enter_subsection(section);
-          const std::string mesh = prm.get("Mesh file");
-          if (where.line > 0 && !mesh.empty() &&
-              std::filesystem::path(mesh).is_relative() &&
-              std::filesystem::absolute(where.file).parent_path() !=
-                std::filesystem::absolute(filename).parent_path())
-            prm.set("Mesh file",
-                    (std::filesystem::absolute(where.file).parent_path() / mesh)
-                      .lexically_normal()
-                      .string());
-          prm.leave_subsection();
+          if (root)
+            std::cerr << missing;
+          return 2;
         }
+      resolve_mesh_files(*input, layout, filename, prm);
     }
   catch (const std::exception &e)
     {
       if (root)
-        {
-          // ParameterHandler says "Line <N> of file <F>: why" of the text
-          // with the includes expanded; say it our way, with the file and
-          // line the text came from. (No std::regex over the message: it
-          // holds the user's text, of any length, and libstdc++'s matcher
-          // recurses per character.)
-          std::string message = clean_message(e.what());
-          // an entry of tens of kB is quoted by its start
-          constexpr std::size_t longest = 600;
-          if (message.size() > longest)
-            message = message.substr(0, longest) + "... (" +
-                      std::to_string(message.size()) + " characters)";
-          const std::string head       = "Line <";
-          const std::size_t number_end = message.rfind(head, 0) == 0 ?
-                                           message.find('>', head.size()) :
-                                           std::string::npos;
-          const std::string file_part  = "> of file <";
-          const std::size_t reason =
-            (number_end != std::string::npos &&
-             message.compare(number_end, file_part.size(), file_part) == 0) ?
-              message.find(">: ", number_end + file_part.size()) :
-              std::string::npos;
-          const std::string number =
-            number_end == std::string::npos ?
-              std::string() :
-              message.substr(head.size(), number_end - head.size());
-          if (reason != std::string::npos && !number.empty() &&
-              number.size() < 10 &&
-              number.find_first_not_of("0123456789") == std::string::npos)
-            std::cerr << "pfem: error in "
-                      << pfem::InputFile::describe(
-                           input->origin(std::stoul(number)))
-                      << ": " << message.substr(reason + 3) << "\n";
-          else
-            std::cerr << "pfem: error in " << filename << ": " << message
-                      << "\n";
-        }
+        std::cerr << parse_error_line(e.what(), *input, filename);
       return 2;
     }
 

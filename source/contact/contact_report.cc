@@ -22,7 +22,7 @@ namespace pfem
       parse_parameters(ParameterHandler &,
                        const ModelDescription<dim> &model) override
     {
-      on = model.contact.get_parameters().enabled;
+      on = run_contact(model).get_parameters().enabled;
     }
     bool
       enabled() const override
@@ -39,7 +39,7 @@ namespace pfem
       // On a graded mesh the prior gap (a multiple of a body's median
       // spacing) can exceed the detection distance where the spacing is
       // fine: there contact would start before it is detected.
-      const Contact<dim>       &contact = ctx.model.contact;
+      const Contact<dim>       &contact = run_contact(ctx.model);
       const ContactParameters  &prm     = contact.get_parameters();
       const ParticleCloud<dim> &cloud   = ctx.cloud;
       if (!ctx.root || n_bodies < 2)
@@ -76,7 +76,7 @@ namespace pfem
       for (unsigned int a = 0; a < n_bodies; ++a)
         for (unsigned int b = a + 1; b < n_bodies; ++b)
           out << (a + b > 1 ? "," : "") << " bodies " << a + 1 << "-" << b + 1
-              << " " << ctx.model.contact.prior_gap(a, b) << " m";
+              << " " << run_contact(ctx.model).prior_gap(a, b) << " m";
       out << "\n";
     }
 
@@ -84,17 +84,15 @@ namespace pfem
       add_contributions(const StepContext<dim>                 &ctx,
                         std::vector<SystemContribution<dim> *> &list) override
     {
-      contribution.set_elements(*ctx.contact_elements);
+      contribution.set_elements(step_contact_elements(ctx));
       list.push_back(&contribution);
     }
     void
       after_solve(StepContext<dim> &ctx) override
     {
-      summary      = ctx.model.contact.update_particles(*ctx.contact_elements,
-                                                   ctx.result->delta_u,
-                                                   ctx.dt,
-                                                   ctx.cloud);
-      self_contact = ctx.contact_detection->self_contact;
+      summary = run_contact(ctx.model).update_particles(
+        step_contact_elements(ctx), ctx.result->delta_u, ctx.dt, ctx.cloud);
+      self_contact          = step_contact_detection(ctx).self_contact;
       active_set_iterations = ctx.result->active_set_iterations;
       energy                = ctx.result->contact_energy;
     }
@@ -128,7 +126,7 @@ namespace pfem
     void
       fill_summary(const StepContext<dim> &, RunSummary<dim> &s) const override
     {
-      s.contact_force = summary.body_force;
+      s.parts.put(summary);
     }
 
     void

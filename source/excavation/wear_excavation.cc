@@ -24,6 +24,7 @@
 #include <pfem/core/step_module.h>
 #include <pfem/excavation/damage_release.h>
 #include <pfem/excavation/elastic_layer.h>
+#include <pfem/excavation/excavation_summary.h>
 #include <pfem/excavation/wear_laws.h>
 #include <pfem/fem/fe_space.h>
 #include <pfem/meshing/mesh_topology.h>
@@ -111,7 +112,7 @@ namespace pfem
   };
 
   template <int dim>
-  class WearExcavation : public StepModule<dim>
+  class WearExcavation : public StepModule<dim>, public ExcavationVolumes
   {
   public:
     static void
@@ -224,7 +225,7 @@ namespace pfem
     {
       if (std::find(layer.begin(), layer.end(), true) == layer.end())
         return;
-      elastic_layer.set_elements(*ctx.contact_elements);
+      elastic_layer.set_elements(step_contact_elements(ctx));
       list.push_back(&elastic_layer);
     }
     void
@@ -240,14 +241,30 @@ namespace pfem
     void
       fill_summary(const StepContext<dim> &, RunSummary<dim> &s) const override
     {
-      s.wear_volume      = wear_total;
-      s.excavated_volume = excavated_total;
-      s.removed_volume   = removed_volume;
-      s.removed_mass     = removed_mass;
-      s.shaped_volume    = shaped_total;
-      s.tool_wear_volume.clear();
+      ExcavationSummary e;
+      e.wear_volume      = wear_total;
+      e.excavated_volume = excavated_total;
+      e.removed_volume   = removed_volume;
+      e.removed_mass     = removed_mass;
+      e.shaped_volume    = shaped_total;
       for (const auto &t : tools)
-        s.tool_wear_volume.push_back(t.wear_volume);
+        e.tool_wear_volume.push_back(t.wear_volume);
+      s.parts.put(std::move(e));
+    }
+    void
+      lend(TypedParts &parts) const override
+    {
+      parts.lend(static_cast<const ExcavationVolumes &>(*this));
+    }
+    double
+      removed_volume_physical() const override
+    {
+      double volume = 0.;
+      for (unsigned int b = 0; b < bodies.size(); ++b)
+        if (followed[b] && excavated_total[b] > 0.)
+          volume +=
+            removed_volume[b] * excavated_physical[b] / excavated_total[b];
+      return volume;
     }
     void
       save(CheckpointGroup &g) const override;
@@ -700,7 +717,7 @@ namespace pfem
     for (unsigned int b = 0; b < n_bodies; ++b)
       if (bodies[b].law != nullptr)
         {
-          if (!ctx.model.contact.get_parameters().enabled)
+          if (!run_contact(ctx.model).get_parameters().enabled)
             throw InputError(body_path(b, "Excavation law"),
                              "acts through contact, but Contact/Enabled is "
                              "false: the tool would never touch the ground");
@@ -932,7 +949,7 @@ namespace pfem
     std::vector<unsigned int> partner(n, numbers::invalid_unsigned_int);
     std::vector<std::uint8_t> partner_tool(n, 0);
     std::vector<double>       weight(n, 0.);
-    for (const auto &e : *ctx.contact_elements)
+    for (const auto &e : step_contact_elements(ctx))
       for (unsigned int k = 0; k <= dim; ++k)
         {
           const unsigned int p = e.nodes[k];

@@ -2,6 +2,7 @@
 #include <pfem/fem/loads.h>
 #include <pfem/fem/mechanics.h>
 #include <pfem/fem/newton.h>
+#include <pfem/fem/step_diagnostics.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parallel.h>
@@ -196,7 +197,10 @@ namespace pfem
         return !kind.initial && run.stop_check && run.stop_check();
       }
       std::string
-        describe_residual() const override;
+        describe_residual() const override
+      {
+        return largest_residual(system, cloud, space);
+      }
       unsigned int
         linear_iterations() const override
       {
@@ -554,35 +558,6 @@ namespace pfem
       return true;
     }
 
-    template <int dim>
-    std::string
-      StepProblem<dim>::describe_residual() const
-    {
-      double       largest = 0.;
-      unsigned int where   = numbers::invalid_unsigned_int;
-      for (unsigned int p = 0; p < cloud.size(); ++p)
-        {
-          if (space.particle_dofs[p][0] == numbers::invalid_dof_index)
-            continue;
-          double r2 = 0.;
-          for (const auto i : space.particle_dofs[p])
-            if (system.owns(i) && !system.prescribed(i))
-              r2 += system.rhs()[i] * system.rhs()[i];
-          if (r2 > largest)
-            {
-              largest = r2;
-              where   = p;
-            }
-        }
-      if (where == numbers::invalid_unsigned_int)
-        return "";
-      std::ostringstream text;
-      text << std::setprecision(3) << "; largest at a particle of body "
-           << cloud.body[where] + 1 << " at " << cloud.position[where] << ": "
-           << std::sqrt(largest) << " N";
-      return text.str();
-    }
-
     /// The nodal kinematics of cell c at the iterate, in local vertex
     /// order: du, and the Newmark velocity and acceleration it implies.
     template <int dim>
@@ -712,20 +687,7 @@ namespace pfem
         context.max_iterations    = run.newton.linear_max_iterations;
         context.setup_every_solve = run.newton.amg_every_iteration;
         context.block_size        = dim;
-        context.dof_geometry      = [this](std::vector<Point<3>>     &x,
-                                      std::vector<unsigned int> &component) {
-          x.clear();
-          component.clear();
-          for (const auto dof : space.locally_owned_dofs)
-            {
-              const auto pc = space.dof_to_particle[dof];
-              Point<3>   y;
-              for (unsigned int d = 0; d < dim; ++d)
-                y[d] = cloud.position[pc.first][d];
-              x.push_back(y);
-              component.push_back(pc.second);
-            }
-        };
+        context.dof_geometry      = owned_dof_geometry(space, cloud);
         try
           {
             result.linear_iterations +=

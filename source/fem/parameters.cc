@@ -6,40 +6,50 @@
 
 namespace pfem
 {
+  const ParameterTable<TimeIntegrationParameters> &
+    TimeIntegrationParameters::table()
+  {
+    static const ParameterTable<TimeIntegrationParameters> rows =
+      ParameterTable<TimeIntegrationParameters>()
+        .add("Quasi-static",
+             "false",
+             Patterns::Bool(),
+             "Drop inertia and damping: each step is a static "
+             "equilibrium under the loads at its end time "
+             "(use Ramp time on the loads).",
+             &TimeIntegrationParameters::quasi_static)
+        .add("Bossak alpha",
+             "0",
+             Patterns::Double(-1. / 3., 0.),
+             "Bossak-alpha parameter in [-1/3, 0]. When it is not "
+             "zero, Newmark beta and gamma are taken as "
+             "beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha "
+             "(numerical damping of high frequencies).",
+             &TimeIntegrationParameters::bossak_alpha)
+        .add("Newmark beta",
+             "0.25",
+             Patterns::Double(0., 0.5),
+             "Newmark beta (0.25: trapezoidal rule, energy "
+             "conserving for linear problems).",
+             &TimeIntegrationParameters::beta)
+        .add("Newmark gamma",
+             "0.5",
+             Patterns::Double(0., 1.),
+             "Newmark gamma (0.5: no numerical damping).",
+             &TimeIntegrationParameters::gamma);
+    return rows;
+  }
+
   void
     TimeIntegrationParameters::declare_parameters(ParameterHandler &prm)
   {
-    prm.declare_entry("Quasi-static",
-                      "false",
-                      Patterns::Bool(),
-                      "Drop inertia and damping: each step is a static "
-                      "equilibrium under the loads at its end time "
-                      "(use Ramp time on the loads).");
-    prm.declare_entry("Bossak alpha",
-                      "0",
-                      Patterns::Double(-1. / 3., 0.),
-                      "Bossak-alpha parameter in [-1/3, 0]. When it is not "
-                      "zero, Newmark beta and gamma are taken as "
-                      "beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha "
-                      "(numerical damping of high frequencies).");
-    prm.declare_entry("Newmark beta",
-                      "0.25",
-                      Patterns::Double(0., 0.5),
-                      "Newmark beta (0.25: trapezoidal rule, energy "
-                      "conserving for linear problems).");
-    prm.declare_entry("Newmark gamma",
-                      "0.5",
-                      Patterns::Double(0., 1.),
-                      "Newmark gamma (0.5: no numerical damping).");
+    table().declare(prm);
   }
 
   void
     TimeIntegrationParameters::parse_parameters(ParameterHandler &prm)
   {
-    quasi_static = prm.get_bool("Quasi-static");
-    bossak_alpha = prm.get_double("Bossak alpha");
-    beta         = prm.get_double("Newmark beta");
-    gamma        = prm.get_double("Newmark gamma");
+    table().parse(prm, *this);
     if (bossak_alpha != 0.)
       {
         beta  = 0.25 * (1. - bossak_alpha) * (1. - bossak_alpha);
@@ -49,32 +59,112 @@ namespace pfem
       throw InputError("Time integration/Newmark beta", "beta must be > 0");
   }
 
+  const ParameterTable<NewtonParameters> &
+    NewtonParameters::table()
+  {
+    static const ParameterTable<NewtonParameters> rows =
+      ParameterTable<NewtonParameters>()
+        .add("Maximum iterations",
+             "25",
+             Patterns::Integer(1),
+             "Newton iterations before the step is declared "
+             "failed and retried with half the time step.",
+             &NewtonParameters::max_iterations)
+        .add("Residual tolerance",
+             "1e-8",
+             Patterns::Double(0.),
+             "Converged when |residual| <= this * reference, the "
+             "reference being the larger of the first residual of "
+             "the step and the norm of the external forces, or "
+             "when the residual reaches its round-off floor, 1e3 "
+             "eps times the norm of the element forces before "
+             "they cancel (a stiff body under a small load, a "
+             "body at rest, a fine mesh), or the correction is "
+             "1e3 eps of the step's displacement. So the test "
+             "holds at any scale of E and the loads.",
+             &NewtonParameters::residual_tolerance)
+        .add("Displacement tolerance",
+             "1e-8",
+             Patterns::Double(0.),
+             "... and |correction| <= this * |displacement "
+             "increment of the step|. A residual 1000 times below "
+             "its tolerance is accepted without this test.",
+             &NewtonParameters::displacement_tolerance)
+        .add("AMG setup",
+             "once per step",
+             Patterns::Selection("once per step|every iteration"),
+             "cg-amg, gmres-amg, cg-hypre, gmres-hypre: build the "
+             "multigrid hierarchy "
+             "at the first Newton iteration of a step and keep it "
+             "for the step's other iterations (the tangent "
+             "changes little within a step, and the Krylov solver "
+             "still converges to the Linear tolerance: 3D 162k "
+             "DoFs, the solves of a step 1.7 times faster), or "
+             "build it at every iteration.",
+             [](ParameterHandler &prm, NewtonParameters &n) {
+               n.amg_every_iteration =
+                 prm.get("AMG setup") == "every iteration";
+             })
+        .add("Linear tolerance",
+             "1e-6",
+             Patterns::Double(0.),
+             "Relative residual reduction of the iterative "
+             "solver (cg-amg, gmres-amg, cg-hypre, gmres-hypre) at "
+             "each Newton "
+             "iteration. Newton's own test (Residual tolerance) "
+             "decides the accuracy of the step; the linear solve "
+             "only has to make Newton converge. 3D roadheader, "
+             "129 k DoFs: 1e-6 gives the same 3 Newton "
+             "iterations as 1e-10 (the former default) "
+             "with half the Krylov iterations (doc/performance.md).",
+             &NewtonParameters::linear_tolerance)
+        .add("Linear maximum iterations",
+             "2000",
+             Patterns::Integer(1),
+             "Iterations of the iterative solver.",
+             &NewtonParameters::linear_max_iterations)
+        .add("Maximum correction halvings",
+             "4",
+             Patterns::Integer(0),
+             "A Newton correction that takes an element to det F "
+             "<= 0 (an overshoot: the tangent of the iterate "
+             "before it promised less) is halved and the iterate "
+             "assembled again, at most this many times in a step; "
+             "then the step fails and is retried with half the "
+             "time step. The CSV counts them (newton_halvings). 0: "
+             "the step fails at the first such correction.",
+             &NewtonParameters::max_halvings)
+        .add("Log iterations",
+             "false",
+             Patterns::Bool(),
+             "true: each Newton iteration goes to the run's log "
+             "(residual against its tolerance, the correction "
+             "against the step's displacement, Krylov "
+             "iterations, halvings), failed tries included: to "
+             "see why a step does not converge.",
+             &NewtonParameters::log_iterations)
+        .add("Linear solver fallback",
+             "direct",
+             Patterns::Selection("direct|none"),
+             "The iterative solvers: when the Krylov solver does "
+             "not reach the Linear tolerance in Linear maximum "
+             "iterations (a pick striking the rock in the 3D "
+             "roadheader), direct: solve that Newton iteration's "
+             "system with the direct solver instead, and say so "
+             "(the run's log, CSV linear_fallbacks); none: the "
+             "step fails and is retried with half the time step, "
+             "which rarely helps the iterative solver.",
+             [](ParameterHandler &prm, NewtonParameters &n) {
+               n.fallback_to_direct =
+                 prm.get("Linear solver fallback") == "direct";
+             });
+    return rows;
+  }
+
   void
     NewtonParameters::declare_parameters(ParameterHandler &prm)
   {
-    prm.declare_entry("Maximum iterations",
-                      "25",
-                      Patterns::Integer(1),
-                      "Newton iterations before the step is declared "
-                      "failed and retried with half the time step.");
-    prm.declare_entry("Residual tolerance",
-                      "1e-8",
-                      Patterns::Double(0.),
-                      "Converged when |residual| <= this * reference, the "
-                      "reference being the larger of the first residual of "
-                      "the step and the norm of the external forces, or "
-                      "when the residual reaches its round-off floor, 1e3 "
-                      "eps times the norm of the element forces before "
-                      "they cancel (a stiff body under a small load, a "
-                      "body at rest, a fine mesh), or the correction is "
-                      "1e3 eps of the step's displacement. So the test "
-                      "holds at any scale of E and the loads.");
-    prm.declare_entry("Displacement tolerance",
-                      "1e-8",
-                      Patterns::Double(0.),
-                      "... and |correction| <= this * |displacement "
-                      "increment of the step|. A residual 1000 times below "
-                      "its tolerance is accepted without this test.");
+    table().declare(prm);
     // the registry's solvers (linear_solver.h): their names, their
     // documentation and their own entries
     std::string names, documentation;
@@ -92,77 +182,13 @@ namespace pfem
                         "doc/performance.md compares them. A solver is one "
                         "file that registers itself "
                         "(doc/architecture.md).");
-    prm.declare_entry("AMG setup",
-                      "once per step",
-                      Patterns::Selection("once per step|every iteration"),
-                      "cg-amg, gmres-amg, cg-hypre, gmres-hypre: build the "
-                      "multigrid hierarchy "
-                      "at the first Newton iteration of a step and keep it "
-                      "for the step's other iterations (the tangent "
-                      "changes little within a step, and the Krylov solver "
-                      "still converges to the Linear tolerance: 3D 162k "
-                      "DoFs, the solves of a step 1.7 times faster), or "
-                      "build it at every iteration.");
-    prm.declare_entry("Linear tolerance",
-                      "1e-6",
-                      Patterns::Double(0.),
-                      "Relative residual reduction of the iterative "
-                      "solver (cg-amg, gmres-amg, cg-hypre, gmres-hypre) at "
-                      "each Newton "
-                      "iteration. Newton's own test (Residual tolerance) "
-                      "decides the accuracy of the step; the linear solve "
-                      "only has to make Newton converge. 3D roadheader, "
-                      "129 k DoFs: 1e-6 gives the same 3 Newton "
-                      "iterations as 1e-10 (the former default) "
-                      "with half the Krylov iterations (doc/performance.md).");
-    prm.declare_entry("Linear maximum iterations",
-                      "2000",
-                      Patterns::Integer(1),
-                      "Iterations of the iterative solver.");
-    prm.declare_entry("Maximum correction halvings",
-                      "4",
-                      Patterns::Integer(0),
-                      "A Newton correction that takes an element to det F "
-                      "<= 0 (an overshoot: the tangent of the iterate "
-                      "before it promised less) is halved and the iterate "
-                      "assembled again, at most this many times in a step; "
-                      "then the step fails and is retried with half the "
-                      "time step. The CSV counts them (newton_halvings). 0: "
-                      "the step fails at the first such correction.");
-    prm.declare_entry("Log iterations",
-                      "false",
-                      Patterns::Bool(),
-                      "true: each Newton iteration goes to the run's log "
-                      "(residual against its tolerance, the correction "
-                      "against the step's displacement, Krylov "
-                      "iterations, halvings), failed tries included: to "
-                      "see why a step does not converge.");
-    prm.declare_entry("Linear solver fallback",
-                      "direct",
-                      Patterns::Selection("direct|none"),
-                      "The iterative solvers: when the Krylov solver does "
-                      "not reach the Linear tolerance in Linear maximum "
-                      "iterations (a pick striking the rock in the 3D "
-                      "roadheader), direct: solve that Newton iteration's "
-                      "system with the direct solver instead, and say so "
-                      "(the run's log, CSV linear_fallbacks); none: the "
-                      "step fails and is retried with half the time step, "
-                      "which rarely helps the iterative solver.");
   }
 
   void
     NewtonParameters::parse_parameters(ParameterHandler &prm)
   {
-    max_iterations         = prm.get_integer("Maximum iterations");
-    residual_tolerance     = prm.get_double("Residual tolerance");
-    displacement_tolerance = prm.get_double("Displacement tolerance");
-    linear_solver          = prm.get("Linear solver");
-    linear_tolerance       = prm.get_double("Linear tolerance");
-    linear_max_iterations  = prm.get_integer("Linear maximum iterations");
-    amg_every_iteration    = prm.get("AMG setup") == "every iteration";
-    fallback_to_direct     = prm.get("Linear solver fallback") == "direct";
-    max_halvings           = prm.get_integer("Maximum correction halvings");
-    log_iterations         = prm.get_bool("Log iterations");
+    table().parse(prm, *this);
+    linear_solver                  = prm.get("Linear solver");
     const LinearSolverInfo &solver = linear_solver_info(linear_solver);
     linear_solver_settings =
       solver.parse_parameters ? solver.parse_parameters(prm) : std::any();

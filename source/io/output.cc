@@ -91,7 +91,8 @@ namespace pfem
     /// output. The pieces and the PVTU header both read this one list.
     template <int dim>
     std::vector<PointArray>
-      point_arrays(const ParticleCloud<dim> &cloud)
+      point_arrays(const ParticleCloud<dim>  &cloud,
+                   const std::vector<double> *szz)
     {
       std::vector<PointArray> arrays;
       auto                    vector = [&](const char                        *name,
@@ -111,11 +112,9 @@ namespace pfem
       vector("velocity", cloud.velocity);
       vector("acceleration", cloud.acceleration);
       vector("normal", cloud.normal);
-      // plane strain: sigma_zz (the "plane strain stress" module's field)
-      const std::vector<double> *szz =
-        (dim == 2 && cloud.fields.has("stress_zz")) ?
-          &cloud.fields.template get<double>("stress_zz") :
-          nullptr;
+      // plane strain: sigma_zz (what the "plane_strain" module lends)
+      if (dim != 2)
+        szz = nullptr;
       const auto zz = [szz](const unsigned int p) {
         return szz != nullptr ? (*szz)[p] : 0.;
       };
@@ -241,7 +240,8 @@ namespace pfem
                   const std::vector<unsigned int>              &points,
                   const std::vector<std::vector<unsigned int>> &cells,
                   const std::vector<unsigned int>              &bodies,
-                  const std::vector<std::uint8_t>              &types)
+                  const std::vector<std::uint8_t>              &types,
+                  const std::vector<double>                    *stress_zz)
     {
       out << std::setprecision(9);
       std::vector<unsigned int> local(cloud.size(),
@@ -281,7 +281,7 @@ namespace pfem
         out << b << '\n';
       out
         << "</DataArray>\n</CellData>\n<PointData Vectors=\"displacement\">\n";
-      for (const auto &array : point_arrays(cloud))
+      for (const auto &array : point_arrays(cloud, stress_zz))
         {
           out << array.tag("DataArray") << " format=\"ascii\">\n";
           for (const unsigned int p : points)
@@ -299,7 +299,8 @@ namespace pfem
       const ParticleCloud<dim>                             &cloud,
       const std::vector<std::array<unsigned int, dim + 1>> &cells,
       const std::vector<unsigned int>                      &cell_body,
-      const std::vector<unsigned int>                      &cell_owner)
+      const std::vector<unsigned int>                      &cell_owner,
+      const std::vector<double>                            *stress_zz)
   {
     const unsigned int     rank    = Utilities::MPI::this_mpi_process(comm);
     const unsigned int     n_ranks = Utilities::MPI::n_mpi_processes(comm);
@@ -357,7 +358,7 @@ namespace pfem
         }
     };
     const auto piece = [&](std::ostream &out) {
-      write_piece(out, cloud, points, my_cells, my_bodies, my_types);
+      write_piece(out, cloud, points, my_cells, my_bodies, my_types, stress_zz);
     };
     const std::string opened = name + (n_ranks == 1 ? ".vtu" : ".pvtu");
     attempt([&]() {
@@ -386,7 +387,7 @@ namespace pfem
                  "NumberOfComponents=\"3\"/></PPoints>\n"
               << "<PCellData Scalars=\"body\"><PDataArray type=\"Int32\" "
                  "Name=\"body\"/></PCellData>\n<PPointData>\n";
-          for (const auto &array : point_arrays(cloud))
+          for (const auto &array : point_arrays(cloud, stress_zz))
             out << array.tag("PDataArray") << "/>\n";
           out << "</PPointData>\n";
           for (unsigned int r = 0; r < n_ranks; ++r)

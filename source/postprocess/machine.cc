@@ -36,6 +36,7 @@
 #include <pfem/core/format.h>
 #include <pfem/core/input.h>
 #include <pfem/core/step_module.h>
+#include <pfem/excavation/excavation_summary.h>
 
 #include <deal.II/base/utilities.h>
 
@@ -81,7 +82,7 @@ namespace pfem
       parse_parameters(ParameterHandler            &prm,
                        const ModelDescription<dim> &model) override
     {
-      contact_on       = model.contact.get_parameters().enabled;
+      contact_on       = run_contact(model).get_parameters().enabled;
       has_rigid_motion = false;
       for (const auto &bc : model.conditions)
         has_rigid_motion =
@@ -158,7 +159,8 @@ namespace pfem
     }
 
     void
-      add_statistics(const StepContext<dim> &, Statistics &row) const override
+      add_statistics(const StepContext<dim> &ctx,
+                     Statistics             &row) const override
     {
       double energy = 0.;
       for (const Drive &d : drives)
@@ -183,19 +185,11 @@ namespace pfem
           row.add("cutting_energy" + s, d.energy);
           energy += d.energy;
         }
-      // the excavation module's columns (it runs before this module): the
+      // the excavation module's volumes (it runs before this module): the
       // volume that has left each excavated body, at the physical rate
-      bool   excavation = false;
-      double volume     = 0.;
-      for (const std::string &c : row.columns())
-        if (c.rfind("excavated_volume_physical_", 0) == 0)
-          {
-            excavation              = true;
-            const std::string b     = c.substr(26);
-            const double      V_law = row.get("excavated_volume_" + b);
-            if (V_law > 0.)
-              volume += row.get("removed_volume_" + b) * row.get(c) / V_law;
-          }
+      const ExcavationVolumes *excavation =
+        ctx.model.parts.template find<ExcavationVolumes>();
+      double volume = excavation ? excavation->removed_volume_physical() : 0.;
       if (excavation)
         {
           volume *= dim == 2 ? thickness : 1.;

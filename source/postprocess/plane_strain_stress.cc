@@ -1,16 +1,17 @@
 // The out-of-plane stress of plane strain (2D): eps_zz = 0 leaves a
 // sigma_zz that the in-plane solve does not carry. This module evaluates it
 // from each particle's law (Material::out_of_plane_stress) after every
-// update and at t = 0, as the per-particle field "stress_zz"; the VTU
-// output writes it as the zz component of "stress" and includes it in
-// "von_mises" and "pressure".
+// update and at t = 0, as the per-particle field "stress_zz", and lends it
+// as an OutOfPlaneStress; the VTU output writes it as the zz component of
+// "stress" and includes it in "von_mises" and "pressure".
 #include <pfem/core/step_module.h>
 #include <pfem/materials/material.h>
+#include <pfem/postprocess/plane_strain_stress.h>
 
 namespace pfem
 {
   template <int dim>
-  class PlaneStrainStress : public StepModule<dim>
+  class PlaneStrainStress : public StepModule<dim>, public OutOfPlaneStress<dim>
   {
   public:
     void
@@ -37,6 +38,16 @@ namespace pfem
       d.output     = false;
       ctx.cloud.template declare_field<double>(d);
       evaluate(ctx);
+    }
+    void
+      lend(TypedParts &parts) const override
+    {
+      parts.lend(static_cast<const OutOfPlaneStress<dim> &>(*this));
+    }
+    const std::vector<double> &
+      stress_zz(const ParticleCloud<dim> &cloud) const override
+    {
+      return cloud.fields.template get<double>("stress_zz");
     }
     void
       at_start(const StepContext<dim> &ctx) override

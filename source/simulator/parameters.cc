@@ -36,6 +36,184 @@ namespace pfem
                         "How many 'Boundary condition N' subsections "
                         "follow.");
     }
+    /// Gravity, the plane model and thickness (2D), the threads.
+    void
+      declare_model_entries(ParameterHandler &prm, const InputLayout &layout)
+    {
+      prm.declare_entry("Gravity",
+                        layout.dimension == 2 ? "0, 0" : "0, 0, 0",
+                        Patterns::Anything(),
+                        "Gravitational acceleration vector, m/s^2 (e.g. "
+                        "'0, -9.81').");
+      if (layout.dimension == 2)
+        {
+          prm.declare_entry(
+            "Plane model",
+            "plane strain",
+            Patterns::Selection("plane strain|plane stress"),
+            "2D only. plane strain: eps_zz = 0 (a long body: a tunnel "
+            "section, a cut in a thick rock block), the output's stress zz "
+            "is the sigma_zz that holds it; plane stress: sigma_zz = 0 (a "
+            "thin plate loaded in its plane). Plane stress takes the "
+            "in-plane law with lambda* = E nu / (1 - nu^2), exact for the "
+            "small-strain laws (linear elastic, Simo-Ju and "
+            "Drucker-Prager damage); the Neo-Hookean law is refused with "
+            "it.");
+          prm.declare_entry(
+            "Thickness",
+            "1",
+            Patterns::Double(0.),
+            "2D only: the thickness of the slab the 2D model stands for, "
+            "m. Masses, body forces, surface loads (traction, pressure) and "
+            "contact forces act on the whole thickness, so reactions, "
+            "contact forces, torques and energies are those of the slab "
+            "(per metre of thickness with the default 1); a point load is "
+            "the force on the whole thickness. Displacements and stresses "
+            "do not depend on it except through point loads.");
+        }
+      prm.declare_entry(
+        "Threads",
+        "0",
+        Patterns::Integer(0),
+        "Threads per MPI rank for the assembly (deal.II's task pool). 0: "
+        "the cores of the machine divided among the ranks that run on it "
+        "(1 per rank when there are as many ranks as cores); the "
+        "environment variable DEAL_II_NUM_THREADS caps either. The results "
+        "do not depend on it: the element contributions are summed in cell "
+        "order whatever the threads.");
+    }
+
+    /// Meshing: the strategy's entries, then the mesher's and the
+    /// refinement's (which enter the subsection themselves).
+    void
+      declare_meshing_entries(ParameterHandler &prm, const InputLayout &layout)
+    {
+      prm.enter_subsection("Meshing");
+      {
+        prm.declare_entry("Remesh",
+                          "true",
+                          Patterns::Bool(),
+                          "true: PFEM, a new Delaunay / alpha-shape mesh of "
+                          "the particles every step. false: plain updated-"
+                          "Lagrangian FEM on the initial connectivity (no "
+                          "remeshing, no particle refinement).");
+        prm.declare_entry(
+          "Reuse FE space",
+          "true",
+          Patterns::Bool(),
+          "When a step's mesh has the same body elements as the last one (the "
+          "same particles in the same order: Reuse Delaunay kept every body's "
+          "tessellation and the alpha test, Box 2 and the sliver test kept the "
+          "same elements, or Remesh = false), keep the last step's deal.II "
+          "triangulation, DoF numbering and particle maps and move their "
+          "vertices, instead of building them anew (most of the mesh time in "
+          "3D). The result is the same either way: the kept space is what the "
+          "rebuild would give. CSV column fe_space_reused.");
+        TransferParameters::declare_parameters(prm);
+      }
+      prm.leave_subsection();
+      // The meshing room enters subsection "Meshing" itself.
+      if (layout.dimension == 2)
+        {
+          AlphaShapeMesher<2>::declare_parameters(prm);
+          ParticleRefinement<2>::declare_parameters(prm);
+        }
+      else
+        {
+          AlphaShapeMesher<3>::declare_parameters(prm);
+          ParticleRefinement<3>::declare_parameters(prm);
+        }
+    }
+
+    /// Output and Checkpoint.
+    void
+      declare_output_entries(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Output");
+      {
+        prm.declare_entry("Directory",
+                          "results",
+                          Patterns::Anything(),
+                          "Where the VTU/PVD files and the CSV time series "
+                          "go (created if needed), relative to the working "
+                          "directory.");
+        prm.declare_entry("Base name",
+                          "solution",
+                          Patterns::Anything(),
+                          "Prefix of the output files: <base>.pvd, "
+                          "<base>_NNNNN.vtu, <base>.csv.");
+        prm.declare_entry("Write VTU",
+                          "true",
+                          Patterns::Bool(),
+                          "Write the mesh and particle fields for ParaView.");
+        prm.declare_entry("Interval",
+                          "1",
+                          Patterns::Integer(1),
+                          "Write VTU every this many steps (and at the end).");
+        prm.declare_entry("Time interval",
+                          "0",
+                          Patterns::Double(0.),
+                          "If > 0: write VTU every this much simulated time "
+                          "instead, s.");
+        prm.declare_entry("Print timings",
+                          "true",
+                          Patterns::Bool(),
+                          "Print the phase times and the ETA on the progress "
+                          "line (turn off for reproducible output).");
+        prm.declare_entry("Progress",
+                          "true",
+                          Patterns::Bool(),
+                          "Print one progress line per step.");
+      }
+      prm.leave_subsection();
+      prm.enter_subsection("Checkpoint");
+      {
+        prm.declare_entry("Interval",
+                          "0",
+                          Patterns::Integer(0),
+                          "Write a checkpoint (the whole run state, HDF5) "
+                          "to <Output/Directory>/checkpoint-<step>.h5 every "
+                          "this many steps, and at the end of the run; 0: "
+                          "off. The two newest checkpoints are kept. "
+                          "'pfem input.prm --resume' continues from the "
+                          "newest. SIGTERM / SIGINT / SIGUSR1 / SIGUSR2 "
+                          "always write one and stop (exit status 3, see "
+                          "Stop at a signal); under MPI launch with "
+                          "scripts/pfem-mpirun and signal it, or send "
+                          "SIGUSR1 to mpirun (doc/checkpoint.md).");
+        prm.declare_entry("Wall time interval",
+                          "0",
+                          Patterns::Double(0.),
+                          "Also write a checkpoint when this much wall-clock "
+                          "time has passed since the last one (or the start), "
+                          "minutes; 0: off.");
+        prm.declare_entry(
+          "Stop at a signal",
+          "at once",
+          Patterns::Selection("at once|after the step"),
+          "What a stop signal (SIGTERM, SIGINT, SIGUSR1, SIGUSR2) does "
+          "during a step. at once: the step in progress is abandoned at the "
+          "next Newton iteration (or after its remesh) and the checkpoint is "
+          "that of the last accepted step, written at once; the resumed run "
+          "takes the abandoned step again. The state a step starts from is "
+          "kept in memory for that (a copy of the particles). after the "
+          "step: the step is finished first (a 3D step can take minutes, "
+          "longer than a batch scheduler waits before SIGKILL).");
+        prm.declare_entry("Resume with changed input",
+                          "false",
+                          Patterns::Bool(),
+                          "false: --resume refuses a checkpoint written by "
+                          "a run whose input differs in an entry other than "
+                          "the end time, the time step, the solver, "
+                          "checkpoint and output schedules (doc/checkpoint.md)"
+                          ", naming the first such entry. true: a staged "
+                          "analysis, resumed on purpose with other loads, "
+                          "friction or materials; the run's header names "
+                          "the first difference. The bodies, their particles "
+                          "and the step modules must still match.");
+      }
+      prm.leave_subsection();
+    }
   } // namespace
 
   InputLayout
@@ -63,47 +241,7 @@ namespace pfem
     declare_all_parameters(ParameterHandler &prm, const InputLayout &layout)
   {
     declare_layout(prm, layout);
-    prm.declare_entry("Gravity",
-                      layout.dimension == 2 ? "0, 0" : "0, 0, 0",
-                      Patterns::Anything(),
-                      "Gravitational acceleration vector, m/s^2 (e.g. "
-                      "'0, -9.81').");
-    if (layout.dimension == 2)
-      {
-        prm.declare_entry(
-          "Plane model",
-          "plane strain",
-          Patterns::Selection("plane strain|plane stress"),
-          "2D only. plane strain: eps_zz = 0 (a long body: a tunnel "
-          "section, a cut in a thick rock block), the output's stress zz "
-          "is the sigma_zz that holds it; plane stress: sigma_zz = 0 (a "
-          "thin plate loaded in its plane). Plane stress takes the "
-          "in-plane law with lambda* = E nu / (1 - nu^2), exact for the "
-          "small-strain laws (linear elastic, Simo-Ju and "
-          "Drucker-Prager damage); the Neo-Hookean law is refused with "
-          "it.");
-        prm.declare_entry(
-          "Thickness",
-          "1",
-          Patterns::Double(0.),
-          "2D only: the thickness of the slab the 2D model stands for, "
-          "m. Masses, body forces, surface loads (traction, pressure) and "
-          "contact forces act on the whole thickness, so reactions, "
-          "contact forces, torques and energies are those of the slab "
-          "(per metre of thickness with the default 1); a point load is "
-          "the force on the whole thickness. Displacements and stresses "
-          "do not depend on it except through point loads.");
-      }
-    prm.declare_entry(
-      "Threads",
-      "0",
-      Patterns::Integer(0),
-      "Threads per MPI rank for the assembly (deal.II's task pool). 0: "
-      "the cores of the machine divided among the ranks that run on it "
-      "(1 per rank when there are as many ranks as cores); the "
-      "environment variable DEAL_II_NUM_THREADS caps either. The results "
-      "do not depend on it: the element contributions are summed in cell "
-      "order whatever the threads.");
+    declare_model_entries(prm, layout);
     prm.enter_subsection("Time");
     TimeStepper::declare_parameters(prm);
     prm.leave_subsection();
@@ -113,125 +251,8 @@ namespace pfem
     prm.enter_subsection("Newton");
     NewtonParameters::declare_parameters(prm);
     prm.leave_subsection();
-    prm.enter_subsection("Meshing");
-    {
-      prm.declare_entry("Remesh",
-                        "true",
-                        Patterns::Bool(),
-                        "true: PFEM, a new Delaunay / alpha-shape mesh of "
-                        "the particles every step. false: plain updated-"
-                        "Lagrangian FEM on the initial connectivity (no "
-                        "remeshing, no particle refinement).");
-      prm.declare_entry(
-        "Reuse FE space",
-        "true",
-        Patterns::Bool(),
-        "When a step's mesh has the same body elements as the last one (the "
-        "same particles in the same order: Reuse Delaunay kept every body's "
-        "tessellation and the alpha test, Box 2 and the sliver test kept the "
-        "same elements, or Remesh = false), keep the last step's deal.II "
-        "triangulation, DoF numbering and particle maps and move their "
-        "vertices, instead of building them anew (most of the mesh time in "
-        "3D). The result is the same either way: the kept space is what the "
-        "rebuild would give. CSV column fe_space_reused.");
-      TransferParameters::declare_parameters(prm);
-    }
-    prm.leave_subsection();
-    // The meshing room enters subsection "Meshing" itself.
-    if (layout.dimension == 2)
-      {
-        AlphaShapeMesher<2>::declare_parameters(prm);
-        ParticleRefinement<2>::declare_parameters(prm);
-      }
-    else
-      {
-        AlphaShapeMesher<3>::declare_parameters(prm);
-        ParticleRefinement<3>::declare_parameters(prm);
-      }
-    prm.enter_subsection("Output");
-    {
-      prm.declare_entry("Directory",
-                        "results",
-                        Patterns::Anything(),
-                        "Where the VTU/PVD files and the CSV time series "
-                        "go (created if needed), relative to the working "
-                        "directory.");
-      prm.declare_entry("Base name",
-                        "solution",
-                        Patterns::Anything(),
-                        "Prefix of the output files: <base>.pvd, "
-                        "<base>_NNNNN.vtu, <base>.csv.");
-      prm.declare_entry("Write VTU",
-                        "true",
-                        Patterns::Bool(),
-                        "Write the mesh and particle fields for ParaView.");
-      prm.declare_entry("Interval",
-                        "1",
-                        Patterns::Integer(1),
-                        "Write VTU every this many steps (and at the end).");
-      prm.declare_entry("Time interval",
-                        "0",
-                        Patterns::Double(0.),
-                        "If > 0: write VTU every this much simulated time "
-                        "instead, s.");
-      prm.declare_entry("Print timings",
-                        "true",
-                        Patterns::Bool(),
-                        "Print the phase times and the ETA on the progress "
-                        "line (turn off for reproducible output).");
-      prm.declare_entry("Progress",
-                        "true",
-                        Patterns::Bool(),
-                        "Print one progress line per step.");
-    }
-    prm.leave_subsection();
-    prm.enter_subsection("Checkpoint");
-    {
-      prm.declare_entry("Interval",
-                        "0",
-                        Patterns::Integer(0),
-                        "Write a checkpoint (the whole run state, HDF5) "
-                        "to <Output/Directory>/checkpoint-<step>.h5 every "
-                        "this many steps, and at the end of the run; 0: "
-                        "off. The two newest checkpoints are kept. "
-                        "'pfem input.prm --resume' continues from the "
-                        "newest. SIGTERM / SIGINT / SIGUSR1 / SIGUSR2 "
-                        "always write one and stop (exit status 3, see "
-                        "Stop at a signal); under MPI launch with "
-                        "scripts/pfem-mpirun and signal it, or send "
-                        "SIGUSR1 to mpirun (doc/checkpoint.md).");
-      prm.declare_entry("Wall time interval",
-                        "0",
-                        Patterns::Double(0.),
-                        "Also write a checkpoint when this much wall-clock "
-                        "time has passed since the last one (or the start), "
-                        "minutes; 0: off.");
-      prm.declare_entry(
-        "Stop at a signal",
-        "at once",
-        Patterns::Selection("at once|after the step"),
-        "What a stop signal (SIGTERM, SIGINT, SIGUSR1, SIGUSR2) does "
-        "during a step. at once: the step in progress is abandoned at the "
-        "next Newton iteration (or after its remesh) and the checkpoint is "
-        "that of the last accepted step, written at once; the resumed run "
-        "takes the abandoned step again. The state a step starts from is "
-        "kept in memory for that (a copy of the particles). after the "
-        "step: the step is finished first (a 3D step can take minutes, "
-        "longer than a batch scheduler waits before SIGKILL).");
-      prm.declare_entry("Resume with changed input",
-                        "false",
-                        Patterns::Bool(),
-                        "false: --resume refuses a checkpoint written by "
-                        "a run whose input differs in an entry other than "
-                        "the end time, the time step, the solver, "
-                        "checkpoint and output schedules (doc/checkpoint.md)"
-                        ", naming the first such entry. true: a staged "
-                        "analysis, resumed on purpose with other loads, "
-                        "friction or materials; the run's header names "
-                        "the first difference. The bodies, their particles "
-                        "and the step modules must still match.");
-    }
-    prm.leave_subsection();
+    declare_meshing_entries(prm, layout);
+    declare_output_entries(prm);
     ContactParameters::declare_parameters(prm);
     // each step module declares its own entries
     for (const auto &module : registered_step_modules())

@@ -58,6 +58,132 @@ namespace pfem
         }
       MultithreadInfo::set_thread_limit(threads);
     }
+    /// Particles of two bodies at one place, or of one body inside
+    /// another's mesh: throws InputError (Body N/Geometry).
+    template <int dim>
+    void
+      check_bodies_apart(
+        const ParticleCloud<dim>                             &cloud,
+        const std::vector<BodyDescription<dim>>              &bodies,
+        const std::vector<std::array<unsigned int, dim + 1>> &cells)
+    {
+      // Particles of two bodies at the same place would be merged by the
+      // Delaunay tessellation (one of them would vanish from the mesh).
+      if (bodies.size() > 1)
+        {
+          std::vector<unsigned int> order(cloud.size());
+          for (unsigned int p = 0; p < cloud.size(); ++p)
+            order[p] = p;
+          std::sort(order.begin(), order.end(), [&](unsigned a, unsigned b) {
+            for (unsigned int d = 0; d < dim; ++d)
+              if (cloud.position[a][d] != cloud.position[b][d])
+                return cloud.position[a][d] < cloud.position[b][d];
+            return a < b;
+          });
+          for (unsigned int k = 1; k < order.size(); ++k)
+            {
+              const unsigned int a = order[k - 1], b = order[k];
+              if (cloud.body[a] != cloud.body[b] &&
+                  cloud.position[a].distance(cloud.position[b]) <=
+                    1e-9 * std::max(cloud.alpha_size[a], cloud.alpha_size[b]))
+                {
+                  std::ostringstream why;
+                  why << "a particle of body " << cloud.body[a] + 1
+                      << " and one of body " << cloud.body[b] + 1
+                      << " coincide at (" << cloud.position[a] << ")"
+                      << "; bodies that touch must be placed apart by about "
+                         "the contact prior gap (Contact/Prior gap times the "
+                         "finer spacing)";
+                  throw InputError("Body " +
+                                     std::to_string(
+                                       std::max(cloud.body[a], cloud.body[b]) +
+                                       1) +
+                                     "/Geometry",
+                                   why.str());
+                }
+            }
+        }
+
+      // Particles of one body inside another's mesh: the bodies overlap and
+      // would pass through each other (contact sees only surfaces).
+      if (bodies.size() > 1)
+        {
+          const Interpenetration<dim> overlap =
+            find_interpenetration(cloud, cells);
+          if (overlap.n_inside > 0)
+            {
+              std::ostringstream why;
+              why << overlap.n_inside << " particle"
+                  << (overlap.n_inside == 1 ? "" : "s") << " of body '"
+                  << bodies[overlap.inside_body].name << "' lie inside body '"
+                  << bodies[overlap.host_body].name << "' (the deepest at ("
+                  << overlap.point << "), " << overlap.depth
+                  << " m from that body's nearest surface particle): the "
+                     "bodies overlap. Place them apart by about the contact "
+                     "prior gap (Contact/Prior gap times the finer spacing)";
+              throw InputError("Body " +
+                                 std::to_string(overlap.inside_body + 1) +
+                                 "/Geometry",
+                               why.str());
+            }
+        }
+    }
+
+    /// Each condition's region selects a particle (and a surface load a
+    /// free-surface facet); marks the prescribed particles. Throws
+    /// InputError (Boundary condition N/Region).
+    template <int dim>
+    void
+      check_condition_regions(
+        ParticleCloud<dim>                        &cloud,
+        const std::vector<BoundaryCondition<dim>> &conditions,
+        const MeshTopology<dim>                   &topology)
+    {
+      for (unsigned int c = 0; c < conditions.size(); ++c)
+        {
+          const auto  &bc = conditions[c];
+          unsigned int n  = 0;
+          for (unsigned int p = 0; p < cloud.size(); ++p)
+            if (bc.selects(cloud, p))
+              {
+                ++n;
+                if (bc.is_constraint())
+                  cloud.set_flag(p, ParticleFlags::prescribed, true);
+              }
+          if (n == 0)
+            throw InputError("Boundary condition " + std::to_string(c + 1) +
+                               "/Region",
+                             "the region selects no particle");
+          // a surface load acts on the free-surface facets whose nodes are
+          // all selected: a set without one would load nothing
+          if (bc.type == ConditionType::traction ||
+              bc.type == ConditionType::pressure)
+            {
+              const auto &faces = topology.boundary_faces;
+              const bool  any =
+                std::any_of(faces.begin(), faces.end(), [&](const auto &face) {
+                  return std::all_of(face.begin(),
+                                     face.end(),
+                                     [&](const unsigned int p) {
+                                       return bc.selects(cloud, p);
+                                     });
+                });
+              if (!any)
+                throw InputError(
+                  "Boundary condition " + std::to_string(c + 1) + "/Region",
+                  "the region selects " + std::to_string(n) + " particle" +
+                    (n == 1 ? "" : "s") + " but no free-surface facet (a " +
+                    (dim == 2 ? "segment" : "triangle") +
+                    " of the body's surface all of whose nodes it selects), "
+                    "so the " +
+                    (bc.type == ConditionType::pressure ? "pressure" :
+                                                          "traction") +
+                    " would act on nothing. Select a whole side (e.g. "
+                    "'boundary id(N)' or a box around it), or use 'point "
+                    "load' for single particles");
+            }
+        }
+    }
   } // namespace
 
   template <int dim>
@@ -98,33 +224,77 @@ namespace pfem
     m.mesher.parse_parameters(prm);
     m.refinement.parse_parameters(prm);
 
+    m.parse_output_and_checkpoint(prm);
+    const std::vector<std::string> names =
+      m.parse_bodies_and_conditions(prm, layout, input_directory, plane_stress);
+    m.contact_parameters.parse_parameters(prm, layout.n_bodies);
+    if (m.contact_parameters.enabled && !remesh && layout.n_bodies > 1)
+      throw InputError("Contact/Enabled",
+                       "contact is detected from the new mesh of every "
+                       "step and needs Meshing/Remesh = true (or set "
+                       "Enabled = false)");
+    m.contact_parameters.thickness = thickness;
+    m.contact.set_parameters(m.contact_parameters);
+    m.model.n_bodies     = m.bodies.size();
+    m.model.gravity      = gravity;
+    m.model.quasi_static = m.time_parameters.quasi_static;
+    m.model.remesh       = remesh;
+    m.model.plane_stress = plane_stress;
+    m.model.thickness    = thickness;
+
+    m.create_modules(prm, thickness);
+    m.checkpoint_layout.body_names   = names;
+    m.checkpoint_layout.n_conditions = layout.n_conditions;
+    m.checkpoint_layout.remesh       = remesh;
+    m.checkpoint_layout.inputs       = run_fingerprint(prm, input_directory);
+    {
+      ParameterHandler unread;
+      declare_all_parameters(unread, layout);
+      m.checkpoint_layout.default_inputs =
+        run_fingerprint(unread, input_directory);
+    }
+  }
+
+  template <int dim>
+  void
+    Simulator<dim>::Impl::parse_output_and_checkpoint(ParameterHandler &prm)
+  {
     prm.enter_subsection("Output");
-    m.output_directory = prm.get("Directory");
-    m.base_name        = prm.get("Base name");
-    m.write_vtu        = prm.get_bool("Write VTU");
-    m.stepper.set_output_schedule(prm.get_integer("Interval"),
-                                  prm.get_double("Time interval"));
-    m.print_timings = prm.get_bool("Print timings");
-    m.progress      = prm.get_bool("Progress");
+    output_directory = prm.get("Directory");
+    base_name        = prm.get("Base name");
+    write_vtu        = prm.get_bool("Write VTU");
+    stepper.set_output_schedule(prm.get_integer("Interval"),
+                                prm.get_double("Time interval"));
+    print_timings = prm.get_bool("Print timings");
+    progress      = prm.get_bool("Progress");
     prm.leave_subsection();
-    if (m.output_directory.empty())
+    if (output_directory.empty())
       throw InputError("Output/Directory", "the directory is empty");
-    if (Utilities::trim(m.base_name).empty())
+    if (Utilities::trim(base_name).empty())
       throw InputError("Output/Base name",
                        "is empty: the output files would be hidden "
                        "(.pvd, _00000.vtu, .csv)");
-    if (m.base_name.find('/') != std::string::npos)
+    if (base_name.find('/') != std::string::npos)
       throw InputError("Output/Base name",
-                       "'" + m.base_name +
+                       "'" + base_name +
                          "' holds a '/': set the folder in Output/Directory");
 
     prm.enter_subsection("Checkpoint");
-    m.checkpoint_interval       = prm.get_integer("Interval");
-    m.checkpoint_wall_time      = 60. * prm.get_double("Wall time interval");
-    m.resume_with_changed_input = prm.get_bool("Resume with changed input");
-    m.stop_at_once              = prm.get("Stop at a signal") == "at once";
+    checkpoint_interval       = prm.get_integer("Interval");
+    checkpoint_wall_time      = 60. * prm.get_double("Wall time interval");
+    resume_with_changed_input = prm.get_bool("Resume with changed input");
+    stop_at_once              = prm.get("Stop at a signal") == "at once";
     prm.leave_subsection();
+  }
 
+  template <int dim>
+  std::vector<std::string>
+    Simulator<dim>::Impl::parse_bodies_and_conditions(
+      ParameterHandler  &prm,
+      const InputLayout &layout,
+      const std::string &input_directory,
+      const bool         plane_stress)
+  {
     std::vector<std::string> names;
     for (unsigned int b = 0; b < layout.n_bodies; ++b)
       {
@@ -164,9 +334,9 @@ namespace pfem
                 "thickness stretch solved at every point. Use plane "
                 "strain or 3D for it, or a small-strain law");
         // materials 2 b and 2 b + 1 (BodyDescription::material_index)
-        m.materials.push_back(create_material<dim>(body.material));
-        m.materials.push_back(create_material<dim>(body.region_material));
-        m.bodies.push_back(body);
+        materials.push_back(create_material<dim>(body.material));
+        materials.push_back(create_material<dim>(body.region_material));
+        bodies.push_back(body);
       }
     for (unsigned int c = 0; c < layout.n_conditions; ++c)
       {
@@ -175,7 +345,7 @@ namespace pfem
         BoundaryCondition<dim> bc;
         try
           {
-            bc.parse_parameters(prm, path, names, m.registry);
+            bc.parse_parameters(prm, path, names, registry);
           }
         catch (...)
           {
@@ -183,27 +353,20 @@ namespace pfem
             throw;
           }
         prm.leave_subsection();
-        m.conditions.push_back(bc);
+        conditions.push_back(bc);
       }
-    m.contact_parameters.parse_parameters(prm, layout.n_bodies);
-    if (m.contact_parameters.enabled && !remesh && layout.n_bodies > 1)
-      throw InputError("Contact/Enabled",
-                       "contact is detected from the new mesh of every "
-                       "step and needs Meshing/Remesh = true (or set "
-                       "Enabled = false)");
-    m.contact_parameters.thickness = thickness;
-    m.contact.set_parameters(m.contact_parameters);
-    m.model.n_bodies     = m.bodies.size();
-    m.model.gravity      = gravity;
-    m.model.quasi_static = m.time_parameters.quasi_static;
-    m.model.remesh       = remesh;
-    m.model.plane_stress = plane_stress;
-    m.model.thickness    = thickness;
+    return names;
+  }
 
+  template <int dim>
+  void
+    Simulator<dim>::Impl::create_modules(ParameterHandler &prm,
+                                         const double      thickness)
+  {
     // the step modules the input enables
     for (auto &[info, module] : create_step_modules<dim>())
       {
-        module->parse_parameters(prm, m.model);
+        module->parse_parameters(prm, model);
         if (module->enabled())
           {
             // the wear and excavation books count volumes of particles
@@ -214,19 +377,9 @@ namespace pfem
                 "the wear and excavation laws (" + info.name +
                   ") work per metre of thickness: with them the thickness "
                   "must be 1 (scale the results afterwards)");
-            m.modules.emplace_back(info, std::move(module));
+            modules.emplace_back(info, std::move(module));
           }
       }
-    m.checkpoint_layout.body_names   = names;
-    m.checkpoint_layout.n_conditions = layout.n_conditions;
-    m.checkpoint_layout.remesh       = remesh;
-    m.checkpoint_layout.inputs       = run_fingerprint(prm, input_directory);
-    {
-      ParameterHandler unread;
-      declare_all_parameters(unread, layout);
-      m.checkpoint_layout.default_inputs =
-        run_fingerprint(unread, input_directory);
-    }
   }
 
   template <int dim>
@@ -245,12 +398,12 @@ namespace pfem
           contact_parameters.enabled ?
                    contact.detect(cloud, topology, statistics) :
                    std::vector<ContactElement<dim>>();
-        StepContext<dim> c  = context();
-        c.step              = 0;
-        c.topology          = &topology;
-        c.space             = &space;
-        c.contact_elements  = &contact_elements;
-        c.contact_detection = &statistics;
+        StepContext<dim> c = context();
+        c.step             = 0;
+        c.topology         = &topology;
+        c.space            = &space;
+        c.parts.lend(contact_elements);
+        c.parts.lend(statistics);
         StepInput<dim> input;
         input.cloud      = &cloud;
         input.topology   = &topology;
@@ -279,7 +432,12 @@ namespace pfem
           module.second->write_header(c, out);
       }
     if (write_vtu)
-      vtu->write(0., cloud, topology.cells, topology.cell_body, owners(space));
+      vtu->write(0.,
+                 cloud,
+                 topology.cells,
+                 topology.cell_body,
+                 owners(space),
+                 out_of_plane_stress());
     meshing->start(std::move(topology));
   }
 
@@ -417,109 +575,8 @@ namespace pfem
     m.initial_topology = m.mesher.from_cells(cloud, m.initial_cells);
     compute_alpha_sizes(m.initial_topology, cloud);
 
-    // Particles of two bodies at the same place would be merged by the
-    // Delaunay tessellation (one of them would vanish from the mesh).
-    if (m.bodies.size() > 1)
-      {
-        std::vector<unsigned int> order(cloud.size());
-        for (unsigned int p = 0; p < cloud.size(); ++p)
-          order[p] = p;
-        std::sort(order.begin(), order.end(), [&](unsigned a, unsigned b) {
-          for (unsigned int d = 0; d < dim; ++d)
-            if (cloud.position[a][d] != cloud.position[b][d])
-              return cloud.position[a][d] < cloud.position[b][d];
-          return a < b;
-        });
-        for (unsigned int k = 1; k < order.size(); ++k)
-          {
-            const unsigned int a = order[k - 1], b = order[k];
-            if (cloud.body[a] != cloud.body[b] &&
-                cloud.position[a].distance(cloud.position[b]) <=
-                  1e-9 * std::max(cloud.alpha_size[a], cloud.alpha_size[b]))
-              {
-                std::ostringstream why;
-                why << "a particle of body " << cloud.body[a] + 1
-                    << " and one of body " << cloud.body[b] + 1
-                    << " coincide at (" << cloud.position[a] << ")"
-                    << "; bodies that touch must be placed apart by about "
-                       "the contact prior gap (Contact/Prior gap times the "
-                       "finer spacing)";
-                throw InputError(
-                  "Body " +
-                    std::to_string(std::max(cloud.body[a], cloud.body[b]) + 1) +
-                    "/Geometry",
-                  why.str());
-              }
-          }
-      }
-
-    // Particles of one body inside another's mesh: the bodies overlap and
-    // would pass through each other (contact sees only surfaces).
-    if (m.bodies.size() > 1)
-      {
-        const Interpenetration<dim> overlap =
-          find_interpenetration(cloud, m.initial_cells);
-        if (overlap.n_inside > 0)
-          {
-            std::ostringstream why;
-            why << overlap.n_inside << " particle"
-                << (overlap.n_inside == 1 ? "" : "s") << " of body '"
-                << m.bodies[overlap.inside_body].name << "' lie inside body '"
-                << m.bodies[overlap.host_body].name << "' (the deepest at ("
-                << overlap.point << "), " << overlap.depth
-                << " m from that body's nearest surface particle): the "
-                   "bodies overlap. Place them apart by about the contact "
-                   "prior gap (Contact/Prior gap times the finer spacing)";
-            throw InputError("Body " + std::to_string(overlap.inside_body + 1) +
-                               "/Geometry",
-                             why.str());
-          }
-      }
-
-    for (unsigned int c = 0; c < m.conditions.size(); ++c)
-      {
-        const auto  &bc = m.conditions[c];
-        unsigned int n  = 0;
-        for (unsigned int p = 0; p < cloud.size(); ++p)
-          if (bc.selects(cloud, p))
-            {
-              ++n;
-              if (bc.is_constraint())
-                cloud.set_flag(p, ParticleFlags::prescribed, true);
-            }
-        if (n == 0)
-          throw InputError("Boundary condition " + std::to_string(c + 1) +
-                             "/Region",
-                           "the region selects no particle");
-        // a surface load acts on the free-surface facets whose nodes are
-        // all selected: a set without one would load nothing
-        if (bc.type == ConditionType::traction ||
-            bc.type == ConditionType::pressure)
-          {
-            const auto &faces = m.initial_topology.boundary_faces;
-            const bool  any =
-              std::any_of(faces.begin(), faces.end(), [&](const auto &face) {
-                return std::all_of(face.begin(),
-                                   face.end(),
-                                   [&](const unsigned int p) {
-                                     return bc.selects(cloud, p);
-                                   });
-              });
-            if (!any)
-              throw InputError(
-                "Boundary condition " + std::to_string(c + 1) + "/Region",
-                "the region selects " + std::to_string(n) + " particle" +
-                  (n == 1 ? "" : "s") + " but no free-surface facet (a " +
-                  (dim == 2 ? "segment" : "triangle") +
-                  " of the body's surface all of whose nodes it selects), "
-                  "so the " +
-                  (bc.type == ConditionType::pressure ? "pressure" :
-                                                        "traction") +
-                  " would act on nothing. Select a whole side (e.g. "
-                  "'boundary id(N)' or a box around it), or use 'point "
-                  "load' for single particles");
-          }
-      }
+    check_bodies_apart(cloud, m.bodies, m.initial_cells);
+    check_condition_regions(cloud, m.conditions, m.initial_topology);
 
     // Quasi-static: a body that nothing holds makes the system singular
     // (Newton would fail and the step be cut to the minimum time step). A

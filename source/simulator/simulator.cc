@@ -108,6 +108,8 @@ namespace pfem
     m.call([](StepModule<dim> &module, StepContext<dim> &c) {
       module.initialize(c);
     });
+    for (auto &module : m.modules)
+      module.second->lend(m.model.parts);
     if (m.resume)
       m.resume_from_checkpoint();
     else
@@ -297,7 +299,8 @@ namespace pfem
                      cloud,
                      s.topology.cells,
                      s.topology.cell_body,
-                     m.owners(*s.space));
+                     m.owners(*s.space),
+                     m.out_of_plane_stress());
       }
     s.timings.total =
       std::chrono::duration<double>(Impl::Clock::now() - s.start).count();

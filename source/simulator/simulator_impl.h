@@ -12,6 +12,7 @@
 #include <pfem/io/checkpoint.h>
 #include <pfem/io/output.h>
 #include <pfem/io/run_files.h>
+#include <pfem/postprocess/plane_strain_stress.h>
 #include <pfem/simulator/meshing_strategy.h>
 #include <pfem/simulator/simulator.h>
 #include <pfem/simulator/time_stepper.h>
@@ -36,8 +37,10 @@ namespace pfem
         , out(out)
         , root(Utilities::MPI::this_mpi_process(comm) == 0)
         , cloud(cloud)
-        , model{bodies, 0, materials, conditions, contact, {}, false, true}
+        , model{bodies, 0, materials, conditions, {}, {}, false, true}
     {
+      // the contact room's Contact, for the modules (run_contact)
+      model.parts.lend(contact);
     }
 
     MPI_Comm            comm;
@@ -169,10 +172,10 @@ namespace pfem
       c.dt   = step.dt;
       if (step.space)
         {
-          c.topology          = &step.topology;
-          c.space             = step.space.get();
-          c.contact_elements  = &step.contact_elements;
-          c.contact_detection = &step.contact_statistics;
+          c.topology = &step.topology;
+          c.space    = step.space.get();
+          c.parts.lend(step.contact_elements);
+          c.parts.lend(step.contact_statistics);
         }
       if (step.solved)
         c.result = &step.result;
@@ -208,6 +211,15 @@ namespace pfem
         hook(*m.second, c);
     }
 
+    /// 2D plane strain: sigma_zz of the particles for the VTU (what the
+    /// plane_strain module lends), else null.
+    const std::vector<double> *
+      out_of_plane_stress() const
+    {
+      const auto *source = model.parts.template find<OutOfPlaneStress<dim>>();
+      return source != nullptr ? &source->stress_zz(cloud) : nullptr;
+    }
+
     /// The MPI rank that owns each element of the topology.
     std::vector<unsigned int>
       owners(const FESpace<dim> &space) const
@@ -241,6 +253,19 @@ namespace pfem
       setup_contact();
     void
       start_at_zero();
+    /// The subsections Output and Checkpoint (Simulator's constructor).
+    void
+      parse_output_and_checkpoint(ParameterHandler &prm);
+    /// The bodies (their materials) and the boundary conditions; returns
+    /// the bodies' names.
+    std::vector<std::string>
+      parse_bodies_and_conditions(ParameterHandler  &prm,
+                                  const InputLayout &layout,
+                                  const std::string &input_directory,
+                                  const bool         plane_stress);
+    /// The step modules the input enables, in their order.
+    void
+      create_modules(ParameterHandler &prm, const double thickness);
   };
 
 } // namespace pfem

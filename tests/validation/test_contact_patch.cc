@@ -371,8 +371,10 @@ namespace
     const double load = pressure * area_before;
 
     // contact forces, reactions, load
-    const double f2 = r.summary.contact_force[1][z];
-    const double f1 = r.summary.contact_force[0][z];
+    const double f2 =
+      r.summary.parts.template get<ContactSummary<dim>>().body_force[1][z];
+    const double f1 =
+      r.summary.parts.template get<ContactSummary<dim>>().body_force[0][z];
     std::cout.precision(12);
     std::cout << c.name << ": contact force on the upper block " << f2
               << " N, load p L_{N-1} " << load << " N, area " << area
@@ -382,7 +384,9 @@ namespace
     EXPECT_NEAR(r.summary.reactions[0][z] / f2, 1., 1e-9);
     for (unsigned int d = 0; d < z; ++d)
       {
-        EXPECT_LT(std::abs(r.summary.contact_force[1][d]), 1e-9 * f2);
+        EXPECT_LT(std::abs(r.summary.parts.template get<ContactSummary<dim>>()
+                             .body_force[1][d]),
+                  1e-9 * f2);
         EXPECT_LT(std::abs(r.summary.reactions[0][d]), 1e-9 * f2);
       }
 

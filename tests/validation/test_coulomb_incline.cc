@@ -294,7 +294,7 @@ namespace
       simulator.resume_from_newest_checkpoint();
       const RunSummary<2> summary = simulator.run();
       EXPECT_EQ(summary.steps, 1u + std::lround(duration / time_step));
-      m.contact_force = summary.contact_force.at(0);
+      m.contact_force = summary.parts.get<ContactSummary<2>>().body_force.at(0);
       prm.enter_subsection("Output");
       csv_file = directory + "/" + prm.get("Base name") + ".csv";
       prm.leave_subsection();

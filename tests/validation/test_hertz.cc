@@ -259,8 +259,10 @@ namespace
     const ParticleCloud<dim> &cloud  = simulator.particles();
     constexpr unsigned int    z      = dim - 1;
     const double              copies = quarter ? 4. : 1.;
-    m.summary_force                  = -copies * summary.contact_force[0][z];
-    m.reaction                       = copies * summary.reactions[0][z];
+    m.summary_force =
+      -copies *
+      summary.parts.template get<ContactSummary<dim>>().body_force[0][z];
+    m.reaction = copies * summary.reactions[0][z];
 
     // the block's top surface, and its particles with a contact force
     std::vector<Point<dim>> top, loaded;

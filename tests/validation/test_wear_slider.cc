@@ -38,6 +38,7 @@
 // (its elastic volume swings), tolerance 1e-2 (one forgotten particle,
 // with the elements trimmed around it, is 2 %).
 #include <pfem/core/input.h>
+#include <pfem/excavation/excavation_summary.h>
 #include <pfem/simulator/simulator.h>
 
 #include "validation_run.h"
@@ -108,13 +109,16 @@ TEST(WearSlider, ArchardVolumeIsKFsOverH)
   const SliderRun a         = run("a", {});
   const double    V         = last(a.csv, "wear_volume_1");
   EXPECT_NEAR(V / reference, 1., 1e-3) << V;
-  EXPECT_NEAR(a.summary.wear_volume[0] / reference, 1., 1e-3);
+  EXPECT_NEAR(a.summary.parts.get<ExcavationSummary>().wear_volume[0] /
+                reference,
+              1.,
+              1e-3);
   // the tool's own books: the same volume, the drive's path
   EXPECT_NEAR(last(a.csv, "tool_1_wear_volume") / V, 1., 1e-12);
   EXPECT_NEAR(last(a.csv, "tool_1_sliding_distance") / s, 1., 1e-3);
   EXPECT_NEAR(last(a.csv, "tool_1_normal_force") / F, 1., 1e-3);
   // the plate does not wear (k = 0) and nothing is released
-  EXPECT_EQ(a.summary.wear_volume[1], 0.);
+  EXPECT_EQ(a.summary.parts.get<ExcavationSummary>().wear_volume[1], 0.);
   EXPECT_EQ(last(a.csv, "removed_particles_1"), 0.);
 
   // independent of the time step

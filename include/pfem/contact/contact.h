@@ -21,6 +21,7 @@
 #pragma once
 
 #include <pfem/core/particle_cloud.h>
+#include <pfem/core/step_module.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -263,4 +264,30 @@ namespace pfem
     std::vector<double> bulk_moduli;
     std::vector<double> spacing;
   };
+
+  /// The run's Contact, lent by the loop to the step modules
+  /// (ModelDescription::parts).
+  template <int dim>
+  const Contact<dim> &
+    run_contact(const ModelDescription<dim> &model)
+  {
+    return model.parts.template get<Contact<dim>>();
+  }
+
+  /// The contact elements of the step's mesh, lent to the hooks from
+  /// remesh() on (StepContext::parts).
+  template <int dim>
+  const std::vector<ContactElement<dim>> &
+    step_contact_elements(const StepContext<dim> &ctx)
+  {
+    return ctx.parts.template get<std::vector<ContactElement<dim>>>();
+  }
+
+  /// The counts of the step's contact detection (StepContext::parts).
+  template <int dim>
+  const ContactStatistics &
+    step_contact_detection(const StepContext<dim> &ctx)
+  {
+    return ctx.parts.template get<ContactStatistics>();
+  }
 } // namespace pfem

@@ -3,6 +3,8 @@
 // (StepModule::fill_summary).
 #pragma once
 
+#include <pfem/core/typed_parts.h>
+
 #include <deal.II/base/tensor.h>
 
 #include <vector>
@@ -22,18 +24,13 @@ namespace pfem
            contact_energy = 0., external_work = 0., initial_total_energy = 0.;
     std::vector<Tensor<1, dim>> monitor_displacement;
     std::vector<Tensor<1, dim>> reactions;
-    /// Resultant contact force on each body at the end, N (empty when
-    /// contact is off).
-    std::vector<Tensor<1, dim>> contact_force;
     unsigned int                total_newton_iterations = 0;
-    /// Wear and excavation (§4), per body, m^dim: volume lost by Archard
-    /// wear, by the excavation laws of the tools it touched, volume of the
-    /// particles removed, volume taken off by surface shaping; removed mass,
-    /// kg (kg/m in 2D). Empty when the excavation module is off.
-    std::vector<double> wear_volume, excavated_volume, removed_volume,
-      shaped_volume, removed_mass;
-    /// Worn volume of each tool, m^dim.
-    std::vector<double> tool_wear_volume;
+    /// The parts of the modules of the rooms above fem, by type: the
+    /// contact module's ContactSummary<dim> (contact/contact.h: the
+    /// resultant contact force on each body at the end), the excavation
+    /// module's ExcavationSummary (excavation/excavation_summary.h: wear,
+    /// excavated and removed volumes). A part is there when its module ran.
+    OwnedParts parts;
     /// The signal (SIGTERM, SIGINT) that stopped the run before its end
     /// after writing a checkpoint; 0 when it ran to the end.
     int interrupted = 0;

@@ -21,6 +21,7 @@
 #include <pfem/core/particle_cloud.h>
 #include <pfem/core/run_summary.h>
 #include <pfem/core/statistics.h>
+#include <pfem/core/typed_parts.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -49,11 +50,6 @@ namespace pfem
   struct StepResult;
   template <int dim>
   class SystemContribution;
-  template <int dim>
-  class Contact;
-  template <int dim>
-  struct ContactElement;
-  struct ContactStatistics;
 
   /// Counts that decide which subsections an input has (read in a first
   /// pass): a module whose entries repeat per body declares them with it.
@@ -74,10 +70,12 @@ namespace pfem
     /// Material 2 b is body b's, 2 b + 1 that of its Material region.
     const std::vector<std::unique_ptr<Material<dim>>> &materials;
     const std::vector<BoundaryCondition<dim>>         &conditions;
-    /// Contact parameters and per-body data (Contact/Enabled may be false).
-    const Contact<dim> &contact;
-    Tensor<1, dim>      gravity;
-    bool                quasi_static = false;
+    /// What the rooms above fem lend for the whole run, by type: the
+    /// contact room's Contact (its parameters and per-body data; Contact/
+    /// Enabled may be false). contact.h has the typed accessor.
+    TypedParts     parts;
+    Tensor<1, dim> gravity;
+    bool           quasi_static = false;
     /// Meshing/Remesh: false for plain FEM on the initial connectivity.
     bool remesh = true;
     /// 2D: plane stress (Plane model) instead of plane strain.
@@ -90,8 +88,9 @@ namespace pfem
 
   /**
    * What a hook sees. The pointers are set where the loop has the object:
-   * the mesh of the step (topology, space, contact elements) from remesh()
-   * on, the converged result from after_solve on; they are null elsewhere.
+   * the mesh of the step (topology, space, and in `parts` the contact
+   * elements and their detection's counts) from remesh() on, the converged
+   * result from after_solve on; they are null (not lent) elsewhere.
    */
   template <int dim>
   struct StepContext
@@ -110,18 +109,19 @@ namespace pfem
     /// The accepted time step (after any cuts), s.
     double dt = 0.;
 
-    const MeshTopology<dim>                *topology          = nullptr;
-    const FESpace<dim>                     *space             = nullptr;
-    const StepResult<dim>                  *result            = nullptr;
-    const std::vector<ContactElement<dim>> *contact_elements  = nullptr;
-    const ContactStatistics                *contact_detection = nullptr;
+    const MeshTopology<dim> *topology = nullptr;
+    const FESpace<dim>      *space    = nullptr;
+    const StepResult<dim>   *result   = nullptr;
+    /// What the rooms above fem lend for this step, by type (the contact
+    /// elements of the step's mesh: contact.h has the typed accessors).
+    TypedParts parts;
   };
 
   /**
    * The interface. Every hook has an empty default; a module overrides the
    * ones it needs. Order of the calls in a run (doc/architecture.md):
    *   parse_parameters, enabled  -- once, after the input is read
-   *   initialize                 -- once, after the particles are made
+   *   initialize, lend           -- once, after the particles are made
    *   write_header               -- fresh runs: with the run's header
    *   at_start                   -- fresh runs: t = 0, after the initial mesh
    *   load                       -- resumed runs, instead of at_start
@@ -155,6 +155,13 @@ namespace pfem
     /// input.
     virtual void
       initialize(StepContext<dim> &)
+    {
+    }
+    /// Once, after initialize: lend the other modules the module's typed
+    /// data (ModelDescription::parts; it must live in the module), e.g.
+    /// the volumes the machine's specific energy divides by.
+    virtual void
+      lend(TypedParts &) const
     {
     }
     /// Lines of the run's header (after the bodies), rank 0 only.

@@ -2,6 +2,8 @@
 // integration) and Newton with its linear solver (subsection Newton).
 #pragma once
 
+#include <pfem/core/parameter_table.h>
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <any>
@@ -23,6 +25,9 @@ namespace pfem
       declare_parameters(ParameterHandler &prm);
     void
       parse_parameters(ParameterHandler &prm);
+    /// Its entries, declared and read from one table.
+    static const ParameterTable<TimeIntegrationParameters> &
+      table();
   };
 
   struct NewtonParameters
@@ -53,5 +58,9 @@ namespace pfem
       declare_parameters(ParameterHandler &prm);
     void
       parse_parameters(ParameterHandler &prm);
+    /// Its entries but Linear solver (made from the registry), declared and
+    /// read from one table.
+    static const ParameterTable<NewtonParameters> &
+      table();
   };
 } // namespace pfem

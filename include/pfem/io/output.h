@@ -30,13 +30,16 @@ namespace pfem
     /// cells: the body elements (particle indices); cell_owner: the MPI
     /// rank that writes each (all 0 in serial); cell_body: their body.
     /// Particles in no element are written as vertices by rank 0.
+    /// stress_zz: 2D, the out-of-plane stress of each particle (the zz
+    /// component of "stress", in "von_mises" and "pressure"; null: 0).
     /// Returns the name of the file to open (.vtu or .pvtu).
     std::string
       write(const double                                          time,
             const ParticleCloud<dim>                             &cloud,
             const std::vector<std::array<unsigned int, dim + 1>> &cells,
             const std::vector<unsigned int>                      &cell_body,
-            const std::vector<unsigned int>                      &cell_owner);
+            const std::vector<unsigned int>                      &cell_owner,
+            const std::vector<double> *stress_zz = nullptr);
 
     /// The number of the next file and the PVD records so far: the run
     /// state a checkpoint stores.

@@ -1,0 +1,111 @@
+// The entries of one subsection as one table: each row names the entry once
+// (name, default, pattern, documentation) and says where its value goes, so
+// that declare_parameters and parse_parameters walk the same rows and an
+// entry cannot be declared under one name and read under another (ASPECT
+// and step-44 write both by hand; this is the list of doc/architecture.md,
+// "Parameters").
+//
+//   static const ParameterTable<NewtonParameters> &table() {
+//     static const auto t = ParameterTable<NewtonParameters>()
+//       .add("Maximum iterations", "25", Patterns::Integer(1), "...",
+//            &NewtonParameters::max_iterations);
+//     return t; }
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/patterns.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pfem
+{
+  using namespace dealii;
+
+  template <typename Settings>
+  class ParameterTable
+  {
+  public:
+    /// An entry read into a member (bool, int, unsigned int, double or
+    /// std::string: the ParameterHandler getter of that type).
+    template <typename T>
+    ParameterTable &&
+      add(const std::string           &name,
+          const std::string           &default_value,
+          const Patterns::PatternBase &pattern,
+          const std::string           &documentation,
+          T Settings::*member) &&
+    {
+      return std::move(*this).add(name,
+                                  default_value,
+                                  pattern,
+                                  documentation,
+                                  [member, name](ParameterHandler &prm,
+                                                 Settings         &s) {
+                                    s.*member = read<T>(prm, name);
+                                  });
+    }
+
+    /// An entry read by a function of its own (a selection turned into a
+    /// switch, a unit converted).
+    ParameterTable &&
+      add(const std::string                                  &name,
+          const std::string                                  &default_value,
+          const Patterns::PatternBase                        &pattern,
+          const std::string                                  &documentation,
+          std::function<void(ParameterHandler &, Settings &)> parse) &&
+    {
+      rows.push_back({name,
+                      default_value,
+                      pattern.clone(),
+                      documentation,
+                      std::move(parse)});
+      return std::move(*this);
+    }
+
+    /// Declare every row, in the table's order (in the current subsection).
+    void
+      declare(ParameterHandler &prm) const
+    {
+      for (const Row &row : rows)
+        prm.declare_entry(row.name,
+                          row.default_value,
+                          *row.pattern,
+                          row.documentation);
+    }
+
+    /// Read every row into `settings` (in the current subsection).
+    void
+      parse(ParameterHandler &prm, Settings &settings) const
+    {
+      for (const Row &row : rows)
+        row.parse(prm, settings);
+    }
+
+  private:
+    template <typename T>
+    static T
+      read(ParameterHandler &prm, const std::string &name)
+    {
+      if constexpr (std::is_same_v<T, bool>)
+        return prm.get_bool(name);
+      else if constexpr (std::is_same_v<T, double>)
+        return prm.get_double(name);
+      else if constexpr (std::is_same_v<T, std::string>)
+        return prm.get(name);
+      else
+        return static_cast<T>(prm.get_integer(name));
+    }
+
+    struct Row
+    {
+      std::string                                         name, default_value;
+      std::unique_ptr<Patterns::PatternBase>              pattern;
+      std::string                                         documentation;
+      std::function<void(ParameterHandler &, Settings &)> parse;
+    };
+    std::vector<Row> rows;
+  };
+} // namespace pfem
