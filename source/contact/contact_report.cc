@@ -132,21 +132,9 @@ namespace pfem
     }
 
     void
-      save(CheckpointGroup &g) const override
+      declare_checkpoint(CheckpointItems &items) override
     {
-      std::vector<double> flat;
-      for (const auto &f : summary.body_force)
-        for (unsigned int d = 0; d < dim; ++d)
-          flat.push_back(f[d]);
-      g.put("body_force", flat, dim);
-    }
-    void
-      load(const CheckpointGroup &g) override
-    {
-      const auto &flat = g.get("body_force", dim, summary.body_force.size());
-      for (unsigned int b = 0; b < summary.body_force.size(); ++b)
-        for (unsigned int d = 0; d < dim; ++d)
-          summary.body_force[b][d] = flat[b * dim + d];
+      items.add("body_force", summary.body_force);
     }
 
   private:

@@ -201,14 +201,9 @@ namespace pfem
     }
 
     void
-      save(CheckpointGroup &g) const override
+      declare_checkpoint(CheckpointItems &items) override
     {
-      g.put("released_volume", released_volume);
-    }
-    void
-      load(const CheckpointGroup &g) override
-    {
-      released_volume = g.get("released_volume", 1, released_volume.size());
+      items.add("released_volume", released_volume);
     }
 
   private:

@@ -250,9 +250,7 @@ namespace pfem
         s.tool_wear_volume.push_back(t.wear_volume);
     }
     void
-      save(CheckpointGroup &g) const override;
-    void
-      load(const CheckpointGroup &g) override;
+      declare_checkpoint(CheckpointItems &items) override;
 
   private:
     static void
@@ -1316,139 +1314,48 @@ namespace pfem
 
   template <int dim>
   void
-    WearExcavation<dim>::save(CheckpointGroup &g) const
+    WearExcavation<dim>::declare_checkpoint(CheckpointItems &items)
   {
-    g.put("wear_volume", wear_total);
-    g.put("excavated_volume", excavated_total);
-    g.put("wear_volume_physical", wear_physical);
-    g.put("excavated_volume_physical", excavated_physical);
-    g.put("removed_volume", removed_volume);
-    g.put("removed_mass", removed_mass);
-    g.put("removed_particles", removed_particles);
-    g.put("shaped_volume", shaped_total);
-    g.put("initial_volume", initial_volume);
-    g.put("removed_share", removed_share);
-    g.put("damage_removed", damage_removed);
-    g.put("mesh_change", mesh_change);
-    g.put("excavation_force_path", excavation_force_path);
-    g.put(
-      "leaving",
-      [&] {
-        std::vector<double> v;
-        for (unsigned int b = 0; b < leaving_count.size(); ++b)
-          for (const double x : {leaving_count[b],
-                                 leaving_share[b],
-                                 leaving_mass[b],
-                                 volume_before[b],
-                                 leaving_damaged[b]})
-            v.push_back(x);
-        return v;
-      }(),
-      5);
-    g.put("body_volume", body_volume);
-    g.put("step_volumes", [&] {
-      std::vector<double> v = wear_step;
-      v.insert(v.end(), excavated_step.begin(), excavated_step.end());
-      return v;
-    }());
-    g.put("elapsed", std::vector<double>{elapsed});
-    // per tool: its two force vectors and ten scalars
-    std::vector<double> t;
-    for (const Tool &x : tools)
-      {
-        for (unsigned int d = 0; d < dim; ++d)
-          t.push_back(x.normal_force[d]);
-        for (unsigned int d = 0; d < dim; ++d)
-          t.push_back(x.tangential_force[d]);
-        for (const double v : {x.wear_rate,
-                               x.wear_volume,
-                               x.wear_physical,
-                               x.sliding_distance,
-                               x.peak_normal,
-                               x.normal_impulse,
-                               x.peak_tangential,
-                               x.tangential_impulse,
-                               x.contact_time,
-                               x.force_path})
-          t.push_back(v);
-      }
-    if (!tools.empty())
-      g.put("tools", t, 10 + 2 * dim);
-    std::vector<double> x;
-    for (const Tool &tool : tools)
-      {
-        x.push_back(tool.excavated_volume);
-        x.push_back(tool.excavation_force_path);
-      }
-    if (!tools.empty())
-      g.put("tool_excavation", x, 2);
-  }
-
-  template <int dim>
-  void
-    WearExcavation<dim>::load(const CheckpointGroup &g)
-  {
-    const std::size_t nb  = bodies.size();
-    wear_total            = g.get("wear_volume", 1, nb);
-    excavated_total       = g.get("excavated_volume", 1, nb);
-    wear_physical         = g.get("wear_volume_physical", 1, nb);
-    excavated_physical    = g.get("excavated_volume_physical", 1, nb);
-    removed_volume        = g.get("removed_volume", 1, nb);
-    removed_mass          = g.get("removed_mass", 1, nb);
-    removed_particles     = g.get("removed_particles", 1, nb);
-    shaped_total          = g.get("shaped_volume", 1, nb);
-    initial_volume        = g.get("initial_volume", 1, nb);
-    removed_share         = g.get("removed_share", 1, nb);
-    damage_removed        = g.get("damage_removed", 1, nb);
-    mesh_change           = g.get("mesh_change", 1, nb);
-    excavation_force_path = g.get("excavation_force_path", 1, nb);
-    const auto leaving    = g.get("leaving", 5, nb);
-    for (unsigned int b = 0; b < nb; ++b)
-      {
-        leaving_count[b]   = leaving[5 * b];
-        leaving_share[b]   = leaving[5 * b + 1];
-        leaving_mass[b]    = leaving[5 * b + 2];
-        volume_before[b]   = leaving[5 * b + 3];
-        leaving_damaged[b] = leaving[5 * b + 4];
-      }
-    body_volume      = g.get("body_volume", 1, nb);
-    const auto steps = g.get("step_volumes", 1, 2 * nb);
-    wear_step.assign(steps.begin(), steps.begin() + nb);
-    excavated_step.assign(steps.begin() + nb, steps.end());
-    elapsed = g.get("elapsed", 1, 1)[0];
-    if (tools.empty())
-      return;
-    const unsigned int w = 10 + 2 * dim;
-    const auto         t = g.get("tools", w, tools.size());
-    for (unsigned int k = 0; k < tools.size(); ++k)
-      {
-        const double *r = &t[k * w];
-        Tool         &x = tools[k];
-        for (unsigned int d = 0; d < dim; ++d)
-          x.normal_force[d] = r[d], x.tangential_force[d] = r[dim + d];
-        r += 2 * dim;
-        x.wear_rate          = r[0];
-        x.wear_volume        = r[1];
-        x.wear_physical      = r[2];
-        x.sliding_distance   = r[3];
-        x.peak_normal        = r[4];
-        x.normal_impulse     = r[5];
-        x.peak_tangential    = r[6];
-        x.tangential_impulse = r[7];
-        x.contact_time       = r[8];
-        x.force_path         = r[9];
-      }
-    // written since the per-tool excavated volume (a checkpoint of an
-    // earlier pfem has none: the tools' excavation restarts from 0)
-    if (g.has("tool_excavation"))
-      {
-        const auto x = g.get("tool_excavation", 2, tools.size());
-        for (unsigned int k = 0; k < tools.size(); ++k)
-          {
-            tools[k].excavated_volume      = x[2 * k];
-            tools[k].excavation_force_path = x[2 * k + 1];
-          }
-      }
+    // per body
+    items.add("wear_volume", wear_total);
+    items.add("excavated_volume", excavated_total);
+    items.add("wear_volume_physical", wear_physical);
+    items.add("excavated_volume_physical", excavated_physical);
+    items.add("removed_volume", removed_volume);
+    items.add("removed_mass", removed_mass);
+    items.add("removed_particles", removed_particles);
+    items.add("shaped_volume", shaped_total);
+    items.add("initial_volume", initial_volume);
+    items.add("removed_share", removed_share);
+    items.add("damage_removed", damage_removed);
+    items.add("mesh_change", mesh_change);
+    items.add("excavation_force_path", excavation_force_path);
+    items.add("leaving_count", leaving_count);
+    items.add("leaving_share", leaving_share);
+    items.add("leaving_mass", leaving_mass);
+    items.add("volume_before", volume_before);
+    items.add("leaving_damaged", leaving_damaged);
+    items.add("body_volume", body_volume);
+    items.add("wear_step", wear_step);
+    items.add("excavated_step", excavated_step);
+    items.add("elapsed", elapsed);
+    // per tool
+    items.add("tool_normal_force", tools, &Tool::normal_force);
+    items.add("tool_tangential_force", tools, &Tool::tangential_force);
+    items.add("tool_wear_rate", tools, &Tool::wear_rate);
+    items.add("tool_wear_volume", tools, &Tool::wear_volume);
+    items.add("tool_wear_physical", tools, &Tool::wear_physical);
+    items.add("tool_sliding_distance", tools, &Tool::sliding_distance);
+    items.add("tool_peak_normal", tools, &Tool::peak_normal);
+    items.add("tool_normal_impulse", tools, &Tool::normal_impulse);
+    items.add("tool_peak_tangential", tools, &Tool::peak_tangential);
+    items.add("tool_tangential_impulse", tools, &Tool::tangential_impulse);
+    items.add("tool_contact_time", tools, &Tool::contact_time);
+    items.add("tool_force_path", tools, &Tool::force_path);
+    items.add("tool_excavated_volume", tools, &Tool::excavated_volume);
+    items.add("tool_excavation_force_path",
+              tools,
+              &Tool::excavation_force_path);
   }
 
   PFEM_REGISTER_STEP_MODULE(WearExcavation,

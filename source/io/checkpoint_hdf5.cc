@@ -1,5 +1,5 @@
-// Plain HDF5 for the checkpoint (checkpoint_internal.h): typed datasets
-// and the in-memory image of a file.
+// Plain HDF5 for the checkpoint (checkpoint_internal.h): typed datasets,
+// groups and the in-memory image of a file.
 #include "checkpoint_internal.h"
 
 #include <algorithm>
@@ -185,6 +185,39 @@ namespace pfem
         throw std::runtime_error("cannot write dataset " + name);
     }
 
+    DatasetShape
+      shape(const hid_t loc, const std::string &name)
+    {
+      if (H5Lexists(loc, name.c_str(), H5P_DEFAULT) <= 0)
+        throw std::runtime_error("dataset " + name + " is missing");
+      Handle set(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose);
+      if (set.id < 0)
+        throw std::runtime_error("dataset " + name + " cannot be opened");
+      Handle       space(H5Dget_space(set.id), H5Sclose);
+      Handle       type(H5Dget_type(set.id), H5Tclose);
+      hsize_t      dims[2] = {0, 0};
+      DatasetShape s;
+      if (H5Sget_simple_extent_ndims(space.id) != 2 ||
+          H5Sget_simple_extent_dims(space.id, dims, nullptr) != 2)
+        throw std::runtime_error("dataset " + name + " has the wrong shape");
+      s.rows    = dims[0];
+      s.columns = dims[1];
+      switch (H5Tget_class(type.id))
+        {
+          case H5T_INTEGER:
+            s.integer = true;
+            break;
+          case H5T_FLOAT:
+            s.integer = false;
+            break;
+          default:
+            throw std::runtime_error("dataset " + name +
+                                     " holds neither integers nor "
+                                     "floating-point numbers");
+        }
+      return s;
+    }
+
     template <typename T>
     std::vector<T>
       get(const hid_t loc, const std::string &name, const hsize_t columns)
@@ -237,6 +270,54 @@ namespace pfem
       from_bytes(const std::vector<std::uint8_t> &b)
     {
       return std::string(b.begin(), b.end());
+    }
+
+    hid_t
+      create_group(const hid_t loc, const std::string &name, const bool ordered)
+    {
+      Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+      H5Pset_obj_track_times(gcpl.id, false);
+      H5Pset_link_phase_change(gcpl.id,
+                               max_compact_links,
+                               max_compact_links - 1);
+      if (ordered)
+        H5Pset_link_creation_order(gcpl.id,
+                                   H5P_CRT_ORDER_TRACKED |
+                                     H5P_CRT_ORDER_INDEXED);
+      const hid_t group =
+        H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, gcpl.id, H5P_DEFAULT);
+      if (group < 0)
+        throw std::runtime_error("cannot create group " + name);
+      return group;
+    }
+
+    std::vector<std::string>
+      link_names(const hid_t group, const bool ordered)
+    {
+      H5G_info_t info;
+      if (H5Gget_info(group, &info) < 0)
+        throw std::runtime_error("a group cannot be listed");
+      const H5_index_t index = ordered ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME;
+      std::vector<std::string> names;
+      for (hsize_t i = 0; i < info.nlinks; ++i)
+        {
+          const ssize_t length = H5Lget_name_by_idx(
+            group, ".", index, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+          if (length < 0)
+            throw std::runtime_error("a group cannot be listed");
+          std::string name(length + 1, '\0');
+          H5Lget_name_by_idx(group,
+                             ".",
+                             index,
+                             H5_ITER_INC,
+                             i,
+                             name.data(),
+                             name.size(),
+                             H5P_DEFAULT);
+          name.resize(length);
+          names.push_back(name);
+        }
+      return names;
     }
 
     std::vector<char>

@@ -1,6 +1,6 @@
 // The parts of the checkpoint (checkpoint.cc, which decides what goes
-// where in the file): plain HDF5 (handles, typed 2D datasets, the in-memory
-// image of a file; checkpoint_hdf5.cc), the step modules' groups
+// where in the file): plain HDF5 (handles, typed 2D datasets, groups, the
+// in-memory image of a file; checkpoint_hdf5.cc), the step modules' groups
 // (checkpoint_modules.cc), the files on disk (checkpoint_files.cc) and the
 // flattening of the tensor fields. Private to the io room.
 //
@@ -80,10 +80,35 @@ namespace pfem
                const hsize_t      columns,
                const std::size_t  rows);
 
+    /// The shape of a dataset of loc, and whether it holds integers
+    /// (else floating-point numbers); throws when it is not a 2D dataset.
+    struct DatasetShape
+    {
+      hsize_t rows = 0, columns = 0;
+      bool    integer = false;
+    };
+    DatasetShape
+      shape(const hid_t loc, const std::string &name);
+
     std::vector<std::uint8_t>
       to_bytes(const std::string &s);
     std::string
       from_bytes(const std::vector<std::uint8_t> &b);
+
+    // ---- groups
+
+    /// A new group `name` of loc: its links kept in its object header
+    /// (checksummed, like the root's) and without modification times; with
+    /// `ordered` its links are listed in the order they were made.
+    hid_t
+      create_group(const hid_t        loc,
+                   const std::string &name,
+                   const bool         ordered);
+
+    /// The names of the links of a group, in the order they were made
+    /// (`ordered`, a group made so) or by name.
+    std::vector<std::string>
+      link_names(const hid_t group, const bool ordered);
 
     // ---- the file
 
@@ -118,7 +143,8 @@ namespace pfem
 
     // ---- the step modules' groups (checkpoint_modules.cc)
 
-    /// Each step module's group, in the run's order.
+    /// The group "modules": one group per step module, in the run's
+    /// order, holding one dataset per name of its CheckpointGroup.
     void
       put_modules(
         const hid_t                                                 file,
@@ -126,7 +152,7 @@ namespace pfem
 
     /// The groups of the step modules of the file, which must be
     /// `run_modules` in the same order (else std::invalid_argument, with
-    /// the modules named).
+    /// the modules named); each with every dataset the file has for it.
     std::vector<std::pair<std::string, CheckpointGroup>>
       get_modules(const hid_t                     file,
                   const std::vector<std::string> &run_modules);

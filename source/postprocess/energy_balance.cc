@@ -87,30 +87,16 @@ namespace pfem
     }
 
     void
-      save(CheckpointGroup &g) const override
+      declare_checkpoint(CheckpointItems &items) override
     {
-      g.put("values",
-            {external_work,
-             last_power,
-             initial_total,
-             kinetic,
-             strain,
-             contact,
-             gravity,
-             mass});
-    }
-    void
-      load(const CheckpointGroup &g) override
-    {
-      const auto &v = g.get("values", 1, 8);
-      external_work = v[0];
-      last_power    = v[1];
-      initial_total = v[2];
-      kinetic       = v[3];
-      strain        = v[4];
-      contact       = v[5];
-      gravity       = v[6];
-      mass          = v[7];
+      items.add("external_work", external_work);
+      items.add("last_power", last_power);
+      items.add("initial_total_energy", initial_total);
+      items.add("kinetic_energy", kinetic);
+      items.add("strain_energy", strain);
+      items.add("contact_energy", contact);
+      items.add("gravity_energy", gravity);
+      items.add("mass", mass);
     }
 
   private:

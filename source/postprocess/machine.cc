@@ -241,47 +241,20 @@ namespace pfem
     }
 
     void
-      save(CheckpointGroup &g) const override
+      declare_checkpoint(CheckpointItems &items) override
     {
-      for (const Drive &d : drives)
-        {
-          const std::string s = "_" + std::to_string(d.body + 1);
-          g.put("sums" + s,
-                {d.energy,
-                 d.previous_power,
-                 d.elapsed,
-                 d.thrust_impulse,
-                 d.torque_impulse,
-                 d.peak_thrust,
-                 d.peak_torque,
-                 d.peak_power});
-          std::vector<double> h;
-          for (const auto &e : d.history)
-            h.insert(h.end(), e.begin(), e.end());
-          g.put("history" + s, h, 5);
-        }
-    }
-    void
-      load(const CheckpointGroup &g) override
-    {
+      // one row per drive (in the order of the bodies)
+      items.add("energy", drives, &Drive::energy);
+      items.add("previous_power", drives, &Drive::previous_power);
+      items.add("elapsed", drives, &Drive::elapsed);
+      items.add("thrust_impulse", drives, &Drive::thrust_impulse);
+      items.add("torque_impulse", drives, &Drive::torque_impulse);
+      items.add("peak_thrust", drives, &Drive::peak_thrust);
+      items.add("peak_torque", drives, &Drive::peak_torque);
+      items.add("peak_power", drives, &Drive::peak_power);
+      // the averaging window of each drive, as long as it is
       for (Drive &d : drives)
-        {
-          const std::string s = "_" + std::to_string(d.body + 1);
-          const auto       &v = g.get("sums" + s, 1, 8);
-          d.energy            = v[0];
-          d.previous_power    = v[1];
-          d.elapsed           = v[2];
-          d.thrust_impulse    = v[3];
-          d.torque_impulse    = v[4];
-          d.peak_thrust       = v[5];
-          d.peak_torque       = v[6];
-          d.peak_power        = v[7];
-          const auto &h       = g.get("history" + s, 5);
-          d.history.clear();
-          for (std::size_t i = 0; i + 4 < h.size(); i += 5)
-            d.history.push_back(
-              {{h[i], h[i + 1], h[i + 2], h[i + 3], h[i + 4]}});
-        }
+        items.add_resizable("history_" + std::to_string(d.body + 1), d.history);
     }
 
   private:

@@ -144,21 +144,12 @@ namespace pfem
     }
 
     void
-      save(CheckpointGroup &g) const override
+      declare_checkpoint(CheckpointItems &items) override
     {
       if (vibration)
         {
-          g.put("peak_velocity", peak_velocity);
-          g.put("peak_acceleration", peak_acceleration);
-        }
-    }
-    void
-      load(const CheckpointGroup &g) override
-    {
-      if (vibration)
-        {
-          peak_velocity     = g.get("peak_velocity", 1, ids.size());
-          peak_acceleration = g.get("peak_acceleration", 1, ids.size());
+          items.add("peak_velocity", peak_velocity);
+          items.add("peak_acceleration", peak_acceleration);
         }
     }
 

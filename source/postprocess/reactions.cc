@@ -57,21 +57,9 @@ namespace pfem
     }
 
     void
-      save(CheckpointGroup &g) const override
+      declare_checkpoint(CheckpointItems &items) override
     {
-      std::vector<double> flat;
-      for (const auto &r : reactions)
-        for (unsigned int d = 0; d < dim; ++d)
-          flat.push_back(r[d]);
-      g.put("reactions", flat, dim);
-    }
-    void
-      load(const CheckpointGroup &g) override
-    {
-      const auto &flat = g.get("reactions", dim, reactions.size());
-      for (unsigned int c = 0; c < reactions.size(); ++c)
-        for (unsigned int d = 0; d < dim; ++d)
-          reactions[c][d] = flat[c * dim + d];
+      items.add("reactions", reactions);
     }
 
   private:

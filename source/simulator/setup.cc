@@ -327,9 +327,9 @@ namespace pfem
         }
       catch (const std::exception &e)
         {
+          // the module's load names the module and the dataset
           throw std::runtime_error("checkpoint " + file +
-                                   " is incompatible: step module '" +
-                                   modules[i].first.name + "': " + e.what());
+                                   " is incompatible: " + e.what());
         }
     // the per-body contact data of the restored particles
     setup_contact();

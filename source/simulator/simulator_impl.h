@@ -143,7 +143,8 @@ namespace pfem
       meshing->save(state);
       for (const auto &module : modules)
         {
-          state.modules.emplace_back(module.first.name, CheckpointGroup());
+          state.modules.emplace_back(module.first.name,
+                                     CheckpointGroup(module.first.name));
           module.second->save(state.modules.back().second);
         }
       return state;

@@ -276,12 +276,19 @@ TEST(CheckpointContactFields, CheckpointWithoutContactIsRefused)
 
 TEST(CheckpointModules, ModuleGroupsRoundTripAndMustMatch)
 {
-  const ScratchDirectory scratch("checkpoint_modules");
-  RunState<2>            state = make_state<2>();
-  CheckpointGroup        energy;
-  energy.put("values", {1. / 3., -2. / 7.});
-  energy.put("table", {1., 2., 3., 4., 5., 6.}, 3);
-  state.modules = {{"energy", energy}, {"monitors", CheckpointGroup()}};
+  const ScratchDirectory             scratch("checkpoint_modules");
+  RunState<2>                        state  = make_state<2>();
+  std::vector<double>                values = {1. / 3., -2. / 7.};
+  std::vector<std::array<double, 3>> table  = {{{1., 2., 3.}}, {{4., 5., 6.}}};
+  CheckpointGroup                    energy("energy");
+  {
+    CheckpointItems items;
+    items.add("values", values);
+    items.add("table", table);
+    items.save(energy);
+  }
+  state.modules           = {{"energy", energy},
+                             {"monitors", CheckpointGroup("monitors")}};
   ParticleCloud<2>  cloud = make_cloud<2>();
   const std::string file  = write_checkpoint(
     MPI_COMM_WORLD, scratch.path.string(), make_layout<2>(), cloud, state);
@@ -294,10 +301,11 @@ TEST(CheckpointModules, ModuleGroupsRoundTripAndMustMatch)
     back.modules = {{"energy", {}}, {"monitors", {}}};
     read_checkpoint(file, make_layout<2>(), read, back);
     ASSERT_EQ(back.modules.size(), 2u);
-    EXPECT_EQ(back.modules[0].second.get("values", 1, 2)[0], 1. / 3.);
-    EXPECT_EQ(back.modules[0].second.get("values", 1, 2)[1], -2. / 7.);
-    EXPECT_EQ(back.modules[0].second.get("table", 3, 2)[5], 6.);
-    EXPECT_TRUE(back.modules[1].second.all().empty());
+    EXPECT_EQ(back.modules[0].second.get("values").values,
+              (std::vector<double>{1. / 3., -2. / 7.}));
+    EXPECT_EQ(back.modules[0].second.get("table").columns, 3u);
+    EXPECT_EQ(back.modules[0].second.get("table").values[5], 6.);
+    EXPECT_TRUE(back.modules[1].second.datasets().empty());
   }
   // a run without the module 'monitors' is refused, with the module named
   for (const auto &modules :

@@ -2,8 +2,10 @@
 // without touching core, io or simulator, gets its particle field through
 // insertion and removal, into the VTU (and, on 2 ranks, into the PVTU
 // header and the pieces alike), through a checkpoint and a resume, and its
-// statistics column into the CSV; a checkpoint of a run with the module
-// does not resume a run without it.
+// statistics column into the CSV; its own state (a step counter, declared
+// by name) through a checkpoint too; a checkpoint of a run with the module
+// does not resume a run without it, nor one that lacks the module's
+// dataset (the error names both).
 //
 // The toy module ages every particle by dt per step (field "toy_age",
 // interpolated on insertion) and writes the sum of the ages as the column
@@ -24,6 +26,8 @@
 #include <gtest/gtest.h>
 
 #include "test_mpi_environment.h"
+
+#include <hdf5.h>
 
 #include <filesystem>
 #include <fstream>
@@ -85,16 +89,25 @@ namespace pfem
     {
       for (double &a : age(c.cloud))
         a += c.dt;
+      ++steps;
     }
     void
       add_statistics(const StepContext<dim> &c, Statistics &row) const override
     {
       const auto &a = age(c.cloud);
       row.add("toy_total_age", std::accumulate(a.begin(), a.end(), 0.));
+      row.add("toy_steps", steps);
+    }
+    /// Its own state, by name (modules/toy/steps in a checkpoint).
+    void
+      declare_checkpoint(CheckpointItems &items) override
+    {
+      items.add("steps", steps);
     }
 
   private:
-    bool on = false;
+    bool         on    = false;
+    unsigned int steps = 0; ///< steps this module has seen
   };
 
   PFEM_REGISTER_STEP_MODULE(ToyModule,
@@ -321,6 +334,9 @@ TEST(ToyModule, CheckpointRoundTripAndRefusal)
   const auto total = csv_column(dir + "/toy.csv", "toy_total_age");
   ASSERT_EQ(total.size(), 4u);
   EXPECT_NEAR(total.back(), resumed.n_particles * 1., 1e-12 * total.back());
+  // the module's own state: 2 if it were not restored
+  EXPECT_EQ(csv_column(dir + "/toy.csv", "toy_steps"),
+            (std::vector<double>{1., 2., 3., 4.}));
 
   // the newest checkpoint (t = 1) was written with the toy module: a run
   // without it is refused, naming the module
@@ -334,6 +350,32 @@ TEST(ToyModule, CheckpointRoundTripAndRefusal)
       const std::string what = e.what();
       EXPECT_NE(what.find("is incompatible"), std::string::npos) << what;
       EXPECT_NE(what.find("'toy'"), std::string::npos) << what;
+    }
+
+  // a checkpoint that lacks a dataset of the module is refused, naming
+  // the module and the dataset
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    {
+      const std::string file = dir + "/checkpoint-4.h5";
+      const hid_t       f    = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+      ASSERT_GE(f, 0);
+      EXPECT_GE(H5Ldelete(f, "modules/toy/steps", H5P_DEFAULT), 0);
+      H5Fclose(f);
+    }
+  MPI_Barrier(MPI_COMM_WORLD);
+  try
+    {
+      run(dir, 2., true, true);
+      ADD_FAILURE() << "a checkpoint without modules/toy/steps resumed";
+    }
+  catch (const std::runtime_error &e)
+    {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("is incompatible: step module 'toy': the "
+                          "checkpoint has no dataset modules/toy/steps"),
+                std::string::npos)
+        << what;
     }
   MPI_Barrier(MPI_COMM_WORLD);
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)

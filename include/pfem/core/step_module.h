@@ -213,16 +213,34 @@ namespace pfem
     {
     }
 
-    /// The module's state in a checkpoint (its own group).
+    /// The module's state in a checkpoint, declared once: one named item
+    /// per member that holds it (items.add("released_volume",
+    /// released_volume), checkpoint_group.h). save and load walk this one
+    /// list, so what a resume reads is what the checkpoint wrote, by
+    /// name. Members sized by the input must have their size by then
+    /// (initialize runs before a resume's load).
     virtual void
-      save(CheckpointGroup &) const
+      declare_checkpoint(CheckpointItems &)
     {
     }
-    /// Restore what save wrote; throw std::runtime_error if it does not
-    /// fit.
-    virtual void
-      load(const CheckpointGroup &)
+
+    /// The declared items into the module's group (every checkpoint).
+    void
+      save(CheckpointGroup &group)
     {
+      CheckpointItems items;
+      declare_checkpoint(items);
+      items.save(group);
+    }
+    /// The declared items back from the module's group (a resume); throws
+    /// std::runtime_error, naming the module and the dataset, when one is
+    /// missing or has another shape.
+    void
+      load(const CheckpointGroup &group)
+    {
+      CheckpointItems items;
+      declare_checkpoint(items);
+      items.load(group);
     }
   };
 

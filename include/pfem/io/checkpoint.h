@@ -53,8 +53,9 @@ namespace pfem
     std::vector<std::array<unsigned int, dim + 1>> initial_cells;
     std::vector<MaterialPointState<dim>>           fem_state_cache;
     /// The step modules of the run, in their order, and each one's own
-    /// state (its checkpoint group). A checkpoint resumes only a run with
-    /// the same modules.
+    /// state (its checkpoint group, the datasets of the items the module
+    /// declares, by name). A checkpoint resumes only a run with the same
+    /// modules.
     std::vector<std::pair<std::string, CheckpointGroup>> modules;
     /// The fingerprint of the inputs of the run that wrote it
     /// (CheckpointLayout::inputs); the caller compares.
@@ -95,7 +96,13 @@ namespace pfem
   /// 6: the last remesh's tessellation of each body by particle id
   /// ("topology.tessellation", "topology.tessellation_body"), which the
   /// next remesh may keep (Meshing/Reuse Delaunay).
-  constexpr int checkpoint_format_version = 6;
+  /// 7: the step modules' state by name: the HDF5 group "modules" holds a
+  /// group per module (in the run's order) with one dataset per declared
+  /// item, "modules/<module>/<item>" (doubles, or unsigned 64-bit
+  /// integers), in place of "module.<module>.<array>" and their list
+  /// "modules"; the excavation module's per-body and per-tool rows and the
+  /// energy and machine modules' values are items of their own.
+  constexpr int checkpoint_format_version = 7;
 
   /**
    * Write <directory>/checkpoint-<step>.h5 (rank 0 writes, collective
@@ -117,12 +124,14 @@ namespace pfem
    * Read a checkpoint into cloud and state. The cloud's declared fields
    * (ParticleFields) that are checkpointed must be exactly those of the
    * file, and state.modules must name the modules of the file in the same
-   * order (else "incompatible"); their groups are filled from the file.
-   * Everything is read and checked
-   * into temporaries first: on any failure (unreadable, truncated or
-   * corrupt file -- "checkpoint <file> is unreadable: ..."; other format,
-   * dimension or bodies -- "checkpoint <file> is incompatible: ...") a
-   * std::runtime_error is thrown and cloud and state are unchanged.
+   * order (else "incompatible"); their groups are filled with every
+   * dataset the file has for them (the modules' load then takes its items
+   * by name). Everything is read
+   * and checked into temporaries first: on any failure (unreadable,
+   * truncated or corrupt file -- "checkpoint <file> is unreadable: ...";
+   * another format version, dimension or bodies -- "checkpoint <file> is
+   * incompatible: ...") a std::runtime_error is thrown and cloud and state
+   * are unchanged.
    */
   template <int dim>
   void
