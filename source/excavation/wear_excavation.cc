@@ -260,26 +260,6 @@ namespace pfem
                  const unsigned int   b,
                  BodyExcavation<dim> &e);
 
-    /// Point the field pointers at the cloud's fields (a resumed run's
-    /// cloud holds new ones: call at the start of every hook that uses
-    /// them).
-    void
-      bind_fields(ParticleCloud<dim> &cloud)
-    {
-      wear_field      = &cloud.fields.template get<double>("wear_volume");
-      excavated_field = &cloud.fields.template get<double>("excavated_volume");
-      shaped_field    = shaped_declared ?
-                          &cloud.fields.template get<double>("shaped_volume") :
-                          nullptr;
-      tool_field      = &cloud.fields.template get<std::uint8_t>("tool");
-      removal_field =
-        &cloud.fields.template get<std::uint8_t>("excavation_removal");
-      origin_field =
-        debris_declared ?
-          &cloud.fields.template get<Tensor<1, dim>>("debris_origin") :
-          nullptr;
-    }
-
     /// The report's tool-change prediction (Admissible wear volume).
     void
       write_tool_changes(const StepContext<dim> &ctx, std::ostream &out) const;
@@ -348,13 +328,12 @@ namespace pfem
     std::vector<double> wear_step, excavated_step, body_volume;
     double              elapsed = 0.; ///< simulated time so far, s
 
-    // the fields (references into the cloud)
+    // the fields, taken at initialize (a resume reads a checkpoint into the
+    // same field objects: read_checkpoint)
     std::vector<double> *wear_field = nullptr, *excavated_field = nullptr,
                         *shaped_field       = nullptr;
     std::vector<std::uint8_t>   *tool_field = nullptr, *removal_field = nullptr;
-    bool                         shaped_declared = false;
-    std::vector<Tensor<1, dim>> *origin_field    = nullptr;
-    bool                         debris_declared = false;
+    std::vector<Tensor<1, dim>> *origin_field = nullptr;
     /// Debris particles of each body (out of its mesh) now.
     std::vector<double> debris_count;
   };
@@ -742,24 +721,20 @@ namespace pfem
     d.name          = "excavated_volume";
     excavated_field = &cloud.template declare_field<double>(d);
     shaped_field    = nullptr;
-    shaped_declared = false;
     for (const auto &e : bodies)
       if (e.shaping && shaped_field == nullptr)
         {
-          d.name          = "shaped_volume";
-          shaped_field    = &cloud.template declare_field<double>(d);
-          shaped_declared = true;
+          d.name       = "shaped_volume";
+          shaped_field = &cloud.template declare_field<double>(d);
         }
-    origin_field    = nullptr;
-    debris_declared = false;
+    origin_field = nullptr;
     for (const auto &e : bodies)
       if (e.debris && origin_field == nullptr)
         {
           ParticleFieldDescription o = d;
           o.name                     = "debris_origin";
           o.output                   = false;
-          origin_field    = &cloud.template declare_field<Tensor<1, dim>>(o);
-          debris_declared = true;
+          origin_field = &cloud.template declare_field<Tensor<1, dim>>(o);
         }
     d.checkpoint  = false; // recomputed from the initial positions
     d.name        = "tool";
@@ -846,7 +821,6 @@ namespace pfem
     WearExcavation<dim>::before_mesh(StepContext<dim> &ctx)
   {
     ParticleCloud<dim> &cloud = ctx.cloud;
-    bind_fields(cloud);
     // debris that is farther than h from where it left may rejoin its body
     if (origin_field != nullptr)
       for (unsigned int p = 0; p < cloud.size(); ++p)
@@ -892,9 +866,8 @@ namespace pfem
   void
     WearExcavation<dim>::after_solve(StepContext<dim> &ctx)
   {
-    ParticleCloud<dim> &cloud = ctx.cloud;
-    bind_fields(cloud);
-    const unsigned int           n = cloud.size();
+    ParticleCloud<dim>          &cloud = ctx.cloud;
+    const unsigned int           n     = cloud.size();
     const ContactFieldsView<dim> contact(cloud);
     // What the new mesh (built on the same positions as the last step's
     // end) no longer covers. When particles left (flagged at the end of the
@@ -1065,8 +1038,7 @@ namespace pfem
     WearExcavation<dim>::after_update(StepContext<dim> &ctx)
   {
     ParticleCloud<dim> &cloud = ctx.cloud;
-    bind_fields(cloud);
-    const unsigned int n = cloud.size();
+    const unsigned int  n     = cloud.size();
     // shaping (Fig. 15): the share of the boundary of each surface particle
     bool any_shaping = false;
     for (const auto &e : bodies)

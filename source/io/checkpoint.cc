@@ -517,12 +517,14 @@ namespace pfem
         throw std::runtime_error("checkpoint " + filename +
                                  " is unreadable: " + e.what());
       }
-    // only now, with everything read and checked, replace the state (the
-    // cloud with the fields declared before)
-    cloud.fields = cloud_out.fields.empty_copy();
-    for (unsigned int i = 0; i < cloud.fields.size(); ++i)
-      cloud.fields[i].assign(field_values[i]);
-    cloud_out = std::move(cloud);
+    // Only now, with everything read and checked, replace the state. The
+    // cloud keeps its field objects and only their values change, so that
+    // what a room or module holds of them (since initialize) stays valid.
+    ParticleFields fields = std::move(cloud_out.fields);
+    cloud_out             = std::move(cloud);
+    cloud_out.fields      = std::move(fields);
+    for (unsigned int i = 0; i < cloud_out.fields.size(); ++i)
+      cloud_out.fields[i].assign(field_values[i]);
     state_out = std::move(state);
   }
 

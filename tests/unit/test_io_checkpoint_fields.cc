@@ -1,9 +1,10 @@
 // The per-particle contact fields travel through a checkpoint: a cloud with
 // distinct non-zero contact normal and tangential forces, sliding
 // velocities, tractions, sliding distances and contact statuses is written
-// and read back bit for bit, in 2D and 3D. A checkpoint of the previous
-// format (version 1, without these fields) is refused as incompatible, and
-// one that lacks a contact dataset as unreadable; a checkpoint with the
+// and read back bit for bit, in 2D and 3D, into the field objects the
+// reading cloud declared before. A checkpoint of the previous format
+// (version 1, without these fields) is refused as incompatible, and one
+// that lacks a contact dataset as unreadable; a checkpoint with the
 // contact fields does not resume a run without them, nor one without them a
 // run with them (the fields are declared by the contact room, ParticleFields);
 // in every case the cloud read into is left unchanged.
@@ -156,6 +157,12 @@ namespace
     EXPECT_TRUE(read.is_consistent());
     EXPECT_EQ(state.step, 3u);
     expect_same_contact_fields(cloud, read);
+    // into the same field objects: what a module took of them before the
+    // read (as at initialize) sees the values read
+    EXPECT_EQ(&declared.status,
+              &read.fields.template get<std::uint8_t>(
+                ContactFields<dim>::status_name));
+    EXPECT_EQ(declared.sliding_distance.size(), n_particles);
   }
 
   /// The cloud is untouched by a refused checkpoint.

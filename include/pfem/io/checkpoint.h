@@ -126,7 +126,8 @@ namespace pfem
    * file, and state.modules must name the modules of the file in the same
    * order (else "incompatible"); their groups are filled with every
    * dataset the file has for them (the modules' load then takes its items
-   * by name). Everything is read
+   * by name). The cloud keeps its field objects (their values are
+   * replaced), so that references to them stay valid. Everything is read
    * and checked into temporaries first: on any failure (unreadable,
    * truncated or corrupt file -- "checkpoint <file> is unreadable: ...";
    * another format version, dimension or bodies -- "checkpoint <file> is
