@@ -114,7 +114,7 @@ namespace pfem
     const StepResult<dim>   *result   = nullptr;
     /// What the rooms above fem lend for this step, by type (the contact
     /// elements of the step's mesh: contact.h has the typed accessors).
-    TypedParts parts;
+    TypedParts parts = TypedParts();
   };
 
   /**
