@@ -3,41 +3,48 @@
 #include <pfem/meshing/alpha_shape_mesher.h>
 #include <pfem/meshing/simplex_geometry.h>
 
+#include "mesher_internal.h"
+
 #include <algorithm>
 #include <cmath>
 #include <tuple>
 
 namespace pfem
 {
+  using meshing_internal::ParameterEntry;
+
   template <int dim>
   void
     ParticleRefinement<dim>::declare_parameters(ParameterHandler &prm)
   {
-    const ParticleRefinement<dim> defaults;
+    static const ParticleRefinement<dim> defaults;
+
+    static const ParameterEntry entries[] = {
+      {"Particle refinement",
+       defaults.enabled ? "true" : "false",
+       Patterns::Bool().clone(),
+       "Insert and release particles before each remesh "
+       "(Box 4 step 4)."},
+      {"Insertion size factor",
+       Patterns::Tools::to_string(defaults.insertion_factor),
+       Patterns::Double(1.).clone(),
+       "A particle is inserted at the centroid of a body element whose "
+       "longest edge exceeds this factor times h_e (the mean alpha size of "
+       "its nodes, Eq. 1), dimensionless. Undistorted meshes have longest "
+       "edge / h_e <= 1.6, so the default acts only on elements stretched "
+       "by about 25 % or more."},
+      {"Release distance factor",
+       Patterns::Tools::to_string(defaults.release_factor),
+       Patterns::Double(0., 1.).clone(),
+       "A particle is released when it is closer than this factor times the "
+       "mean alpha size of the pair to another particle of its body it "
+       "shares an element with, dimensionless. Of each close pair at most "
+       "one particle is released per call; prescribed particles never are, "
+       "interior ones before free-surface ones."},
+    };
     prm.enter_subsection("Meshing");
-    prm.declare_entry("Particle refinement",
-                      defaults.enabled ? "true" : "false",
-                      Patterns::Bool(),
-                      "Insert and release particles before each remesh "
-                      "(Box 4 step 4).");
-    prm.declare_entry(
-      "Insertion size factor",
-      Patterns::Tools::to_string(defaults.insertion_factor),
-      Patterns::Double(1.),
-      "A particle is inserted at the centroid of a body element whose "
-      "longest edge exceeds this factor times h_e (the mean alpha size of "
-      "its nodes, Eq. 1), dimensionless. Undistorted meshes have longest "
-      "edge / h_e <= 1.6, so the default acts only on elements stretched "
-      "by about 25 % or more.");
-    prm.declare_entry(
-      "Release distance factor",
-      Patterns::Tools::to_string(defaults.release_factor),
-      Patterns::Double(0., 1.),
-      "A particle is released when it is closer than this factor times the "
-      "mean alpha size of the pair to another particle of its body it "
-      "shares an element with, dimensionless. Of each close pair at most "
-      "one particle is released per call; prescribed particles never are, "
-      "interior ones before free-surface ones.");
+    for (const auto &[name, value, pattern, documentation] : entries)
+      prm.declare_entry(name, value, *pattern, documentation);
     prm.leave_subsection();
   }
 
