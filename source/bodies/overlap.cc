@@ -1,3 +1,6 @@
+// Checks of the bodies at setup: particles of one body inside the initial
+// mesh of another (find_interpenetration), and the rigid-body motions that
+// a body's constraints leave free (free_rigid_motion).
 #include <pfem/bodies/overlap.h>
 
 #include <algorithm>
@@ -11,33 +14,84 @@ namespace pfem
   {
     /// Barycentric coordinates above this count as inside an element.
     constexpr double inside_tolerance = 1e-6;
-  } // namespace
 
-  template <int dim>
-  Interpenetration<dim>
-    find_interpenetration(
-      const ParticleCloud<dim>                             &cloud,
-      const std::vector<std::array<unsigned int, dim + 1>> &cells)
-  {
-    Interpenetration<dim> result;
-    unsigned int          n_bodies = 0;
-    for (unsigned int p = 0; p < cloud.size(); ++p)
-      n_bodies = std::max(n_bodies, cloud.body[p] + 1);
-    if (n_bodies < 2)
-      return result;
-
-    std::vector<std::vector<unsigned int>> cells_of(n_bodies);
-    for (unsigned int c = 0; c < cells.size(); ++c)
-      cells_of[cloud.body[cells[c][0]]].push_back(c);
-
-    for (unsigned int host = 0; host < n_bodies; ++host)
+    /// One body's initial mesh prepared for the test of points: its
+    /// bounding box, a grid of buckets of its elements (about two mean
+    /// element edges wide, at most 512 a direction) and its surface
+    /// particles.
+    template <int dim>
+    class HostMesh
+    {
+    public:
+      HostMesh(const ParticleCloud<dim>                             &cloud,
+               const std::vector<std::array<unsigned int, dim + 1>> &cells,
+               const std::vector<unsigned int>                      &mine)
+          : cloud(cloud)
+          , cells(cells)
+          , lo(cloud.position[cells[mine[0]][0]])
+          , hi(lo)
       {
-        const auto &mine = cells_of[host];
-        if (mine.empty())
-          continue;
-        // the host's box, a bucket grid of its elements, its surface
-        Point<dim> lo = cloud.position[cells[mine[0]][0]], hi = lo;
-        double     edge = 0.;
+        const double edge = bound_and_find_surface(mine);
+        fill_buckets(mine, edge);
+      }
+
+      /// Whether x lies strictly inside an element (all barycentric
+      /// coordinates above inside_tolerance).
+      bool
+        contains(const Point<dim> &x) const
+      {
+        bool outside = false;
+        for (unsigned int d = 0; d < dim; ++d)
+          outside = outside || x[d] <= lo[d] || x[d] >= hi[d];
+        if (outside)
+          return false;
+        std::size_t index = 0, stride = 1;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            index += stride * bucket_index(x, d);
+            stride *= n_buckets[d];
+          }
+        for (const unsigned int c : buckets[index])
+          {
+            const Point<dim> &x0 = cloud.position[cells[c][0]];
+            Tensor<2, dim>    J;
+            for (unsigned int v = 1; v < dim + 1; ++v)
+              for (unsigned int d = 0; d < dim; ++d)
+                J[d][v - 1] = cloud.position[cells[c][v]][d] - x0[d];
+            if (!(std::abs(determinant(J)) > 0.))
+              continue;
+            const Tensor<1, dim> lambda = invert(J) * (x - x0);
+            double               rest   = 1.;
+            double               least  = 1.;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                rest -= lambda[d];
+                least = std::min(least, lambda[d]);
+              }
+            least = std::min(least, rest);
+            if (least > inside_tolerance)
+              return true;
+          }
+        return false;
+      }
+
+      /// The distance from x to the nearest surface particle, m.
+      double
+        depth(const Point<dim> &x) const
+      {
+        double depth = std::numeric_limits<double>::max();
+        for (const unsigned int s : surface)
+          depth = std::min(depth, x.distance(cloud.position[s]));
+        return depth;
+      }
+
+    private:
+      /// The bounding box and the surface particles (those of facets of one
+      /// element); returns the mean length of the elements' first edges.
+      double
+        bound_and_find_surface(const std::vector<unsigned int> &mine)
+      {
+        double                                                edge = 0.;
         std::map<std::array<unsigned int, dim>, unsigned int> facet_count;
         for (const unsigned int c : mine)
           {
@@ -60,16 +114,20 @@ namespace pfem
               cloud.position[cells[c][0]].distance(cloud.position[cells[c][1]]);
           }
         edge /= mine.size();
-        std::vector<unsigned int> surface;
         for (const auto &[f, n] : facet_count)
           if (n == 1)
             surface.insert(surface.end(), f.begin(), f.end());
         std::sort(surface.begin(), surface.end());
         surface.erase(std::unique(surface.begin(), surface.end()),
                       surface.end());
+        return edge;
+      }
 
-        std::array<unsigned int, dim> n_buckets;
-        std::size_t                   total = 1;
+      /// Each element into every bucket its bounding box touches.
+      void
+        fill_buckets(const std::vector<unsigned int> &mine, const double edge)
+      {
+        std::size_t total = 1;
         for (unsigned int d = 0; d < dim; ++d)
           {
             n_buckets[d] =
@@ -78,12 +136,7 @@ namespace pfem
                                 (unsigned int)((hi[d] - lo[d]) / (2. * edge))));
             total *= n_buckets[d];
           }
-        const auto bucket_index = [&](const Point<dim> &x, unsigned int d) {
-          const double t = (x[d] - lo[d]) / std::max(hi[d] - lo[d], 1e-300);
-          return std::min<unsigned int>(
-            n_buckets[d] - 1, (unsigned int)std::max(0., t * n_buckets[d]));
-        };
-        std::vector<std::vector<unsigned int>> buckets(total);
+        buckets.resize(total);
         for (const unsigned int c : mine)
           {
             std::array<unsigned int, dim> a, b;
@@ -114,58 +167,59 @@ namespace pfem
                         .push_back(c);
               }
           }
+      }
 
+      /// The bucket of x in direction d.
+      unsigned int
+        bucket_index(const Point<dim> &x, const unsigned int d) const
+      {
+        const double t = (x[d] - lo[d]) / std::max(hi[d] - lo[d], 1e-300);
+        return std::min<unsigned int>(n_buckets[d] - 1,
+                                      (unsigned int)std::max(0.,
+                                                             t * n_buckets[d]));
+      }
+
+      const ParticleCloud<dim>                             &cloud;
+      const std::vector<std::array<unsigned int, dim + 1>> &cells;
+      Point<dim>                                            lo, hi;
+      std::vector<unsigned int>                             surface;
+      std::array<unsigned int, dim>                         n_buckets;
+      std::vector<std::vector<unsigned int>>                buckets;
+    };
+  } // namespace
+
+  template <int dim>
+  Interpenetration<dim>
+    find_interpenetration(
+      const ParticleCloud<dim>                             &cloud,
+      const std::vector<std::array<unsigned int, dim + 1>> &cells)
+  {
+    Interpenetration<dim> result;
+    unsigned int          n_bodies = 0;
+    for (unsigned int p = 0; p < cloud.size(); ++p)
+      n_bodies = std::max(n_bodies, cloud.body[p] + 1);
+    if (n_bodies < 2)
+      return result;
+
+    std::vector<std::vector<unsigned int>> cells_of(n_bodies);
+    for (unsigned int c = 0; c < cells.size(); ++c)
+      cells_of[cloud.body[cells[c][0]]].push_back(c);
+
+    for (unsigned int host = 0; host < n_bodies; ++host)
+      {
+        if (cells_of[host].empty())
+          continue;
+        const HostMesh<dim> mesh(cloud, cells, cells_of[host]);
         for (unsigned int p = 0; p < cloud.size(); ++p)
           {
-            if (cloud.body[p] == host)
+            if (cloud.body[p] == host || !mesh.contains(cloud.position[p]))
               continue;
-            const Point<dim> &x       = cloud.position[p];
-            bool              outside = false;
-            for (unsigned int d = 0; d < dim; ++d)
-              outside = outside || x[d] <= lo[d] || x[d] >= hi[d];
-            if (outside)
-              continue;
-            std::size_t index = 0, stride = 1;
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                index += stride * bucket_index(x, d);
-                stride *= n_buckets[d];
-              }
-            bool inside = false;
-            for (const unsigned int c : buckets[index])
-              {
-                const Point<dim> &x0 = cloud.position[cells[c][0]];
-                Tensor<2, dim>    J;
-                for (unsigned int v = 1; v < dim + 1; ++v)
-                  for (unsigned int d = 0; d < dim; ++d)
-                    J[d][v - 1] = cloud.position[cells[c][v]][d] - x0[d];
-                if (!(std::abs(determinant(J)) > 0.))
-                  continue;
-                const Tensor<1, dim> lambda = invert(J) * (x - x0);
-                double               rest   = 1.;
-                double               least  = 1.;
-                for (unsigned int d = 0; d < dim; ++d)
-                  {
-                    rest -= lambda[d];
-                    least = std::min(least, lambda[d]);
-                  }
-                least = std::min(least, rest);
-                if (least > inside_tolerance)
-                  {
-                    inside = true;
-                    break;
-                  }
-              }
-            if (!inside)
-              continue;
-            double depth = std::numeric_limits<double>::max();
-            for (const unsigned int s : surface)
-              depth = std::min(depth, x.distance(cloud.position[s]));
+            const double depth = mesh.depth(cloud.position[p]);
             ++result.n_inside;
             if (depth > result.depth)
               {
                 result.depth       = depth;
-                result.point       = x;
+                result.point       = cloud.position[p];
                 result.inside_body = cloud.body[p];
                 result.host_body   = host;
               }
