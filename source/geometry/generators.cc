@@ -201,6 +201,38 @@ namespace pfem
                                  std::to_string(expected) +
                                  " (the spacing is too coarse for the shape?)");
       }
+
+      /// The cell tags (none) and the boundary edges of a mesh of rings
+      /// 0 .. n_rings: the edges along the outer ring, tag 1; with an inner
+      /// boundary (the annulus) those along ring 0, tag 1, and the outer
+      /// ones tag 2. Checks that the cells cover the polygon of the outer
+      /// ring (less that of ring 0 with an inner boundary).
+      void
+        finish_rings(InitialMesh<2>         &mesh,
+                     const std::vector<int> &ring_of_vertex,
+                     const unsigned int      n_rings,
+                     const bool              inner_boundary,
+                     const char             *generator)
+      {
+        mesh.cell_tags.assign(mesh.cells.size(), 0);
+        make_boundary_faces<2>(
+          mesh,
+          [&](const std::array<unsigned int, 2> &f) {
+            const int r0 = ring_of_vertex[f[0]], r1 = ring_of_vertex[f[1]];
+            if (inner_boundary && r0 == 0 && r1 == 0)
+              return 1;
+            if (r0 == int(n_rings) && r1 == int(n_rings))
+              return inner_boundary ? 2 : 1;
+            return 0;
+          },
+          generator);
+        const double outer = ring_area(mesh.vertices, ring_of_vertex, n_rings);
+        check_volume(mesh.volume(),
+                     inner_boundary ?
+                       outer - ring_area(mesh.vertices, ring_of_vertex, 0) :
+                       outer,
+                     generator);
+      }
     } // namespace
 
     InitialMesh<2>
@@ -326,19 +358,7 @@ namespace pfem
         }
       // A disk is convex: all its Delaunay triangles are inside.
       mesh.cells = delaunay_2d(mesh.vertices);
-      mesh.cell_tags.assign(mesh.cells.size(), 0);
-      make_boundary_faces<2>(
-        mesh,
-        [&](const std::array<unsigned int, 2> &f) {
-          return (ring_of_vertex[f[0]] == int(n_rings) &&
-                  ring_of_vertex[f[1]] == int(n_rings)) ?
-                   1 :
-                   0;
-        },
-        "disk");
-      check_volume(mesh.volume(),
-                   ring_area(mesh.vertices, ring_of_vertex, n_rings),
-                   "disk");
+      finish_rings(mesh, ring_of_vertex, n_rings, false, "disk");
       return mesh;
     }
 
@@ -371,22 +391,7 @@ namespace pfem
         if (ring_of_vertex[c[0]] != 0 || ring_of_vertex[c[1]] != 0 ||
             ring_of_vertex[c[2]] != 0)
           mesh.cells.push_back(c);
-      mesh.cell_tags.assign(mesh.cells.size(), 0);
-      make_boundary_faces<2>(
-        mesh,
-        [&](const std::array<unsigned int, 2> &f) {
-          const int r0 = ring_of_vertex[f[0]], r1 = ring_of_vertex[f[1]];
-          if (r0 == 0 && r1 == 0)
-            return 1;
-          if (r0 == int(n_rings) && r1 == int(n_rings))
-            return 2;
-          return 0;
-        },
-        "annulus");
-      check_volume(mesh.volume(),
-                   ring_area(mesh.vertices, ring_of_vertex, n_rings) -
-                     ring_area(mesh.vertices, ring_of_vertex, 0),
-                   "annulus");
+      finish_rings(mesh, ring_of_vertex, n_rings, true, "annulus");
       return mesh;
     }
 

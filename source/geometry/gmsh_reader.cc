@@ -493,12 +493,37 @@ namespace pfem
         return it->second;
       }
 
+      /// The mesh from what was read, checked: simplices only, every node
+      /// at its own position, no element of zero volume, no two elements
+      /// on one side of a face they share.
       InitialMesh<dim>
         assemble()
       {
-        const char *cell_name = (dim == 2) ? "triangle" : "tetrahedron";
-        // Quadrilaterals, hexahedra, prisms or pyramids beside (or instead
-        // of) the simplices: dropping them would run on part of the body.
+        check_simplices_only();
+        const std::vector<const RawElement<dim + 1> *> cells = unique_cells();
+        InitialMesh<dim>                               mesh;
+        Point<3>                                       lo, hi;
+        const std::vector<unsigned int>                new_index =
+          add_vertices(cells, mesh, lo, hi);
+        if (dim == 2)
+          check_planar(new_index, lo, hi);
+        check_coincident_nodes(new_index, lo, hi);
+        add_cells(cells, new_index, mesh);
+        mesh.orient_cells();
+        check_shared_faces(cells, new_index, mesh);
+        add_boundary_facets(new_index, mesh);
+        return mesh;
+      }
+
+      /// The name of a cell in messages.
+      static constexpr const char *cell_name =
+        (dim == 2) ? "triangle" : "tetrahedron";
+
+      /// Quadrilaterals, hexahedra, prisms or pyramids beside (or instead
+      /// of) the simplices: dropping them would run on part of the body.
+      void
+        check_simplices_only() const
+      {
         if (n_ignored_same_dimension > 0)
           in.fail_at(first_ignored_line,
                      std::to_string(n_ignored_same_dimension) + " " +
@@ -513,32 +538,44 @@ namespace pfem
         if (raw_cells.empty())
           in.fail(std::string("no ") + (dim == 2 ? "triangles" : "tetrahedra") +
                   " in the file");
+      }
 
-        // A format 2.2 file repeats an element once per physical group it
-        // is in: keep the first copy.
-        std::vector<const RawElement<dim + 1> *> cells;
-        {
-          std::map<std::array<unsigned int, dim + 1>, unsigned int> seen;
-          for (const auto &e : raw_cells)
-            {
-              std::array<unsigned int, dim + 1> key;
-              for (unsigned int v = 0; v < dim + 1; ++v)
-                key[v] = raw_node(e.nodes[v], e);
-              std::sort(key.begin(), key.end());
-              if (seen.emplace(key, 0).second)
-                cells.push_back(&e);
-            }
-        }
+      /// The cells, each once: a format 2.2 file repeats an element once
+      /// per physical group it is in; the first copy is kept.
+      std::vector<const RawElement<dim + 1> *>
+        unique_cells() const
+      {
+        std::vector<const RawElement<dim + 1> *>                  cells;
+        std::map<std::array<unsigned int, dim + 1>, unsigned int> seen;
+        for (const auto &e : raw_cells)
+          {
+            std::array<unsigned int, dim + 1> key;
+            for (unsigned int v = 0; v < dim + 1; ++v)
+              key[v] = raw_node(e.nodes[v], e);
+            std::sort(key.begin(), key.end());
+            if (seen.emplace(key, 0).second)
+              cells.push_back(&e);
+          }
+        return cells;
+      }
 
-        // Only the nodes of cells survive, in file order.
+      /// The vertices of the mesh: only the nodes of cells survive, in file
+      /// order. Returns the vertex of each raw node (invalid for the
+      /// others); lo and hi bound the vertices.
+      std::vector<unsigned int>
+        add_vertices(const std::vector<const RawElement<dim + 1> *> &cells,
+                     InitialMesh<dim>                               &mesh,
+                     Point<3>                                       &lo,
+                     Point<3>                                       &hi) const
+      {
         std::vector<unsigned int> new_index(node_x.size(),
                                             numbers::invalid_unsigned_int);
         for (const auto *e : cells)
           for (const long long t : e->nodes)
             new_index[node_index.at(t)] = 0;
 
-        InitialMesh<dim> mesh;
-        Point<3> lo = node_x[node_index.at(cells[0]->nodes[0])], hi = lo;
+        lo = node_x[node_index.at(cells[0]->nodes[0])];
+        hi = lo;
         for (unsigned int i = 0; i < node_x.size(); ++i)
           if (new_index[i] == 0)
             {
@@ -553,50 +590,68 @@ namespace pfem
                   hi[d] = std::max(hi[d], node_x[i][d]);
                 }
             }
-        if (dim == 2)
-          {
-            const double extent = lo.distance(hi);
-            for (unsigned int i = 0; i < node_x.size(); ++i)
-              if (new_index[i] != numbers::invalid_unsigned_int &&
-                  std::abs(node_x[i][2]) > planarity_tolerance * extent)
-                in.fail_at(node_line[i],
-                           "node " + std::to_string(node_tag[i]) +
-                             " has z != 0: a 2D mesh must lie in the plane "
-                             "z = 0");
-          }
+        return new_index;
+      }
 
-        // Two nodes at one position (an unmerged seam: the elements on its
-        // two sides are not connected, or fold over each other).
-        {
-          std::vector<unsigned int> used;
-          for (unsigned int i = 0; i < node_x.size(); ++i)
-            if (new_index[i] != numbers::invalid_unsigned_int)
-              used.push_back(i);
-          std::sort(used.begin(), used.end(), [&](const auto a, const auto b) {
-            return node_x[a][0] < node_x[b][0];
-          });
-          const double tolerance =
-            coincidence_tolerance * std::max(lo.distance(hi), 1e-300);
-          for (std::size_t a = 0; a < used.size(); ++a)
-            for (std::size_t b = a + 1;
-                 b < used.size() &&
-                 node_x[used[b]][0] - node_x[used[a]][0] <= tolerance;
-                 ++b)
-              if (node_x[used[a]].distance(node_x[used[b]]) <= tolerance)
-                {
-                  const unsigned int i = std::min(used[a], used[b]),
-                                     j = std::max(used[a], used[b]);
-                  std::ostringstream where;
-                  where << node_x[i];
-                  in.fail_at(node_line[j],
-                             "nodes " + std::to_string(node_tag[i]) + " and " +
-                               std::to_string(node_tag[j]) +
-                               " are at the same position (" + where.str() +
-                               "); merge them (Gmsh: Coherence, or "
-                               "Geometry.AutoCoherence)");
-                }
-        }
+      /// A 2D mesh must lie in z = 0.
+      void
+        check_planar(const std::vector<unsigned int> &new_index,
+                     const Point<3>                  &lo,
+                     const Point<3>                  &hi) const
+      {
+        const double extent = lo.distance(hi);
+        for (unsigned int i = 0; i < node_x.size(); ++i)
+          if (new_index[i] != numbers::invalid_unsigned_int &&
+              std::abs(node_x[i][2]) > planarity_tolerance * extent)
+            in.fail_at(node_line[i],
+                       "node " + std::to_string(node_tag[i]) +
+                         " has z != 0: a 2D mesh must lie in the plane "
+                         "z = 0");
+      }
 
+      /// Two nodes at one position (an unmerged seam: the elements on its
+      /// two sides are not connected, or fold over each other).
+      void
+        check_coincident_nodes(const std::vector<unsigned int> &new_index,
+                               const Point<3>                  &lo,
+                               const Point<3>                  &hi) const
+      {
+        std::vector<unsigned int> used;
+        for (unsigned int i = 0; i < node_x.size(); ++i)
+          if (new_index[i] != numbers::invalid_unsigned_int)
+            used.push_back(i);
+        std::sort(used.begin(), used.end(), [&](const auto a, const auto b) {
+          return node_x[a][0] < node_x[b][0];
+        });
+        const double tolerance =
+          coincidence_tolerance * std::max(lo.distance(hi), 1e-300);
+        for (std::size_t a = 0; a < used.size(); ++a)
+          for (std::size_t b = a + 1;
+               b < used.size() &&
+               node_x[used[b]][0] - node_x[used[a]][0] <= tolerance;
+               ++b)
+            if (node_x[used[a]].distance(node_x[used[b]]) <= tolerance)
+              {
+                const unsigned int i = std::min(used[a], used[b]),
+                                   j = std::max(used[a], used[b]);
+                std::ostringstream where;
+                where << node_x[i];
+                in.fail_at(node_line[j],
+                           "nodes " + std::to_string(node_tag[i]) + " and " +
+                             std::to_string(node_tag[j]) +
+                             " are at the same position (" + where.str() +
+                             "); merge them (Gmsh: Coherence, or "
+                             "Geometry.AutoCoherence)");
+              }
+      }
+
+      /// The cells in vertex numbers, with their physical tags; none of
+      /// zero volume.
+      void
+        add_cells(const std::vector<const RawElement<dim + 1> *> &cells,
+                  const std::vector<unsigned int>                &new_index,
+                  InitialMesh<dim>                               &mesh) const
+      {
         for (const auto *e : cells)
           {
             std::array<unsigned int, dim + 1> c;
@@ -617,72 +672,82 @@ namespace pfem
                          std::string("zero-volume ") + cell_name +
                            " (element " + std::to_string(e->id) + ")");
           }
-        mesh.orient_cells();
+      }
 
-        // A facet of two elements has their other nodes on its two sides;
-        // on one side the two overlap (a folded or inverted element), and a
-        // facet of three or more elements is not a mesh of a solid.
-        {
-          std::vector<long long> tag_of(mesh.vertices.size());
-          for (unsigned int i = 0; i < node_x.size(); ++i)
-            if (new_index[i] != numbers::invalid_unsigned_int)
-              tag_of[new_index[i]] = node_tag[i];
-          std::map<std::array<unsigned int, dim>, std::vector<unsigned int>>
-            elements_of;
-          for (unsigned int k = 0; k < mesh.cells.size(); ++k)
-            for (unsigned int skip = 0; skip < dim + 1; ++skip)
-              {
-                std::array<unsigned int, dim> f;
-                for (unsigned int v = 0, n = 0; v < dim + 1; ++v)
-                  if (v != skip)
-                    f[n++] = mesh.cells[k][v];
-                std::sort(f.begin(), f.end());
-                elements_of[f].push_back(k);
-              }
-          const auto side = [&](const std::array<unsigned int, dim> &f,
-                                const unsigned int                   k) {
-            unsigned int opposite = 0;
-            for (const unsigned int v : mesh.cells[k])
-              if (std::find(f.begin(), f.end(), v) == f.end())
-                opposite = v;
-            const auto &x = mesh.vertices;
-            if constexpr (dim == 2)
-              return cross_product_2d(x[f[1]] - x[f[0]]) *
-                     (x[opposite] - x[f[0]]);
-            else
-              return cross_product_3d(x[f[1]] - x[f[0]], x[f[2]] - x[f[0]]) *
-                     (x[opposite] - x[f[0]]);
-          };
-          for (const auto &[f, elements] : elements_of)
+      /// A facet of two elements has their other nodes on its two sides; on
+      /// one side the two overlap (a folded or inverted element), and a
+      /// facet of three or more elements is not a mesh of a solid.
+      void
+        check_shared_faces(
+          const std::vector<const RawElement<dim + 1> *> &cells,
+          const std::vector<unsigned int>                &new_index,
+          const InitialMesh<dim>                         &mesh) const
+      {
+        std::vector<long long> tag_of(mesh.vertices.size());
+        for (unsigned int i = 0; i < node_x.size(); ++i)
+          if (new_index[i] != numbers::invalid_unsigned_int)
+            tag_of[new_index[i]] = node_tag[i];
+        std::map<std::array<unsigned int, dim>, std::vector<unsigned int>>
+          elements_of;
+        for (unsigned int k = 0; k < mesh.cells.size(); ++k)
+          for (unsigned int skip = 0; skip < dim + 1; ++skip)
             {
-              if (elements.size() < 2)
-                continue;
-              std::string nodes;
-              for (const unsigned int v : f)
-                nodes +=
-                  (nodes.empty() ? "" : ", ") + std::to_string(tag_of[v]);
-              const auto *e0 = cells[elements[0]], *e1 = cells[elements[1]];
-              if (elements.size() > 2)
-                in.fail_at(cells[elements[2]]->line,
-                           std::to_string(elements.size()) + " " + cell_name +
-                             "s (elements " + std::to_string(e0->id) + ", " +
-                             std::to_string(e1->id) + ", " +
-                             std::to_string(cells[elements[2]]->id) +
-                             ") share the face of nodes " + nodes +
-                             ": the elements overlap");
-              if (side(f, elements[0]) * side(f, elements[1]) > 0.)
-                in.fail_at(e1->line,
-                           std::string(cell_name) + "s " +
-                             std::to_string(e0->id) + " and " +
-                             std::to_string(e1->id) +
-                             " lie on the same side of their common face "
-                             "(nodes " +
-                             nodes +
-                             "): the mesh folds over itself there (an "
-                             "inverted element)");
+              std::array<unsigned int, dim> f;
+              for (unsigned int v = 0, n = 0; v < dim + 1; ++v)
+                if (v != skip)
+                  f[n++] = mesh.cells[k][v];
+              std::sort(f.begin(), f.end());
+              elements_of[f].push_back(k);
             }
-        }
+        const auto side = [&](const std::array<unsigned int, dim> &f,
+                              const unsigned int                   k) {
+          unsigned int opposite = 0;
+          for (const unsigned int v : mesh.cells[k])
+            if (std::find(f.begin(), f.end(), v) == f.end())
+              opposite = v;
+          const auto &x = mesh.vertices;
+          if constexpr (dim == 2)
+            return cross_product_2d(x[f[1]] - x[f[0]]) *
+                   (x[opposite] - x[f[0]]);
+          else
+            return cross_product_3d(x[f[1]] - x[f[0]], x[f[2]] - x[f[0]]) *
+                   (x[opposite] - x[f[0]]);
+        };
+        for (const auto &[f, elements] : elements_of)
+          {
+            if (elements.size() < 2)
+              continue;
+            std::string nodes;
+            for (const unsigned int v : f)
+              nodes += (nodes.empty() ? "" : ", ") + std::to_string(tag_of[v]);
+            const auto *e0 = cells[elements[0]], *e1 = cells[elements[1]];
+            if (elements.size() > 2)
+              in.fail_at(cells[elements[2]]->line,
+                         std::to_string(elements.size()) + " " + cell_name +
+                           "s (elements " + std::to_string(e0->id) + ", " +
+                           std::to_string(e1->id) + ", " +
+                           std::to_string(cells[elements[2]]->id) +
+                           ") share the face of nodes " + nodes +
+                           ": the elements overlap");
+            if (side(f, elements[0]) * side(f, elements[1]) > 0.)
+              in.fail_at(e1->line,
+                         std::string(cell_name) + "s " +
+                           std::to_string(e0->id) + " and " +
+                           std::to_string(e1->id) +
+                           " lie on the same side of their common face "
+                           "(nodes " +
+                           nodes +
+                           "): the mesh folds over itself there (an "
+                           "inverted element)");
+          }
+      }
 
+      /// The boundary facets in vertex numbers, each once, with their
+      /// physical tags; their nodes must be nodes of cells.
+      void
+        add_boundary_facets(const std::vector<unsigned int> &new_index,
+                            InitialMesh<dim>                &mesh) const
+      {
         std::map<std::array<unsigned int, dim>, unsigned int> seen_facets;
         for (const auto &e : raw_facets)
           {
@@ -711,7 +776,6 @@ namespace pfem
                 mesh.boundary_face_tags.push_back(e.tag);
               }
           }
-        return mesh;
       }
     };
   } // namespace

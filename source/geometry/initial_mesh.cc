@@ -69,24 +69,32 @@ namespace pfem
     }
   } // namespace
 
+  namespace
+  {
+    /// The positions of the vertices of a cell.
+    template <int dim>
+    std::array<Point<dim>, dim + 1>
+      cell_vertices(const InitialMesh<dim> &mesh, const unsigned int cell)
+    {
+      std::array<Point<dim>, dim + 1> p;
+      for (unsigned int v = 0; v < dim + 1; ++v)
+        p[v] = mesh.vertices[mesh.cells[cell][v]];
+      return p;
+    }
+  } // namespace
+
   template <int dim>
   double
     InitialMesh<dim>::signed_cell_volume(const unsigned int cell) const
   {
-    std::array<Point<dim>, dim + 1> p;
-    for (unsigned int v = 0; v < dim + 1; ++v)
-      p[v] = vertices[cells[cell][v]];
-    return signed_simplex_volume(p);
+    return signed_simplex_volume(cell_vertices(*this, cell));
   }
 
   template <int dim>
   double
     InitialMesh<dim>::cell_quality(const unsigned int cell) const
   {
-    std::array<Point<dim>, dim + 1> p;
-    for (unsigned int v = 0; v < dim + 1; ++v)
-      p[v] = vertices[cells[cell][v]];
-    return simplex_quality(p);
+    return simplex_quality(cell_vertices(*this, cell));
   }
 
   template <int dim>
