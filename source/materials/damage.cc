@@ -5,6 +5,8 @@
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
+#include "materials_internal.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -12,16 +14,7 @@
 
 namespace pfem
 {
-  namespace
-  {
-    [[noreturn]] void
-      throw_inverted(const std::string &law, const char *what, const double det)
-    {
-      std::ostringstream message;
-      message << law << ": element inverted (" << what << " = " << det << ")";
-      throw std::runtime_error(message.str());
-    }
-  } // namespace
+  using materials_internal::positive_determinant;
 
   double
     characteristic_length(const int dim, const double volume)
@@ -65,18 +58,12 @@ namespace pfem
                                    Tensor<4, dim>                &A,
                                    MaterialPointState<dim> &new_state) const
   {
-    const Tensor<2, dim> &F_t   = old_state.deformation_gradient;
-    const double          det_f = determinant(f);
-    if (!(det_f > 0.))
-      throw_inverted(this->name(), "det f", det_f);
-    const double det_F_t = determinant(F_t);
-    if (!(det_F_t > 0.))
-      throw_inverted(this->name(), "det F_t", det_F_t);
-    const Tensor<2, dim> F = f * F_t;
-    const double         J = determinant(F);
-    if (!(J > 0.))
-      throw_inverted(this->name(), "det F", J);
-    const double l = old_state.element_size;
+    const Tensor<2, dim> &F_t = old_state.deformation_gradient;
+    positive_determinant(f, *this, "det f");
+    const double         det_F_t = positive_determinant(F_t, *this, "det F_t");
+    const Tensor<2, dim> F       = f * F_t;
+    const double         J       = positive_determinant(F, *this, "det F");
+    const double         l       = old_state.element_size;
     if (!(l > 0.))
       throw std::logic_error(this->name() +
                              ": the element size of the point is "
@@ -184,10 +171,8 @@ namespace pfem
     IsotropicDamage<dim>::strain_energy_density(
       const MaterialPointState<dim> &state) const
   {
-    const Tensor<2, dim> &F = state.deformation_gradient;
-    const double          J = determinant(F);
-    if (!(J > 0.))
-      throw_inverted(this->name(), "det F", J);
+    const Tensor<2, dim>         &F = state.deformation_gradient;
+    const double                  J = positive_determinant(F, *this, "det F");
     const SymmetricTensor<2, dim> I = unit_symmetric_tensor<dim>();
     const SymmetricTensor<2, dim> E = 0.5 * (symmetrize(transpose(F) * F) - I);
     const double d = std::clamp(state.internal[InternalVariable::damage],

@@ -5,8 +5,7 @@
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
-#include <sstream>
-#include <stdexcept>
+#include "materials_internal.h"
 
 namespace pfem
 {
@@ -28,13 +27,8 @@ namespace pfem
   {
     // sigma_{t+dt} = f S f^T / det f needs det f > 0; an inverted step is
     // reported like in the Neo-Hookean law so that the solver cuts dt.
-    const double det_f = determinant(f);
-    if (!(det_f > 0.))
-      {
-        std::ostringstream message;
-        message << "linear elastic: element inverted (det f = " << det_f << ")";
-        throw std::runtime_error(message.str());
-      }
+    const double det_f =
+      materials_internal::positive_determinant(f, *this, "det f");
 
     // Green-Lagrange strain of the step relative to the configuration at t;
     // zero for a rigid rotation, which is what makes the law objective.

@@ -4,23 +4,14 @@
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
+#include "materials_internal.h"
+
 #include <cmath>
-#include <sstream>
-#include <stdexcept>
 
 namespace pfem
 {
-  namespace
-  {
-    [[noreturn]] void
-      throw_inverted(const char *what, const double det)
-    {
-      std::ostringstream message;
-      message << "Neo-Hookean: element inverted (" << what << " = " << det
-              << ")";
-      throw std::runtime_error(message.str());
-    }
-  } // namespace
+  using materials_internal::positive_determinant;
+  using materials_internal::throw_inverted;
 
   template <int dim>
   NeoHookean<dim>::NeoHookean(const MaterialProperties &properties)
@@ -38,16 +29,14 @@ namespace pfem
                               Tensor<4, dim>                &A,
                               MaterialPointState<dim>       &new_state) const
   {
-    const Tensor<2, dim> &F_t   = old_state.deformation_gradient;
-    const double          det_f = determinant(f);
-    if (!(det_f > 0.))
-      throw_inverted("det f", det_f);
+    const Tensor<2, dim> &F_t = old_state.deformation_gradient;
+    positive_determinant(f, *this, "det f");
     const double         det_F_t = determinant(F_t);
     const Tensor<2, dim> F       = f * F_t;
     // det F = det f det F_t; computed from F to see the state actually used.
     const double J = determinant(F);
     if (!(J > 0.) || !(det_F_t > 0.))
-      throw_inverted("det F", J);
+      throw_inverted(model_name, "det F", J);
     const double ln_J = std::log(J);
 
     // Relative to the configuration at t, with F = f F_t and
@@ -93,11 +82,9 @@ namespace pfem
     NeoHookean<dim>::strain_energy_density(
       const MaterialPointState<dim> &state) const
   {
-    const Tensor<2, dim> &F = state.deformation_gradient;
-    const double          J = determinant(F);
-    if (!(J > 0.))
-      throw_inverted("det F", J);
-    const double ln_J = std::log(J);
+    const Tensor<2, dim> &F    = state.deformation_gradient;
+    const double          J    = positive_determinant(F, *this, "det F");
+    const double          ln_J = std::log(J);
     // W = mu/2 (tr F^T F - dim) - mu ln J + lambda/2 (ln J)^2 per unit
     // reference volume; dividing by J gives it per unit current volume. In
     // 2D (F_zz = 1) the out-of-plane terms cancel: tr F^T F - 3 loses 1 - 1.
@@ -111,9 +98,7 @@ namespace pfem
     NeoHookean<dim>::out_of_plane_stress(const SymmetricTensor<2, dim> &,
                                          const Tensor<2, dim> &F) const
   {
-    const double J = determinant(F);
-    if (!(J > 0.))
-      throw_inverted("det F", J);
+    const double J = positive_determinant(F, *this, "det F");
     return lambda * std::log(J) / J;
   }
 
