@@ -2,117 +2,126 @@
 // declaration, their reading and checks, and the friction of a body pair.
 #include <pfem/contact/contact.h>
 #include <pfem/core/input.h>
+#include <pfem/materials/parameter_table.h>
 
 #include <algorithm>
-#include <memory>
 #include <sstream>
-#include <tuple>
 
 namespace pfem
 {
   namespace
   {
-    /// An entry as declared: name, default value, pattern, documentation
-    /// (the text --print-parameters shows).
-    using Entry = std::tuple<const char *,
-                             std::string,
-                             std::unique_ptr<Patterns::PatternBase>,
-                             const char *>;
+    /// The entries of subsection "Contact".
+    const auto &
+      contact_entries()
+    {
+      static const ContactParameters d; // the defaults
+
+      static const ParameterEntry<ContactParameters> entries[] = {
+        {"Enabled",
+         d.enabled ? "true" : "false",
+         Patterns::Bool().clone(),
+         "Contact between bodies (and between the surfaces of one body, see "
+         "Self contact). Without it bodies pass through each other.",
+         nullptr},
+        {"Self contact",
+         d.self_contact ? "true" : "false",
+         Patterns::Bool().clone(),
+         "Detect contact between two surfaces of the same body (Box 3): "
+         "Delaunay elements outside the body whose nodes all lie on its "
+         "surface, split into a surface facet (or edge) and nodes not "
+         "connected to it along the surface, with every node's outward normal "
+         "pointing into the element. Also makes fragments of one body touch.",
+         nullptr},
+        {"Detection distance",
+         Patterns::Tools::to_string(d.detection_distance),
+         Patterns::Double(0.).clone(),
+         "How far ahead contact is anticipated, dimensionless, times h_e (the "
+         "mean alpha size of the element's nodes): a Delaunay element between "
+         "two surfaces becomes a contact element when the gap across it, "
+         "measured along the contact normal, is below this. It must exceed "
+         "Prior gap plus the approach of the surfaces in one time step; the "
+         "contact force starts only at the prior gap.",
+         &ContactParameters::detection_distance},
+        {"Prior gap",
+         Patterns::Tools::to_string(d.prior_gap),
+         Patterns::Double(0.).clone(),
+         "The prior gap g^_N of Eq. (7), dimensionless, times the spacing of "
+         "the finer of the two bodies (the median alpha size of its "
+         "particles): the contact stress of Eq. (11) acts when the gap is "
+         "below it (J^n = gap / g^_N < 1), so bodies at rest in contact sit "
+         "about this far apart. The run prints g^_N of each body pair; place "
+         "touching bodies with a gap of about g^_N (coincident particles of "
+         "two bodies are refused).",
+         &ContactParameters::prior_gap},
+        {"Penalty factor",
+         Patterns::Tools::to_string(d.penalty_factor),
+         Patterns::Double(0.).clone(),
+         "Scaling of the bulk modulus K in the contact law of Eq. (11), "
+         "dimensionless; K is the smaller of the two bodies' bulk moduli E / "
+         "(3 (1 - 2 nu)). The normal stiffness of the contact is K / g^_N per "
+         "unit area for small penetrations and grows without bound as the gap "
+         "closes (ln J^n).",
+         &ContactParameters::penalty_factor},
+        {"Tangential penalty factor",
+         Patterns::Tools::to_string(d.tangential_factor),
+         Patterns::Double(0.).clone(),
+         "Stiffness of the stick state, dimensionless: the tangential traction "
+         "grows by k_T = factor * K / g^_N (Pa/m) per metre of relative "
+         "tangential motion until it reaches the Coulomb limit.",
+         &ContactParameters::tangential_factor},
+        {"Static friction coefficient",
+         Patterns::Tools::to_string(d.static_friction),
+         Patterns::Double(0.).clone(),
+         "Coulomb mu_s, dimensionless, of every body pair not in Friction "
+         "pairs: a sticking contact starts to slip when its tangential "
+         "traction exceeds mu_s times the contact pressure.",
+         &ContactParameters::static_friction},
+        {"Dynamic friction coefficient",
+         Patterns::Tools::to_string(d.dynamic_friction),
+         Patterns::Double(0.).clone(),
+         "Coulomb mu_d, dimensionless, of every body pair not in Friction "
+         "pairs: a slipping contact carries mu_d times the contact pressure "
+         "against its sliding direction (Eqs. 15-17).",
+         &ContactParameters::dynamic_friction},
+        {"Friction decay velocity",
+         Patterns::Tools::to_string(d.friction_decay_velocity),
+         Patterns::Double(0.).clone(),
+         "Sliding speed v_c of the static-to-dynamic transition, m/s: while a "
+         "contact slips its friction coefficient is mu_d + (mu_s - mu_d) "
+         "exp(-|v_t| / v_c), so it drops to mu_d only at speeds well above "
+         "v_c. 0: Coulomb's jump from mu_s to mu_d as soon as a contact slips. "
+         "A small v_c (say 1e-3 m/s against the sliding speeds of interest) "
+         "keeps a creeping corner of an elastic body near mu_s, so that a body "
+         "on a slope between mu_d and mu_s sticks; with the jump, one corner "
+         "element reaching mu_s drops to mu_d and the slip can run across the "
+         "whole contact within a step.",
+         &ContactParameters::friction_decay_velocity},
+        {"Friction pairs",
+         "",
+         Patterns::Anything().clone(),
+         "Friction of given body pairs, a list 'a b: mu_s mu_d; ...' with body "
+         "numbers a, b as in 'Body N' (a = b: self-contact of that body), for "
+         "example '1 2: 0.3 0.2'.",
+         nullptr},
+        {"Active set iterations",
+         Patterns::Tools::to_string(d.active_set_iterations),
+         Patterns::Integer(1).clone(),
+         "Newton accepts a step only when the contact state of every element "
+         "(open / stick / slip) is the same in two consecutive iterations. "
+         "After this many iterations with changes the step is accepted on the "
+         "residual alone and the run says so.",
+         nullptr},
+      };
+      return entries;
+    }
   } // namespace
 
   void
     ContactParameters::declare_parameters(ParameterHandler &prm)
   {
-    static const ContactParameters d; // the defaults
-
-    static const Entry entries[] = {
-      {"Enabled",
-       d.enabled ? "true" : "false",
-       Patterns::Bool().clone(),
-       "Contact between bodies (and between the surfaces of one body, see "
-       "Self contact). Without it bodies pass through each other."},
-      {"Self contact",
-       d.self_contact ? "true" : "false",
-       Patterns::Bool().clone(),
-       "Detect contact between two surfaces of the same body (Box 3): "
-       "Delaunay elements outside the body whose nodes all lie on its "
-       "surface, split into a surface facet (or edge) and nodes not connected "
-       "to it along the surface, with every node's outward normal pointing "
-       "into the element. Also makes fragments of one body touch."},
-      {"Detection distance",
-       Patterns::Tools::to_string(d.detection_distance),
-       Patterns::Double(0.).clone(),
-       "How far ahead contact is anticipated, dimensionless, times h_e (the "
-       "mean alpha size of the element's nodes): a Delaunay element between "
-       "two surfaces becomes a contact element when the gap across it, "
-       "measured along the contact normal, is below this. It must exceed "
-       "Prior gap plus the approach of the surfaces in one time step; the "
-       "contact force starts only at the prior gap."},
-      {"Prior gap",
-       Patterns::Tools::to_string(d.prior_gap),
-       Patterns::Double(0.).clone(),
-       "The prior gap g^_N of Eq. (7), dimensionless, times the spacing of "
-       "the finer of the two bodies (the median alpha size of its "
-       "particles): the contact stress of Eq. (11) acts when the gap is "
-       "below it (J^n = gap / g^_N < 1), so bodies at rest in contact sit "
-       "about this far apart. The run prints g^_N of each body pair; place "
-       "touching bodies with a gap of about g^_N (coincident particles of "
-       "two bodies are refused)."},
-      {"Penalty factor",
-       Patterns::Tools::to_string(d.penalty_factor),
-       Patterns::Double(0.).clone(),
-       "Scaling of the bulk modulus K in the contact law of Eq. (11), "
-       "dimensionless; K is the smaller of the two bodies' bulk moduli "
-       "E / (3 (1 - 2 nu)). The normal stiffness of the contact is "
-       "K / g^_N per unit area for small penetrations and grows without "
-       "bound as the gap closes (ln J^n)."},
-      {"Tangential penalty factor",
-       Patterns::Tools::to_string(d.tangential_factor),
-       Patterns::Double(0.).clone(),
-       "Stiffness of the stick state, dimensionless: the tangential traction "
-       "grows by k_T = factor * K / g^_N (Pa/m) per metre of relative "
-       "tangential motion until it reaches the Coulomb limit."},
-      {"Static friction coefficient",
-       Patterns::Tools::to_string(d.static_friction),
-       Patterns::Double(0.).clone(),
-       "Coulomb mu_s, dimensionless, of every body pair not in Friction "
-       "pairs: a sticking contact starts to slip when its tangential traction "
-       "exceeds mu_s times the contact pressure."},
-      {"Dynamic friction coefficient",
-       Patterns::Tools::to_string(d.dynamic_friction),
-       Patterns::Double(0.).clone(),
-       "Coulomb mu_d, dimensionless, of every body pair not in Friction "
-       "pairs: a slipping contact carries mu_d times the contact pressure "
-       "against its sliding direction (Eqs. 15-17)."},
-      {"Friction decay velocity",
-       Patterns::Tools::to_string(d.friction_decay_velocity),
-       Patterns::Double(0.).clone(),
-       "Sliding speed v_c of the static-to-dynamic transition, m/s: while a "
-       "contact slips its friction coefficient is mu_d + (mu_s - mu_d) "
-       "exp(-|v_t| / v_c), so it drops to mu_d only at speeds well above v_c. "
-       "0: Coulomb's jump from mu_s to mu_d as soon as a contact slips. A "
-       "small v_c (say 1e-3 m/s against the sliding speeds of interest) keeps "
-       "a creeping corner of an elastic body near mu_s, so that a body on a "
-       "slope between mu_d and mu_s sticks; with the jump, one corner element "
-       "reaching mu_s drops to mu_d and the slip can run across the whole "
-       "contact within a step."},
-      {"Friction pairs",
-       "",
-       Patterns::Anything().clone(),
-       "Friction of given body pairs, a list 'a b: mu_s mu_d; ...' with body "
-       "numbers a, b as in 'Body N' (a = b: self-contact of that body), for "
-       "example '1 2: 0.3 0.2'."},
-      {"Active set iterations",
-       Patterns::Tools::to_string(d.active_set_iterations),
-       Patterns::Integer(1).clone(),
-       "Newton accepts a step only when the contact state of every element "
-       "(open / stick / slip) is the same in two consecutive iterations. "
-       "After this many iterations with changes the step is accepted on the "
-       "residual alone and the run says so."},
-    };
     prm.enter_subsection("Contact");
-    for (const auto &[name, value, pattern, documentation] : entries)
-      prm.declare_entry(name, value, *pattern, documentation);
+    declare_entries(prm, contact_entries());
     prm.leave_subsection();
   }
 
@@ -121,15 +130,9 @@ namespace pfem
                                         const unsigned int n_bodies)
   {
     prm.enter_subsection("Contact");
+    read_numbers(prm, contact_entries(), *this);
     enabled                 = prm.get_bool("Enabled");
     self_contact            = prm.get_bool("Self contact");
-    detection_distance      = prm.get_double("Detection distance");
-    prior_gap               = prm.get_double("Prior gap");
-    penalty_factor          = prm.get_double("Penalty factor");
-    tangential_factor       = prm.get_double("Tangential penalty factor");
-    static_friction         = prm.get_double("Static friction coefficient");
-    dynamic_friction        = prm.get_double("Dynamic friction coefficient");
-    friction_decay_velocity = prm.get_double("Friction decay velocity");
     active_set_iterations   = prm.get_integer("Active set iterations");
     const std::string pairs = prm.get("Friction pairs");
     prm.leave_subsection();

@@ -1,13 +1,14 @@
 // Helpers of the mesher (§2.3) shared by its source files: the vertices of
 // an element, its positive orientation, the facets of a set of elements
-// sorted so that neighbours are adjacent, and the form of the tables the
-// entries of subsection Meshing are declared from. Private to
+// sorted so that neighbours are adjacent, and the tables the entries of
+// subsection Meshing are declared and read from. Private to
 // source/meshing.
 #pragma once
 
 #include <pfem/core/particle_cloud.h>
 #include <pfem/meshing/simplex_geometry.h>
 
+#include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/patterns.h>
 
 #include <algorithm>
@@ -23,12 +24,44 @@ namespace pfem
 {
   namespace meshing_internal
   {
-    /// An entry as declared: name, default value, pattern, documentation
-    /// (the text --print-parameters shows).
+    /// An entry of subsection Meshing: its name, default value, pattern and
+    /// documentation (the text --print-parameters shows), and the member of
+    /// Parameters read_numbers() reads it into (nullptr: read by hand).
+    /// The same form as include/pfem/materials/parameter_table.h, which
+    /// meshing does not read (it reads only core).
+    template <class Parameters>
     using ParameterEntry = std::tuple<const char *,
                                       std::string,
                                       std::unique_ptr<Patterns::PatternBase>,
-                                      const char *>;
+                                      const char *,
+                                      double Parameters::*>;
+
+    /// Declares the entries of a table in subsection Meshing.
+    template <class Parameters, std::size_t n>
+    void
+      declare_entries(ParameterHandler &prm,
+                      const ParameterEntry<Parameters> (&entries)[n])
+    {
+      prm.enter_subsection("Meshing");
+      for (const auto &[name, value, pattern, documentation, member] : entries)
+        prm.declare_entry(name, value, *pattern, documentation);
+      prm.leave_subsection();
+    }
+
+    /// Reads the entries of a table that have a member from subsection
+    /// Meshing into `parameters` (ParameterHandler::get_double).
+    template <class Parameters, std::size_t n>
+    void
+      read_numbers(ParameterHandler &prm,
+                   const ParameterEntry<Parameters> (&entries)[n],
+                   Parameters &parameters)
+    {
+      prm.enter_subsection("Meshing");
+      for (const auto &[name, value, pattern, documentation, member] : entries)
+        if (member != nullptr)
+          parameters.*member = prm.get_double(name);
+      prm.leave_subsection();
+    }
 
     /// The positions of the nodes of an element.
     template <int dim>
