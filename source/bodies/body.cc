@@ -4,7 +4,7 @@
 // boundary_condition.cc.
 #include <pfem/bodies/body.h>
 #include <pfem/core/input.h>
-#include <pfem/materials/parameter_table.h>
+#include <pfem/core/parameter_table.h>
 
 #include <unistd.h>
 

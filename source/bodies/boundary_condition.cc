@@ -3,7 +3,7 @@
 // tool (rotation about a moving centre plus translation).
 #include <pfem/bodies/body.h>
 #include <pfem/core/input.h>
-#include <pfem/materials/parameter_table.h>
+#include <pfem/core/parameter_table.h>
 
 #include <deal.II/base/utilities.h>
 

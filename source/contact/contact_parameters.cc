@@ -2,7 +2,7 @@
 // declaration, their reading and checks, and the friction of a body pair.
 #include <pfem/contact/contact.h>
 #include <pfem/core/input.h>
-#include <pfem/materials/parameter_table.h>
+#include <pfem/core/parameter_table.h>
 
 #include <algorithm>
 #include <sstream>

@@ -4,7 +4,7 @@
 #include <pfem/materials/linear_elastic.h>
 #include <pfem/materials/material.h>
 #include <pfem/materials/neo_hookean.h>
-#include <pfem/materials/parameter_table.h>
+#include <pfem/core/parameter_table.h>
 
 #include <deal.II/base/patterns.h>
 

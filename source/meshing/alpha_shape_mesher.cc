@@ -23,11 +23,10 @@
 
 namespace pfem
 {
-  using meshing_internal::declare_entries;
+  using meshing_internal::declare_meshing_entries;
   using meshing_internal::Facet;
   using meshing_internal::orient_positively;
-  using meshing_internal::ParameterEntry;
-  using meshing_internal::read_numbers;
+  using meshing_internal::read_meshing_numbers;
   using meshing_internal::sorted_facets;
   using meshing_internal::vertices_of;
 
@@ -518,14 +517,14 @@ namespace pfem
   void
     AlphaShapeMesher<dim>::declare_parameters(ParameterHandler &prm)
   {
-    declare_entries(prm, mesher_entries<dim>());
+    declare_meshing_entries(prm, mesher_entries<dim>());
   }
 
   template <int dim>
   void
     AlphaShapeMesher<dim>::parse_parameters(ParameterHandler &prm)
   {
-    read_numbers(prm, mesher_entries<dim>(), *this);
+    read_meshing_numbers(prm, mesher_entries<dim>(), *this);
     prm.enter_subsection("Meshing");
     box2_refinement = prm.get_bool("Box 2 refinement");
     reuse_delaunay  = prm.get_bool("Reuse Delaunay");

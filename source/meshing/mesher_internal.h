@@ -5,6 +5,7 @@
 // source/meshing.
 #pragma once
 
+#include <pfem/core/parameter_table.h>
 #include <pfem/core/particle_cloud.h>
 #include <pfem/meshing/simplex_geometry.h>
 
@@ -24,42 +25,28 @@ namespace pfem
 {
   namespace meshing_internal
   {
-    /// An entry of subsection Meshing: its name, default value, pattern and
-    /// documentation (the text --print-parameters shows), and the member of
-    /// Parameters read_numbers() reads it into (nullptr: read by hand).
-    /// The same form as include/pfem/materials/parameter_table.h, which
-    /// meshing does not read (it reads only core).
-    template <class Parameters>
-    using ParameterEntry = std::tuple<const char *,
-                                      std::string,
-                                      std::unique_ptr<Patterns::PatternBase>,
-                                      const char *,
-                                      double Parameters::*>;
-
-    /// Declares the entries of a table in subsection Meshing.
+    /// Declares the entries of a table (core/parameter_table.h) in
+    /// subsection Meshing.
     template <class Parameters, std::size_t n>
     void
-      declare_entries(ParameterHandler &prm,
-                      const ParameterEntry<Parameters> (&entries)[n])
+      declare_meshing_entries(ParameterHandler &prm,
+                              const ParameterEntry<Parameters> (&entries)[n])
     {
       prm.enter_subsection("Meshing");
-      for (const auto &[name, value, pattern, documentation, member] : entries)
-        prm.declare_entry(name, value, *pattern, documentation);
+      declare_entries(prm, entries);
       prm.leave_subsection();
     }
 
     /// Reads the entries of a table that have a member from subsection
-    /// Meshing into `parameters` (ParameterHandler::get_double).
+    /// Meshing into `parameters`.
     template <class Parameters, std::size_t n>
     void
-      read_numbers(ParameterHandler &prm,
-                   const ParameterEntry<Parameters> (&entries)[n],
-                   Parameters &parameters)
+      read_meshing_numbers(ParameterHandler &prm,
+                           const ParameterEntry<Parameters> (&entries)[n],
+                           Parameters &parameters)
     {
       prm.enter_subsection("Meshing");
-      for (const auto &[name, value, pattern, documentation, member] : entries)
-        if (member != nullptr)
-          parameters.*member = prm.get_double(name);
+      read_numbers(prm, entries, parameters);
       prm.leave_subsection();
     }
 

@@ -11,9 +11,8 @@
 
 namespace pfem
 {
-  using meshing_internal::declare_entries;
-  using meshing_internal::ParameterEntry;
-  using meshing_internal::read_numbers;
+  using meshing_internal::declare_meshing_entries;
+  using meshing_internal::read_meshing_numbers;
 
   namespace
   {
@@ -57,14 +56,14 @@ namespace pfem
   void
     ParticleRefinement<dim>::declare_parameters(ParameterHandler &prm)
   {
-    declare_entries(prm, refinement_entries<dim>());
+    declare_meshing_entries(prm, refinement_entries<dim>());
   }
 
   template <int dim>
   void
     ParticleRefinement<dim>::parse_parameters(ParameterHandler &prm)
   {
-    read_numbers(prm, refinement_entries<dim>(), *this);
+    read_meshing_numbers(prm, refinement_entries<dim>(), *this);
     prm.enter_subsection("Meshing");
     enabled = prm.get_bool("Particle refinement");
     prm.leave_subsection();

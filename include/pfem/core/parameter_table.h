@@ -2,8 +2,9 @@
 // (name, default, pattern, documentation) and says where its value goes, so
 // that declare_parameters and parse_parameters walk the same rows and an
 // entry cannot be declared under one name and read under another (ASPECT
-// and step-44 write both by hand; this is the list of doc/architecture.md,
-// "Parameters").
+// and step-44 write both by hand; doc/architecture.md, "Parameters").
+// Two forms: ParameterTable (any member type, a reader of its own per
+// row) and ParameterEntry arrays (numbers into double members).
 //
 //   static const ParameterTable<NewtonParameters> &table() {
 //     static const auto t = ParameterTable<NewtonParameters>()
@@ -15,9 +16,11 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/patterns.h>
 
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace pfem
@@ -108,4 +111,44 @@ namespace pfem
     };
     std::vector<Row> rows;
   };
+
+  // The lighter form, for subsections whose entries are numbers read into
+  // members of double type and a few read by hand: a static array of rows
+  // (materials, bodies, contact, meshing).
+
+  /**
+   * One entry of a subsection: its name, default value, pattern and
+   * documentation (the text --print-parameters shows), and the member of
+   * Parameters that read_numbers() reads it into (nullptr for an entry
+   * read by hand: not a number, or not a member of its own).
+   */
+  template <class Parameters>
+  using ParameterEntry = std::tuple<const char *,
+                                    std::string,
+                                    std::unique_ptr<Patterns::PatternBase>,
+                                    const char *,
+                                    double Parameters::*>;
+
+  /// Declares the entries of a table in the current subsection.
+  template <class Parameters, std::size_t n>
+  void
+    declare_entries(ParameterHandler &prm,
+                    const ParameterEntry<Parameters> (&entries)[n])
+  {
+    for (const auto &[name, value, pattern, documentation, member] : entries)
+      prm.declare_entry(name, value, *pattern, documentation);
+  }
+
+  /// Reads the entries of a table that have a member from the current
+  /// subsection into `parameters` (ParameterHandler::get_double).
+  template <class Parameters, std::size_t n>
+  void
+    read_numbers(const ParameterHandler &prm,
+                 const ParameterEntry<Parameters> (&entries)[n],
+                 Parameters &parameters)
+  {
+    for (const auto &[name, value, pattern, documentation, member] : entries)
+      if (member != nullptr)
+        parameters.*member = prm.get_double(name);
+  }
 } // namespace pfem
