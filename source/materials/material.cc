@@ -1,10 +1,10 @@
 // Parameters of a material, the small-strain elasticity tensor, and the one
 // place where the constitutive laws are registered by name.
+#include <pfem/core/parameter_table.h>
 #include <pfem/materials/damage.h>
 #include <pfem/materials/linear_elastic.h>
 #include <pfem/materials/material.h>
 #include <pfem/materials/neo_hookean.h>
-#include <pfem/core/parameter_table.h>
 
 #include <deal.II/base/patterns.h>
 
