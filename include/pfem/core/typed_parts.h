@@ -15,6 +15,17 @@
 
 namespace pfem
 {
+  namespace internal
+  {
+    /// The message of a lookup of a part that is not there.
+    [[noreturn]] inline void
+      throw_missing_part(const std::type_info &type, const char *why)
+    {
+      throw std::logic_error(std::string("no part of type ") + type.name() +
+                             why);
+    }
+  } // namespace internal
+
   class TypedParts
   {
   public:
@@ -44,9 +55,8 @@ namespace pfem
     {
       const T *part = find<T>();
       if (part == nullptr)
-        throw std::logic_error(std::string("no part of type ") +
-                               typeid(T).name() +
-                               " is lent at this point of the run");
+        internal::throw_missing_part(typeid(T),
+                                     " is lent at this point of the run");
       return *part;
     }
 
@@ -83,9 +93,8 @@ namespace pfem
     {
       const T *part = find<T>();
       if (part == nullptr)
-        throw std::logic_error(std::string("no part of type ") +
-                               typeid(T).name() +
-                               " in the summary: its module did not run");
+        internal::throw_missing_part(typeid(T),
+                                     " in the summary: its module did not run");
       return *part;
     }
 
