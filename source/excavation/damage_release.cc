@@ -8,12 +8,14 @@
 #include <pfem/bodies/body.h>
 #include <pfem/core/step_module.h>
 #include <pfem/excavation/damage_release.h>
+#include <pfem/excavation/release_marks.h>
 #include <pfem/meshing/simplex_geometry.h>
 
 #include <deal.II/base/mpi.h>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <ostream>
 
 namespace pfem
@@ -54,6 +56,8 @@ namespace pfem
             std::min(least[p],
                      result.new_states[c].internal[InternalVariable::damage]);
     Utilities::MPI::min(least, space.comm, least);
+    const auto &marked =
+      ReleaseMarks<dim>::get(cloud, ReleaseMarks<dim>::damage_released_name);
     std::vector<unsigned int> released;
     for (unsigned int p = 0; p < cloud.size(); ++p)
       {
@@ -62,7 +66,7 @@ namespace pfem
             least[p] >= law.properties().release_damage &&
             cloud.has_flag(p, ParticleFlags::free_surface) &&
             !cloud.has_flag(p, ParticleFlags::prescribed) &&
-            !cloud.has_flag(p, ParticleFlags::damage_released))
+            marked[p] == 0)
           released.push_back(p);
       }
     return released;
@@ -112,6 +116,12 @@ namespace pfem
     }
 
     void
+      initialize(StepContext<dim> &ctx) override
+    {
+      marks.emplace(ctx.cloud);
+    }
+
+    void
       before_mesh(StepContext<dim> &ctx) override
     {
       // the particles released at the end of the last step leave (after the
@@ -120,7 +130,7 @@ namespace pfem
       std::vector<bool>   remove(cloud.size(), false);
       bool                some = false;
       for (unsigned int p = 0; p < cloud.size(); ++p)
-        if (cloud.has_flag(p, ParticleFlags::damage_released))
+        if (marks->damage_released[p] != 0)
           remove[p] = some = true;
       if (some)
         cloud.remove_particles(remove);
@@ -155,7 +165,7 @@ namespace pfem
         for (const unsigned int p : damage_released_particles(
                *ctx.result, *ctx.space, cloud, *materials))
           {
-            cloud.set_flag(p, ParticleFlags::damage_released, true);
+            marks->damage_released[p] = 1;
             released_volume[cloud.body[p]] += tributary[p];
             ++n_released;
           }
@@ -215,6 +225,8 @@ namespace pfem
     // the last step's statistics
     std::vector<double> max_damage, max_equivalent_strain, damaged_volume;
     unsigned int        n_released = 0;
+    /// The room's marks of the particles about to leave.
+    std::optional<ReleaseMarks<dim>> marks;
   };
 
   PFEM_REGISTER_STEP_MODULE(DamageRelease,

@@ -20,7 +20,7 @@ namespace pfem
     for (unsigned int c = 0; c < states.size(); ++c)
       if (owned[c])
         for (const unsigned int p : space.cell_particles[c])
-          if (in_contact[p] && cloud.has_flag(p, ParticleFlags::elastic_layer))
+          if (in_contact[p] && layer[cloud.body[p]])
             states[c].freeze_damage = true;
   }
 

@@ -10,12 +10,12 @@
 // After the particle update (step 6b) the loss becomes geometry (Fig. 15):
 // optionally the particle moves inward along its normal by the loss over its
 // share of the boundary (Surface shaping); when the rest of its loss reaches
-// its share of the body's volume it is flagged, its volume and mass are
+// its share of the body's volume it is marked (ReleaseMarks), its volume and mass are
 // booked as removed, and it leaves before the next mesh (step 7a).
 //
 // Per body and per tool the module books the forces, the sliding distance
-// and the volumes; the elastic contact layer (§4.3) is the flag it sets on
-// the particles of excavated bodies that touch the contact surface.
+// and the volumes; the elastic contact layer (§4.3) is the term it adds to
+// the step's equations for the bodies it holds (ElasticLayer).
 #include "wear_excavation_module.h"
 
 namespace pfem
@@ -423,9 +423,9 @@ namespace pfem
     tool_field    = &cloud.template declare_field<std::uint8_t>(d);
     d.name        = "excavation_removal";
     removal_field = &cloud.template declare_field<std::uint8_t>(d);
+    marks.emplace(cloud);
+    elastic_layer.set_bodies(layer);
     assign_tools(cloud);
-    for (unsigned int p = 0; p < cloud.size(); ++p)
-      cloud.set_flag(p, ParticleFlags::elastic_layer, layer[cloud.body[p]]);
     drive_condition =
       drive_conditions(ctx.model.conditions, cloud, bodies.size());
     // a tool region that selects nothing is a mistake of the input

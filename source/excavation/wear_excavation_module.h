@@ -13,6 +13,7 @@
 #include <pfem/excavation/damage_release.h>
 #include <pfem/excavation/elastic_layer.h>
 #include <pfem/excavation/excavation_summary.h>
+#include <pfem/excavation/release_marks.h>
 #include <pfem/excavation/wear_laws.h>
 #include <pfem/fem/fe_space.h>
 #include <pfem/meshing/mesh_topology.h>
@@ -25,6 +26,7 @@
 #include <iomanip>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -175,6 +177,12 @@ namespace pfem
                      (bodies[b].elastic_layer == "auto" && excavated && damage);
         }
       on = std::find(followed.begin(), followed.end(), true) != followed.end();
+      // the books count volumes of particles per unit thickness
+      if (on && model.thickness != 1.)
+        throw InputError("Thickness",
+                         "the wear and excavation laws (excavation) work "
+                         "per metre of thickness: with them the thickness "
+                         "must be 1 (scale the results afterwards)");
       accelerated.assign(n_bodies, false);
       for (unsigned int b = 0; b < n_bodies; ++b)
         {
@@ -359,6 +367,8 @@ namespace pfem
                         *shaped_field       = nullptr;
     std::vector<std::uint8_t>   *tool_field = nullptr, *removal_field = nullptr;
     std::vector<Tensor<1, dim>> *origin_field = nullptr;
+    /// The room's marks of the particles about to leave.
+    std::optional<ReleaseMarks<dim>> marks;
     /// Debris particles of each body (out of its mesh) now.
     std::vector<double> debris_count;
   };

@@ -13,23 +13,23 @@ namespace pfem
     // debris that is farther than h from where it left may rejoin its body
     if (origin_field != nullptr)
       for (unsigned int p = 0; p < cloud.size(); ++p)
-        if (cloud.has_flag(p, ParticleFlags::debris) &&
+        if (cloud.has_flag(p, ParticleFlags::detached) &&
             (cloud.position[p] - Point<dim>((*origin_field)[p])).norm() >
               cloud.alpha_size[p])
-          cloud.set_flag(p, ParticleFlags::debris, false);
+          cloud.set_flag(p, ParticleFlags::detached, false);
     // Box 4 step 7a: the excavated particles leave (deleted, or as debris)
     std::vector<bool> remove(cloud.size(), false);
     bool              some = false;
     for (unsigned int p = 0; p < cloud.size(); ++p)
-      if (cloud.has_flag(p, ParticleFlags::excavated))
+      if (marks->excavated[p] != 0)
         {
           if (!bodies[cloud.body[p]].debris)
             {
               remove[p] = some = true;
               continue;
             }
-          cloud.set_flag(p, ParticleFlags::excavated, false);
-          cloud.set_flag(p, ParticleFlags::debris, true);
+          marks->excavated[p] = 0;
+          cloud.set_flag(p, ParticleFlags::detached, true);
           (*origin_field)[p]    = cloud.position[p];
           (*wear_field)[p]      = 0.;
           (*excavated_field)[p] = 0.;
@@ -40,15 +40,11 @@ namespace pfem
       cloud.remove_particles(remove);
     std::fill(debris_count.begin(), debris_count.end(), 0.);
     for (unsigned int p = 0; p < cloud.size(); ++p)
-      if (cloud.has_flag(p, ParticleFlags::debris))
+      if (cloud.has_flag(p, ParticleFlags::detached))
         debris_count[cloud.body[p]] += 1.;
     // inserted particles get their tool; the removal marks are old
     assign_tools(cloud);
     std::fill(removal_field->begin(), removal_field->end(), 0);
-    // §4.3: the bodies with an elastic contact layer (the mechanics
-    // freezes the damage of their elements at the step's contact surface)
-    for (unsigned int p = 0; p < cloud.size(); ++p)
-      cloud.set_flag(p, ParticleFlags::elastic_layer, layer[cloud.body[p]]);
   }
 
   template <int dim>
@@ -313,7 +309,7 @@ namespace pfem
          volume_released_particles(cloud, tributary, loss))
       {
         const unsigned int b = cloud.body[p];
-        cloud.set_flag(p, ParticleFlags::excavated, true);
+        marks->excavated[p] = 1;
         (*removal_field)[p] = 1;
         leaving_count[b] += 1.;
         leaving_share[b] += tributary[p];
@@ -326,7 +322,7 @@ namespace pfem
     volume_before = body_volume;
     std::fill(leaving_damaged.begin(), leaving_damaged.end(), 0.);
     for (unsigned int p = 0; p < n; ++p)
-      if (cloud.has_flag(p, ParticleFlags::damage_released))
+      if (marks->damage_released[p] != 0)
         leaving_damaged[cloud.body[p]] += tributary[p];
   }
 

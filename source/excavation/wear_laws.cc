@@ -1,4 +1,5 @@
 // The wear and excavation laws of §4 (Eqs. 22-29).
+#include <pfem/excavation/release_marks.h>
 #include <pfem/excavation/wear_laws.h>
 
 #include <algorithm>
@@ -145,12 +146,15 @@ namespace pfem
                               const std::vector<double> &tributary,
                               const std::vector<double> &loss)
   {
+    const auto &excavated =
+      ReleaseMarks<dim>::get(cloud, ReleaseMarks<dim>::excavated_name);
+    const auto &damage_released =
+      ReleaseMarks<dim>::get(cloud, ReleaseMarks<dim>::damage_released_name);
     std::vector<unsigned int> released;
     for (unsigned int p = 0; p < cloud.size(); ++p)
       if (cloud.has_flag(p, ParticleFlags::free_surface) &&
-          !cloud.has_flag(p, ParticleFlags::prescribed) &&
-          !cloud.has_flag(p, ParticleFlags::excavated) &&
-          !cloud.has_flag(p, ParticleFlags::damage_released) &&
+          !cloud.has_flag(p, ParticleFlags::prescribed) && excavated[p] == 0 &&
+          damage_released[p] == 0 &&
           tributary[p] > 0. && loss[p] >= tributary[p])
         released.push_back(p);
     return released;

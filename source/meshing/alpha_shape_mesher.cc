@@ -566,7 +566,7 @@ namespace pfem
           if (cloud.body[p] >= particles_of_body.size())
             particles_of_body.resize(cloud.body[p] + 1);
           // debris of wear and excavation stays out of its body's mesh
-          if (!cloud.has_flag(p, ParticleFlags::debris))
+          if (!cloud.has_flag(p, ParticleFlags::detached))
             particles_of_body[cloud.body[p]].push_back(p);
         }
       return particles_of_body;

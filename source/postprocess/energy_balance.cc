@@ -3,6 +3,7 @@
 // keeps at its initial value.
 #include <pfem/core/step_module.h>
 #include <pfem/fem/step_result.h>
+#include <pfem/postprocess/summaries.h>
 
 #include <ostream>
 
@@ -78,12 +79,14 @@ namespace pfem
     void
       fill_summary(const StepContext<dim> &, RunSummary<dim> &s) const override
     {
-      s.kinetic_energy       = kinetic;
-      s.strain_energy        = strain;
-      s.contact_energy       = contact;
-      s.gravity_energy       = gravity;
-      s.external_work        = external_work;
-      s.initial_total_energy = initial_total;
+      EnergySummary e;
+      e.kinetic_energy       = kinetic;
+      e.strain_energy        = strain;
+      e.contact_energy       = contact;
+      e.gravity_energy       = gravity;
+      e.external_work        = external_work;
+      e.initial_total_energy = initial_total;
+      s.parts.put(e);
     }
 
     void

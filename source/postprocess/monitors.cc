@@ -4,6 +4,7 @@
 #include <pfem/core/format.h>
 #include <pfem/core/input.h>
 #include <pfem/core/step_module.h>
+#include <pfem/postprocess/summaries.h>
 
 #include <deal.II/base/utilities.h>
 
@@ -139,8 +140,8 @@ namespace pfem
       fill_summary(const StepContext<dim> &ctx,
                    RunSummary<dim>        &s) const override
     {
-      s.monitor_displacement =
-        of_monitored(ctx.cloud.displacement, locate(ctx.cloud));
+      s.parts.put(MonitorSummary<dim>{
+        of_monitored(ctx.cloud.displacement, locate(ctx.cloud))});
     }
 
     void

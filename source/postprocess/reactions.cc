@@ -4,6 +4,7 @@
 #include <pfem/core/format.h>
 #include <pfem/core/step_module.h>
 #include <pfem/fem/step_result.h>
+#include <pfem/postprocess/summaries.h>
 
 #include <ostream>
 
@@ -53,7 +54,7 @@ namespace pfem
     void
       fill_summary(const StepContext<dim> &, RunSummary<dim> &s) const override
     {
-      s.reactions = reactions;
+      s.parts.put(ReactionSummary<dim>{reactions});
     }
 
     void

@@ -242,7 +242,7 @@ namespace pfem
     m.model.plane_stress = plane_stress;
     m.model.thickness    = thickness;
 
-    m.create_modules(prm, thickness);
+    m.create_modules(prm);
     m.checkpoint_layout.body_names   = names;
     m.checkpoint_layout.n_conditions = layout.n_conditions;
     m.checkpoint_layout.remesh       = remesh;
@@ -360,25 +360,14 @@ namespace pfem
 
   template <int dim>
   void
-    Simulator<dim>::Impl::create_modules(ParameterHandler &prm,
-                                         const double      thickness)
+    Simulator<dim>::Impl::create_modules(ParameterHandler &prm)
   {
     // the step modules the input enables
     for (auto &[info, module] : create_step_modules<dim>())
       {
         module->parse_parameters(prm, model);
         if (module->enabled())
-          {
-            // the wear and excavation books count volumes of particles
-            // per unit thickness
-            if (info.name == "excavation" && thickness != 1.)
-              throw InputError(
-                "Thickness",
-                "the wear and excavation laws (" + info.name +
-                  ") work per metre of thickness: with them the thickness "
-                  "must be 1 (scale the results afterwards)");
-            modules.emplace_back(info, std::move(module));
-          }
+          modules.emplace_back(info, std::move(module));
       }
   }
 

@@ -266,7 +266,7 @@ namespace pfem
                                   const bool         plane_stress);
     /// The step modules the input enables, in their order.
     void
-      create_modules(ParameterHandler &prm, const double thickness);
+      create_modules(ParameterHandler &prm);
   };
 
 } // namespace pfem

@@ -2,6 +2,7 @@
 // the volume counted for them (tributary_volumes), on a remeshed lattice
 // whose elements are given a damage field by hand.
 #include <pfem/excavation/damage_release.h>
+#include <pfem/excavation/release_marks.h>
 #include <pfem/fem/fe_space.h>
 #include <pfem/materials/material.h>
 
@@ -46,6 +47,7 @@ TEST(TransferRelease, BrokenSurfaceParticlesOnly)
   std::vector<std::unique_ptr<Material<2>>> materials;
   materials.push_back(create_material<2>(props));
 
+  ReleaseMarks<2>    marks(cloud); // the excavation room declares them
   StepResult<2>      result;
   const unsigned int n_cells = space.cell_particles.size();
   result.new_states.resize(n_cells);
@@ -89,7 +91,7 @@ TEST(TransferRelease, BrokenSurfaceParticlesOnly)
 
   // an already released particle is not released again; below Release
   // damage nothing is released
-  cloud.set_flag(*expected.begin(), ParticleFlags::damage_released, true);
+  marks.damage_released[*expected.begin()] = 1;
   EXPECT_EQ(damage_released_particles(result, space, cloud, materials).size(),
             3u);
   for (auto &s : result.new_states)

@@ -1,6 +1,7 @@
 // §4: the wear and excavation laws (Eqs. 22-29) in closed form, and the
 // release of a particle whose lost volume reached its share of the body.
 #include <pfem/excavation/damage_release.h>
+#include <pfem/excavation/release_marks.h>
 #include <pfem/excavation/wear_laws.h>
 #include <pfem/fem/fe_space.h>
 
@@ -149,6 +150,7 @@ TEST(WearLaws, ReleaseAtTheTributaryVolumeOnce)
   ASSERT_TRUE(cloud.has_flag(top, ParticleFlags::free_surface));
   ASSERT_GT(tributary[top], 0.);
 
+  ReleaseMarks<2> marks(cloud);
   // a constant loss rate: 10 steps of a tenth of the volume minus a bit;
   // it must be released in step 11 (when the sum first reaches it)
   const double              dV = tributary[top] / 10.5;
@@ -162,7 +164,7 @@ TEST(WearLaws, ReleaseAtTheTributaryVolumeOnce)
         {
           EXPECT_EQ(p, top);
           released_in.push_back(step);
-          cloud.set_flag(p, ParticleFlags::excavated, true);
+          marks.excavated[p] = 1;
         }
     }
   ASSERT_EQ(released_in.size(), 1u);

@@ -22,6 +22,7 @@
 #include <pfem/fem/fe_space.h>
 #include <pfem/fem/linear_solver.h>
 #include <pfem/simulator/simulator.h>
+#include <pfem/postprocess/summaries.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/lac/solver_cg.h>
@@ -286,8 +287,8 @@ TEST(ToyContribution, SpringsAndSolverFromOutsideFem)
       EXPECT_NEAR(cloud.displacement[p][1], -drop, 1e-8 * drop) << p;
     }
   const double weight = 5000. * 9.81 * 0.4 * 0.1;
-  ASSERT_EQ(summary.reactions.size(), 1u);
-  EXPECT_LT(summary.reactions[0].norm(), 1e-6 * weight) << summary.reactions[0];
+  ASSERT_EQ(summary_reactions(summary).size(), 1u);
+  EXPECT_LT(summary_reactions(summary)[0].norm(), 1e-6 * weight) << summary_reactions(summary)[0];
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     std::filesystem::remove_all(dir);
 }

@@ -17,6 +17,7 @@
 // of convergence, and the Richardson extrapolation of the two, which
 // removes the h^2 term (measured 4.0236e-3, -0.01 %).
 #include <pfem/simulator/simulator.h>
+#include <pfem/postprocess/summaries.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -131,7 +132,7 @@ namespace
     Simulator<2>       simulator(MPI_COMM_WORLD, prm, layout, ".", log);
     simulator.setup();
     const RunSummary<2> summary = simulator.run();
-    return {-summary.monitor_displacement[0][1], summary.reactions[0][1]};
+    return {-summary_monitor_displacement(summary)[0][1], summary_reactions(summary)[0][1]};
   }
 } // namespace
 

@@ -101,6 +101,7 @@
 #include <pfem/contact/contact.h>
 #include <pfem/core/input.h>
 #include <pfem/simulator/simulator.h>
+#include <pfem/postprocess/summaries.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -381,13 +382,13 @@ namespace
               << ", prior gap " << r.prior_gap << " m\n";
     EXPECT_NEAR(f2 / load, 1., 1e-6);
     EXPECT_NEAR(f1 / f2, -1., 1e-12);
-    EXPECT_NEAR(r.summary.reactions[0][z] / f2, 1., 1e-9);
+    EXPECT_NEAR(summary_reactions(r.summary)[0][z] / f2, 1., 1e-9);
     for (unsigned int d = 0; d < z; ++d)
       {
         EXPECT_LT(std::abs(r.summary.parts.template get<ContactSummary<dim>>()
                              .body_force[1][d]),
                   1e-9 * f2);
-        EXPECT_LT(std::abs(r.summary.reactions[0][d]), 1e-9 * f2);
+        EXPECT_LT(std::abs(summary_reactions(r.summary)[0][d]), 1e-9 * f2);
       }
 
     // stress: uniform, sigma_zz = -F / L_N, the rest zero

@@ -21,6 +21,7 @@
 //   (+0.14 %)
 // (20 steps instead of 10 change PFEM by < 0.03 %.)
 #include <pfem/simulator/simulator.h>
+#include <pfem/postprocess/summaries.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -132,7 +133,7 @@ namespace
     simulator.setup();
     const RunSummary<2> summary = simulator.run();
     EXPECT_EQ(summary.step_cuts, 0u);
-    const auto &u = summary.monitor_displacement[0];
+    const auto &u = summary_monitor_displacement(summary)[0];
     std::cout << (remesh ? "PFEM" : "FEM") << ", " << n
               << " over the depth: deflection / L " << -u[1] / length << " ("
               << 100 * (-u[1] / length / reference_deflection - 1)

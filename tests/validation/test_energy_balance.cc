@@ -27,6 +27,7 @@
 // 3e-6 of the work, and the two totals within 1e-6 of the work of each
 // other (measured 1.1e-7; the old rule: 2.4e-6).
 #include <pfem/core/input.h>
+#include <pfem/postprocess/summaries.h>
 #include <pfem/simulator/simulator.h>
 
 #include <deal.II/base/mpi.h>
@@ -67,21 +68,28 @@ namespace
   }
 
   double
-    total(const RunSummary<2> &s)
+    total(const RunSummary<2> &summary)
   {
+    const EnergySummary &s = summary_energy(summary);
     return s.kinetic_energy + s.strain_energy + s.contact_energy +
            s.gravity_energy - s.external_work;
+  }
+
+  double
+    work(const RunSummary<2> &summary)
+  {
+    return summary_energy(summary).external_work;
   }
 } // namespace
 
 TEST(EnergyBalance, NonlinearArch)
 {
   const RunSummary<2> s = run("arch_fem.prm");
-  std::cout << "arch: strain " << s.strain_energy << " J, work "
-            << s.external_work << " J, gap "
-            << 100. * total(s) / s.external_work << " %\n";
+  std::cout << "arch: strain " << summary_energy(s).strain_energy
+            << " J, work " << work(s) << " J, gap "
+            << 100. * total(s) / work(s) << " %\n";
   EXPECT_EQ(s.steps, 20u);
-  EXPECT_LT(std::abs(total(s)), 0.005 * s.external_work);
+  EXPECT_LT(std::abs(total(s)), 0.005 * work(s));
 }
 
 TEST(EnergyBalance, CantileverUnevenSteps)
@@ -89,11 +97,11 @@ TEST(EnergyBalance, CantileverUnevenSteps)
   const RunSummary<2> even   = run("cantilever_2d.prm", "0.1");
   const RunSummary<2> uneven = run("cantilever_2d.prm", "0.3");
   std::cout << "cantilever: total " << total(even) << " J (dt = 0.1 s), "
-            << total(uneven) << " J (dt = 0.3 s), work " << even.external_work
+            << total(uneven) << " J (dt = 0.3 s), work " << work(even)
             << " J\n";
   EXPECT_EQ(even.steps, 10u);
   EXPECT_EQ(uneven.steps, 4u);
-  const double W = even.external_work;
+  const double W = work(even);
   EXPECT_LT(std::abs(total(even)), 3e-6 * W);
   EXPECT_LT(std::abs(total(uneven)), 3e-6 * W);
   EXPECT_LT(std::abs(total(even) - total(uneven)), 1e-6 * W);

@@ -73,6 +73,7 @@
 #include <pfem/contact/contact.h>
 #include <pfem/core/input.h>
 #include <pfem/simulator/simulator.h>
+#include <pfem/postprocess/summaries.h>
 
 #include "validation_common.h"
 
@@ -262,7 +263,7 @@ namespace
     m.summary_force =
       -copies *
       summary.parts.template get<ContactSummary<dim>>().body_force[0][z];
-    m.reaction = copies * summary.reactions[0][z];
+    m.reaction = copies * summary_reactions(summary)[0][z];
 
     // the block's top surface, and its particles with a contact force
     std::vector<Point<dim>> top, loaded;

@@ -74,6 +74,7 @@
 #include <pfem/core/particle_cloud.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
 #include <pfem/simulator/simulator.h>
+#include <pfem/postprocess/summaries.h>
 
 #include "validation_common.h"
 
@@ -342,7 +343,7 @@ namespace
             if (at != std::string::npos)
               result.printed_gap = std::stod(text.substr(at + key.size()));
           }
-        result.initial_energy = summary.initial_total_energy;
+        result.initial_energy = summary_energy(summary).initial_total_energy;
         result.samples.push_back(measure<dim>(
           simulator.particles(), mesher, density, uniform_mass, t));
       }

@@ -30,7 +30,7 @@ namespace
     const auto r =
       run_input<dim>(input, "linear_solver_" + solver, csv, overrides);
     EXPECT_EQ(r.summary.step_cuts, 0u) << solver;
-    return r.summary.monitor_displacement;
+    return summary_monitor_displacement(r.summary);
   }
 
   template <int dim>
@@ -103,7 +103,7 @@ TEST(LinearSolvers, FallbackToTheDirectSolver)
       EXPECT_EQ(row[r.csv.column("linear_fallbacks")],
                 row[r.csv.column("newton_iterations")]);
     }
-  const auto &u = r.summary.monitor_displacement;
+  const auto &u = summary_monitor_displacement(r.summary);
   ASSERT_EQ(u.size(), reference.size());
   for (unsigned int k = 0; k < u.size(); ++k)
     EXPECT_LE((u[k] - reference[k]).norm(), 1e-10 * reference[k].norm());

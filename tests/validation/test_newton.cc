@@ -66,18 +66,18 @@ TEST(Newton, HalvesACorrectionThatInvertsElements)
 
   const double s = stretch();
   std::cout << "s = " << s << ", corner "
-            << r.summary.monitor_displacement.at(0) << ", "
+            << summary_monitor_displacement(r.summary).at(0) << ", "
             << r.summary.total_newton_iterations << " Newton iterations"
             << std::endl;
   EXPECT_GT(s, 0.49);
   EXPECT_LT(s, 0.51);
   for (unsigned int d = 0; d < 3; ++d)
-    EXPECT_NEAR(r.summary.monitor_displacement.at(0)[d] / (s - 1.), 1., 1e-6)
+    EXPECT_NEAR(summary_monitor_displacement(r.summary).at(0)[d] / (s - 1.), 1., 1e-6)
       << "component " << d;
   // the symmetry planes are conditions 1, 2 and 5
   const unsigned int planes[3] = {0, 1, 4};
   for (unsigned int d = 0; d < 3; ++d)
-    EXPECT_NEAR(r.summary.reactions.at(planes[d])[d] / t, 1., 1e-9)
+    EXPECT_NEAR(summary_reactions(r.summary).at(planes[d])[d] / t, 1., 1e-9)
       << "plane " << d;
 }
 

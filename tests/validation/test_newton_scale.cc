@@ -48,7 +48,7 @@ namespace
                      "0, " + std::to_string(-load)}});
     EXPECT_EQ(r.summary.steps, 1u) << name;
     return {r.summary.total_newton_iterations,
-            r.summary.monitor_displacement.at(0)[1]};
+            summary_monitor_displacement(r.summary).at(0)[1]};
   }
 } // namespace
 

@@ -23,6 +23,7 @@
 // accumulates over the steps, the patch recovery much less.
 #include <pfem/core/input.h>
 #include <pfem/simulator/simulator.h>
+#include <pfem/postprocess/summaries.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -81,7 +82,7 @@ namespace
     simulator.setup();
     const RunSummary<2> summary = simulator.run();
     EXPECT_EQ(summary.steps, 10u);
-    const double d = -summary.monitor_displacement[0][1];
+    const double d = -summary_monitor_displacement(summary)[0][1];
     std::cout << (remesh ? "PFEM (" + transfer + ")" : std::string("FEM"))
               << ", spacing / " << spacing_factor << ": tip " << d << " m\n";
     cache[key] = d;

@@ -132,7 +132,7 @@ namespace
     m.inner      = sum_inner / std::max(1u, m.n_inner);
     m.outer      = sum_outer / std::max(1u, m.n_outer);
     m.hoop_mid   = sum_hoop / std::max(1u, m.n_mid);
-    m.reaction_x = r.summary.reactions.at(1)[0];
+    m.reaction_x = summary_reactions(r.summary).at(1)[0];
     std::cout << name << ": inner " << m.inner << " (worst " << m.inner_worst
               << ", " << m.n_inner << " particles), outer " << m.outer
               << " (worst " << m.outer_worst << ", " << m.n_outer
@@ -226,20 +226,20 @@ namespace
     EXPECT_LE(r.summary.total_newton_iterations, 5u * r.summary.steps);
     const double p = 3e5, s = block_stretch(dim, p);
     for (unsigned int d = 0; d < dim; ++d)
-      EXPECT_NEAR(r.summary.monitor_displacement.at(0)[d] / (s - 1.), 1., 1e-6)
+      EXPECT_NEAR(summary_monitor_displacement(r.summary).at(0)[d] / (s - 1.), 1., 1e-6)
         << "component " << d;
     // the symmetry planes are conditions 1, 2 (and 5 in 3D)
     const std::vector<unsigned int> planes =
       dim == 2 ? std::vector<unsigned int>{0, 1} :
                  std::vector<unsigned int>{0, 1, 4};
     for (unsigned int d = 0; d < dim; ++d)
-      EXPECT_NEAR(r.summary.reactions.at(planes[d])[d] /
+      EXPECT_NEAR(summary_reactions(r.summary).at(planes[d])[d] /
                     (p * std::pow(s, dim - 1.)),
                   1.,
                   1e-6)
         << "plane " << d;
     std::cout << dim << "D: s = " << s << ", corner "
-              << r.summary.monitor_displacement.at(0) << ", "
+              << summary_monitor_displacement(r.summary).at(0) << ", "
               << r.summary.total_newton_iterations << " Newton iterations"
               << std::endl;
   }

@@ -2,6 +2,7 @@
 // the run's CSV, its particles at the end and its summary.
 #pragma once
 
+#include <pfem/postprocess/summaries.h>
 #include <pfem/simulator/simulator.h>
 
 #include "validation_common.h"

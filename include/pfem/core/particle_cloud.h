@@ -34,23 +34,13 @@ namespace pfem
     constexpr std::uint8_t free_flying = 1u << 2;
     /// The particle was inserted by the refinement of the current step.
     constexpr std::uint8_t inserted = 1u << 3;
-    /// The particle reached its law's Release damage on the free surface
-    /// at the end of the last step (§4.3): it is removed before the next
-    /// mesh is built.
-    constexpr std::uint8_t damage_released = 1u << 4;
-    /// The particle's body has an elastic contact layer (§4.3): the
-    /// elements around it keep their damage during a step in which it is a
-    /// node of a contact element.
-    constexpr std::uint8_t elastic_layer = 1u << 5;
-    /// Its accumulated wear or excavation volume reached its share of the
-    /// body at the end of the last step (§4.2, Fig. 15): it leaves the body
-    /// before the next mesh.
-    constexpr std::uint8_t excavated = 1u << 6;
-    /// Debris (§2.1): a particle that left its body by wear or excavation
-    /// and is kept as a free particle: the mesher leaves it out of its
-    /// body's mesh (it flies ballistically, §2.2) until the excavation
-    /// module lets it rejoin.
-    constexpr std::uint8_t debris = 1u << 7;
+    /// The particle has left its body (debris, §2.1) and is kept as a free
+    /// particle: the mesher leaves it out of its body's mesh (it flies
+    /// ballistically, §2.2) until the room that detached it lets it rejoin
+    /// (the excavation module, when it is farther than h from where it
+    /// left). The marks of the particles about to leave are the excavation
+    /// room's own fields (excavation/release_marks.h).
+    constexpr std::uint8_t detached = 1u << 4;
   } // namespace ParticleFlags
 
   /**

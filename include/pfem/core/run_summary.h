@@ -20,16 +20,15 @@ namespace pfem
     unsigned int steps          = 0;
     unsigned int step_cuts      = 0;
     double       final_time     = 0.;
-    double       kinetic_energy = 0., strain_energy = 0., gravity_energy = 0.,
-           contact_energy = 0., external_work = 0., initial_total_energy = 0.;
-    std::vector<Tensor<1, dim>> monitor_displacement;
-    std::vector<Tensor<1, dim>> reactions;
-    unsigned int                total_newton_iterations = 0;
-    /// The parts of the modules of the rooms above fem, by type: the
-    /// contact module's ContactSummary<dim> (contact/contact.h: the
-    /// resultant contact force on each body at the end), the excavation
-    /// module's ExcavationSummary (excavation/excavation_summary.h: wear,
-    /// excavated and removed volumes). A part is there when its module ran.
+    unsigned int total_newton_iterations = 0;
+    /// What the step modules report, by type (a part is there when its
+    /// module ran): the contact module's ContactSummary<dim>
+    /// (contact/contact.h: the resultant contact force on each body at the
+    /// end), the excavation module's ExcavationSummary
+    /// (excavation/excavation_summary.h: wear, excavated and removed
+    /// volumes), and postprocess/summaries.h: the energy module's
+    /// EnergySummary, the reactions module's ReactionSummary<dim>, the
+    /// monitors' MonitorSummary<dim>.
     OwnedParts parts;
     /// The signal (SIGTERM, SIGINT) that stopped the run before its end
     /// after writing a checkpoint; 0 when it ran to the end.

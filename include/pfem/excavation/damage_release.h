@@ -23,7 +23,8 @@ namespace pfem
 
   /// §4.3: the particles a solved step releases. A particle is released
   /// when its law has damage, it lies on the free surface, it is not
-  /// prescribed, not released already, and every element around it ends
+  /// prescribed, not released already (ReleaseMarks, which must be
+  /// declared on the cloud), and every element around it ends
   /// the step with d >= its law's Release damage: it then carries no load
   /// (its own d, the largest of its elements', says less). The same list
   /// on every rank.

@@ -23,6 +23,12 @@ namespace pfem
     {
       this->elements = &elements;
     }
+    /// Which bodies have the layer (by body index).
+    void
+      set_bodies(const std::vector<bool> &layer)
+    {
+      this->layer = layer;
+    }
     void
       prepare_cell_states(
         const StepView<dim>                  &view,
@@ -39,5 +45,6 @@ namespace pfem
 
   private:
     const std::vector<ContactElement<dim>> *elements = nullptr;
+    std::vector<bool>                       layer;
   };
 } // namespace pfem

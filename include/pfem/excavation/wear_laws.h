@@ -131,8 +131,8 @@ namespace pfem
   /// Fig. 15: the particles whose lost volume (loss, m^dim) reached their
   /// share of the body (tributary, m^dim, from tributary_volumes) at the end
   /// of a step: on the free surface, not prescribed, not leaving already
-  /// (excavated or damage released), with a positive share. Increasing
-  /// indices.
+  /// (excavated or damage released: the ReleaseMarks, which must be
+  /// declared on the cloud), with a positive share. Increasing indices.
   template <int dim>
   std::vector<unsigned int>
     volume_released_particles(const ParticleCloud<dim>  &cloud,

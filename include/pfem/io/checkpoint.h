@@ -102,7 +102,11 @@ namespace pfem
   /// integers), in place of "module.<module>.<array>" and their list
   /// "modules"; the excavation module's per-body and per-tool rows and the
   /// energy and machine modules' values are items of their own.
-  constexpr int checkpoint_format_version = 7;
+  /// 8: "cloud.flags" holds only the core's bits (ParticleFlags; debris is
+  /// the bit detached, 1 << 4); the excavation room's marks are the fields
+  /// "damage_released" and "excavated" (ReleaseMarks), and the elastic
+  /// contact layer is no longer stored per particle.
+  constexpr int checkpoint_format_version = 8;
 
   /**
    * Write <directory>/checkpoint-<step>.h5 (rank 0 writes, collective
