@@ -65,8 +65,7 @@ namespace pfem
         if (law.has_damage() && least[p] <= 1. &&
             least[p] >= law.properties().release_damage &&
             cloud.has_flag(p, ParticleFlags::free_surface) &&
-            !cloud.has_flag(p, ParticleFlags::prescribed) &&
-            marked[p] == 0)
+            !cloud.has_flag(p, ParticleFlags::prescribed) && marked[p] == 0)
           released.push_back(p);
       }
     return released;

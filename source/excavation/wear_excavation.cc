@@ -10,8 +10,8 @@
 // After the particle update (step 6b) the loss becomes geometry (Fig. 15):
 // optionally the particle moves inward along its normal by the loss over its
 // share of the boundary (Surface shaping); when the rest of its loss reaches
-// its share of the body's volume it is marked (ReleaseMarks), its volume and mass are
-// booked as removed, and it leaves before the next mesh (step 7a).
+// its share of the body's volume it is marked (ReleaseMarks), its volume and
+// mass are booked as removed, and it leaves before the next mesh (step 7a).
 //
 // Per body and per tool the module books the forces, the sliding distance
 // and the volumes; the elastic contact layer (§4.3) is the term it adds to

@@ -309,8 +309,8 @@ namespace pfem
          volume_released_particles(cloud, tributary, loss))
       {
         const unsigned int b = cloud.body[p];
-        marks->excavated[p] = 1;
-        (*removal_field)[p] = 1;
+        marks->excavated[p]  = 1;
+        (*removal_field)[p]  = 1;
         leaving_count[b] += 1.;
         leaving_share[b] += tributary[p];
         leaving_mass[b] += released_mass(

@@ -154,8 +154,8 @@ namespace pfem
     for (unsigned int p = 0; p < cloud.size(); ++p)
       if (cloud.has_flag(p, ParticleFlags::free_surface) &&
           !cloud.has_flag(p, ParticleFlags::prescribed) && excavated[p] == 0 &&
-          damage_released[p] == 0 &&
-          tributary[p] > 0. && loss[p] >= tributary[p])
+          damage_released[p] == 0 && tributary[p] > 0. &&
+          loss[p] >= tributary[p])
         released.push_back(p);
     return released;
   }

@@ -21,8 +21,8 @@
 #include <pfem/fem/contribution.h>
 #include <pfem/fem/fe_space.h>
 #include <pfem/fem/linear_solver.h>
-#include <pfem/simulator/simulator.h>
 #include <pfem/postprocess/summaries.h>
+#include <pfem/simulator/simulator.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/lac/solver_cg.h>
@@ -288,7 +288,8 @@ TEST(ToyContribution, SpringsAndSolverFromOutsideFem)
     }
   const double weight = 5000. * 9.81 * 0.4 * 0.1;
   ASSERT_EQ(summary_reactions(summary).size(), 1u);
-  EXPECT_LT(summary_reactions(summary)[0].norm(), 1e-6 * weight) << summary_reactions(summary)[0];
+  EXPECT_LT(summary_reactions(summary)[0].norm(), 1e-6 * weight)
+    << summary_reactions(summary)[0];
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     std::filesystem::remove_all(dir);
 }

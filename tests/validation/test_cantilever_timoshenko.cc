@@ -16,8 +16,8 @@
 // The test runs 16 and 32 and checks the error at 32, the observed order
 // of convergence, and the Richardson extrapolation of the two, which
 // removes the h^2 term (measured 4.0236e-3, -0.01 %).
-#include <pfem/simulator/simulator.h>
 #include <pfem/postprocess/summaries.h>
+#include <pfem/simulator/simulator.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -132,7 +132,8 @@ namespace
     Simulator<2>       simulator(MPI_COMM_WORLD, prm, layout, ".", log);
     simulator.setup();
     const RunSummary<2> summary = simulator.run();
-    return {-summary_monitor_displacement(summary)[0][1], summary_reactions(summary)[0][1]};
+    return {-summary_monitor_displacement(summary)[0][1],
+            summary_reactions(summary)[0][1]};
   }
 } // namespace
 

@@ -100,8 +100,8 @@
 // Sliver threshold 1e-6 changes nothing, 0 inverts an element).
 #include <pfem/contact/contact.h>
 #include <pfem/core/input.h>
-#include <pfem/simulator/simulator.h>
 #include <pfem/postprocess/summaries.h>
+#include <pfem/simulator/simulator.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>

@@ -20,8 +20,8 @@
 //   %) Richardson 8/16 of FEM:                  0.49434 (+0.18 %), 0.16086
 //   (+0.14 %)
 // (20 steps instead of 10 change PFEM by < 0.03 %.)
-#include <pfem/simulator/simulator.h>
 #include <pfem/postprocess/summaries.h>
+#include <pfem/simulator/simulator.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>

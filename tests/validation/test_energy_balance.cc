@@ -85,9 +85,8 @@ namespace
 TEST(EnergyBalance, NonlinearArch)
 {
   const RunSummary<2> s = run("arch_fem.prm");
-  std::cout << "arch: strain " << summary_energy(s).strain_energy
-            << " J, work " << work(s) << " J, gap "
-            << 100. * total(s) / work(s) << " %\n";
+  std::cout << "arch: strain " << summary_energy(s).strain_energy << " J, work "
+            << work(s) << " J, gap " << 100. * total(s) / work(s) << " %\n";
   EXPECT_EQ(s.steps, 20u);
   EXPECT_LT(std::abs(total(s)), 0.005 * work(s));
 }

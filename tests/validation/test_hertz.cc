@@ -72,8 +72,8 @@
 // Run time about 2.5 s (2D) and 17 s (3D, CG-AMG) on 2 shared cores.
 #include <pfem/contact/contact.h>
 #include <pfem/core/input.h>
-#include <pfem/simulator/simulator.h>
 #include <pfem/postprocess/summaries.h>
+#include <pfem/simulator/simulator.h>
 
 #include "validation_common.h"
 

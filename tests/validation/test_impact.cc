@@ -73,8 +73,8 @@
 #include <pfem/core/input.h>
 #include <pfem/core/particle_cloud.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
-#include <pfem/simulator/simulator.h>
 #include <pfem/postprocess/summaries.h>
+#include <pfem/simulator/simulator.h>
 
 #include "validation_common.h"
 

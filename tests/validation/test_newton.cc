@@ -72,7 +72,9 @@ TEST(Newton, HalvesACorrectionThatInvertsElements)
   EXPECT_GT(s, 0.49);
   EXPECT_LT(s, 0.51);
   for (unsigned int d = 0; d < 3; ++d)
-    EXPECT_NEAR(summary_monitor_displacement(r.summary).at(0)[d] / (s - 1.), 1., 1e-6)
+    EXPECT_NEAR(summary_monitor_displacement(r.summary).at(0)[d] / (s - 1.),
+                1.,
+                1e-6)
       << "component " << d;
   // the symmetry planes are conditions 1, 2 and 5
   const unsigned int planes[3] = {0, 1, 4};

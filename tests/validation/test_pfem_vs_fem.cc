@@ -22,8 +22,8 @@
 // +0.43 % (patch recovery) and +1.05 % (volume average): the volume average
 // accumulates over the steps, the patch recovery much less.
 #include <pfem/core/input.h>
-#include <pfem/simulator/simulator.h>
 #include <pfem/postprocess/summaries.h>
+#include <pfem/simulator/simulator.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>

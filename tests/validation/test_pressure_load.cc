@@ -226,7 +226,9 @@ namespace
     EXPECT_LE(r.summary.total_newton_iterations, 5u * r.summary.steps);
     const double p = 3e5, s = block_stretch(dim, p);
     for (unsigned int d = 0; d < dim; ++d)
-      EXPECT_NEAR(summary_monitor_displacement(r.summary).at(0)[d] / (s - 1.), 1., 1e-6)
+      EXPECT_NEAR(summary_monitor_displacement(r.summary).at(0)[d] / (s - 1.),
+                  1.,
+                  1e-6)
         << "component " << d;
     // the symmetry planes are conditions 1, 2 (and 5 in 3D)
     const std::vector<unsigned int> planes =

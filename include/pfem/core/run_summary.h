@@ -17,9 +17,9 @@ namespace pfem
   template <int dim>
   struct RunSummary
   {
-    unsigned int steps          = 0;
-    unsigned int step_cuts      = 0;
-    double       final_time     = 0.;
+    unsigned int steps                   = 0;
+    unsigned int step_cuts               = 0;
+    double       final_time              = 0.;
     unsigned int total_newton_iterations = 0;
     /// What the step modules report, by type (a part is there when its
     /// module ran): the contact module's ContactSummary<dim>
