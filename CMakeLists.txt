@@ -87,25 +87,29 @@ endif()
 pfem_add_room(meshing core)
 pfem_add_room(materials core)
 pfem_add_room(bodies core geometry materials)
-pfem_add_room(fem core meshing materials bodies)
-# contact sits above fem: it adds its term through fem's contribution
-# interface (fem/contribution.h)
-pfem_add_room(contact core meshing fem)
+# system: the discrete system of a step, the seam between the solver and
+# the rooms whose terms it sums (FE space, LinearSystem, the contribution
+# interface, StepInput, StepResult). fem (the mechanics solver) and the
+# rooms above it (contact, excavation, postprocess) read it; they do not
+# read each other: contact adds its term through system/contribution.h.
+pfem_add_room(system core meshing materials)
+pfem_add_room(fem core meshing materials bodies system)
+pfem_add_room(contact core meshing system)
 # CHOLMOD (Linear solver = direct) runs OpenMP teams: pfem_fem sets them
 # dynamic (source/fem/direct_solver.cc)
 if(TARGET pfem_fem)
   target_link_libraries(pfem_fem gomp)
 endif()
-pfem_add_room(transfer core fem)
-pfem_add_room(io core meshing fem)
-pfem_add_room(excavation core meshing materials bodies contact fem)
+pfem_add_room(transfer core system)
+pfem_add_room(io core meshing system)
+pfem_add_room(excavation core meshing materials bodies contact system)
 # postprocess also reads excavation's typed parts (excavation_summary.h),
 # which are header-only: it does not link the excavation room (a link would
 # move libpfem_excavation.so out of the simulator's --no-as-needed list below
 # and its step modules would not be registered)
-pfem_add_room(postprocess core bodies contact fem)
-pfem_add_room(simulator core geometry meshing materials bodies contact fem
-  transfer io excavation postprocess)
+pfem_add_room(postprocess core bodies contact system)
+pfem_add_room(simulator core geometry meshing materials bodies system fem
+  contact transfer io excavation postprocess)
 # The step modules register themselves when their room's library is loaded
 # (PFEM_REGISTER_STEP_MODULE): the libraries of the module rooms must be
 # loaded by everything that runs the loop, though nothing names a symbol of

@@ -8,7 +8,7 @@
 //   remesh_bench DIM SPACING REPEATS LX LY [LZ]
 //
 // The cloud is the box / rectangle [0, L] filled at SPACING, jittered.
-#include <pfem/fem/fe_space.h>
+#include <pfem/system/fe_space.h>
 #include <pfem/geometry/initial_mesh.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
 #include <pfem/transfer/transfer.h>

@@ -20,7 +20,7 @@
 // and integration points.
 #include <pfem/bodies/body.h>
 #include <pfem/core/particle_cloud.h>
-#include <pfem/fem/fe_space.h>
+#include <pfem/system/fe_space.h>
 #include <pfem/fem/mechanics.h>
 #include <pfem/geometry/initial_mesh.h>
 #include <pfem/materials/material.h>

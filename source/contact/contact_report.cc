@@ -6,7 +6,7 @@
 #include <pfem/contact/contact_contribution.h>
 #include <pfem/core/format.h>
 #include <pfem/core/step_module.h>
-#include <pfem/fem/step_result.h>
+#include <pfem/system/step_result.h>
 
 #include <iomanip>
 #include <limits>

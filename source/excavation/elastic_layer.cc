@@ -1,5 +1,5 @@
 #include <pfem/excavation/elastic_layer.h>
-#include <pfem/fem/fe_space.h>
+#include <pfem/system/fe_space.h>
 
 namespace pfem
 {

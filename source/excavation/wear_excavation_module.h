@@ -15,7 +15,7 @@
 #include <pfem/excavation/excavation_summary.h>
 #include <pfem/excavation/release_marks.h>
 #include <pfem/excavation/wear_laws.h>
-#include <pfem/fem/fe_space.h>
+#include <pfem/system/fe_space.h>
 #include <pfem/meshing/mesh_topology.h>
 #include <pfem/meshing/simplex_geometry.h>
 

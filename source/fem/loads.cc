@@ -1,4 +1,4 @@
-#include <pfem/fem/fe_space.h>
+#include <pfem/system/fe_space.h>
 #include <pfem/fem/loads.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
 #include <pfem/meshing/simplex_geometry.h>

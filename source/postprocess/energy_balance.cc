@@ -2,7 +2,7 @@
 // the work of the loads, and their total, which a conservative dynamic run
 // keeps at its initial value.
 #include <pfem/core/step_module.h>
-#include <pfem/fem/step_result.h>
+#include <pfem/system/step_result.h>
 #include <pfem/postprocess/summaries.h>
 
 #include <ostream>

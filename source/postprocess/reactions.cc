@@ -3,7 +3,7 @@
 #include <pfem/bodies/body.h>
 #include <pfem/core/format.h>
 #include <pfem/core/step_module.h>
-#include <pfem/fem/step_result.h>
+#include <pfem/system/step_result.h>
 #include <pfem/postprocess/summaries.h>
 
 #include <ostream>

@@ -7,7 +7,7 @@
 #include <pfem/core/input.h>
 #include <pfem/core/progress.h>
 #include <pfem/core/step_module.h>
-#include <pfem/fem/fe_space.h>
+#include <pfem/system/fe_space.h>
 #include <pfem/fem/mechanics.h>
 #include <pfem/io/checkpoint.h>
 #include <pfem/io/output.h>

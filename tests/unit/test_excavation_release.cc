@@ -3,7 +3,7 @@
 // whose elements are given a damage field by hand.
 #include <pfem/excavation/damage_release.h>
 #include <pfem/excavation/release_marks.h>
-#include <pfem/fem/fe_space.h>
+#include <pfem/system/fe_space.h>
 #include <pfem/materials/material.h>
 
 #include <deal.II/base/mpi.h>

@@ -3,7 +3,7 @@
 #include <pfem/excavation/damage_release.h>
 #include <pfem/excavation/release_marks.h>
 #include <pfem/excavation/wear_laws.h>
-#include <pfem/fem/fe_space.h>
+#include <pfem/system/fe_space.h>
 
 #include <deal.II/base/mpi.h>
 

@@ -5,7 +5,7 @@
 //
 // Run under MPI too (mpirun -np 2): the StepResult marks only the locally
 // owned cells, as the mechanics does, so the sums over ranks are tested.
-#include <pfem/fem/fe_space.h>
+#include <pfem/system/fe_space.h>
 #include <pfem/transfer/transfer.h>
 
 #include <deal.II/base/mpi.h>

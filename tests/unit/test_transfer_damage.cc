@@ -19,7 +19,7 @@
 // The clouds are the generator lattices with their generator connectivity
 // (initial_topology, no Delaunay), so which particles an element has is
 // known; the FE space is built from it as the simulator does.
-#include <pfem/fem/fe_space.h>
+#include <pfem/system/fe_space.h>
 #include <pfem/transfer/transfer.h>
 
 #include <deal.II/base/mpi.h>

@@ -1,11 +1,12 @@
 // The contact elements' term of the step's equations (§3.2, Eqs. 9-13):
 // the contact room's SystemContribution, handed to each solve by the
-// contact step module (contact_report.cc). Contact sits above fem: it
-// reads fem's contribution interface, fem knows nothing of contact.
+// contact step module (contact_report.cc). It reads the interface of the
+// room system (system/contribution.h), as fem does; neither contact nor fem
+// includes the other.
 #pragma once
 
 #include <pfem/contact/contact.h>
-#include <pfem/fem/contribution.h>
+#include <pfem/system/contribution.h>
 
 #include <cstdint>
 #include <vector>

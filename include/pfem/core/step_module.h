@@ -183,7 +183,7 @@ namespace pfem
     {
     }
     /// Box 4 step 5: the terms the module adds to this step's equations
-    /// (fem's SystemContribution, fem/contribution.h), owned by the module
+    /// (SystemContribution, system/contribution.h), owned by the module
     /// and valid until the solve returns. Called before every try of a
     /// step's solve (the step's mesh and contact elements in the context)
     /// and, in a dynamic run, for the initial state at t = 0.

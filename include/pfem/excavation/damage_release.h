@@ -4,8 +4,8 @@
 #pragma once
 
 #include <pfem/core/particle_cloud.h>
-#include <pfem/fem/fe_space.h>
-#include <pfem/fem/step_result.h>
+#include <pfem/system/fe_space.h>
+#include <pfem/system/step_result.h>
 #include <pfem/materials/material.h>
 
 #include <memory>

@@ -6,7 +6,7 @@
 #pragma once
 
 #include <pfem/contact/contact.h>
-#include <pfem/fem/contribution.h>
+#include <pfem/system/contribution.h>
 
 #include <vector>
 

@@ -3,7 +3,7 @@
 #pragma once
 
 #include <pfem/bodies/body.h>
-#include <pfem/fem/contribution.h>
+#include <pfem/system/contribution.h>
 
 #include <memory>
 #include <vector>

@@ -11,12 +11,12 @@
 #include <pfem/bodies/body.h>
 #include <pfem/core/particle_cloud.h>
 #include <pfem/fem/assembly.h>
-#include <pfem/fem/contribution.h>
-#include <pfem/fem/fe_space.h>
+#include <pfem/system/contribution.h>
+#include <pfem/system/fe_space.h>
 #include <pfem/fem/linear_solver.h>
 #include <pfem/fem/parameters.h>
-#include <pfem/fem/step_input.h>
-#include <pfem/fem/step_result.h>
+#include <pfem/system/step_input.h>
+#include <pfem/system/step_result.h>
 #include <pfem/materials/material.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
 

@@ -4,8 +4,8 @@
 #pragma once
 
 #include <pfem/core/particle_cloud.h>
-#include <pfem/fem/fe_space.h>
-#include <pfem/fem/linear_system.h>
+#include <pfem/system/fe_space.h>
+#include <pfem/system/linear_system.h>
 
 #include <deal.II/base/point.h>
 

@@ -10,8 +10,8 @@
 #pragma once
 
 #include <pfem/core/particle_cloud.h>
-#include <pfem/fem/fe_space.h>
-#include <pfem/fem/step_result.h>
+#include <pfem/system/fe_space.h>
+#include <pfem/system/step_result.h>
 #include <pfem/io/checkpoint.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
 #include <pfem/transfer/transfer.h>

@@ -11,9 +11,10 @@
 // add_contributions hook (core/step_module.h).
 #pragma once
 
-#include <pfem/fem/assembly.h>
-#include <pfem/fem/linear_system.h>
-#include <pfem/fem/step_input.h>
+#include <pfem/materials/material.h>
+#include <pfem/system/linear_system.h>
+#include <pfem/system/step_input.h>
+#include <pfem/system/step_kind.h>
 
 #include <deal.II/lac/vector.h>
 

@@ -1,4 +1,4 @@
-#include <pfem/fem/fe_space.h>
+#include <pfem/system/fe_space.h>
 
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/grid/tria_description.h>

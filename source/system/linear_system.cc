@@ -1,4 +1,4 @@
-#include <pfem/fem/linear_system.h>
+#include <pfem/system/linear_system.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
 
 #include <deal.II/base/parallel.h>
