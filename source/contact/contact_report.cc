@@ -19,8 +19,7 @@ namespace pfem
   {
   public:
     void
-      parse_parameters(ParameterHandler &,
-                       const ModelDescription<dim> &model) override
+      read_model(const ModelDescription<dim> &model) override
     {
       on = run_contact(model).get_parameters().enabled;
     }

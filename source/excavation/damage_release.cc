@@ -68,30 +68,24 @@ namespace pfem
     return released;
   }
 
-  template std::vector<double>
-    tributary_volumes(const ParticleCloud<2> &, const FESpace<2> &);
-  template std::vector<double>
-    tributary_volumes(const ParticleCloud<3> &, const FESpace<3> &);
-  template std::vector<unsigned int>
-    damage_released_particles(
-      const StepResult<2> &,
-      const FESpace<2> &,
-      const ParticleCloud<2> &,
-      const std::vector<std::unique_ptr<Material<2>>> &);
-  template std::vector<unsigned int>
-    damage_released_particles(
-      const StepResult<3> &,
-      const FESpace<3> &,
-      const ParticleCloud<3> &,
-      const std::vector<std::unique_ptr<Material<3>>> &);
+#define PFEM_INSTANTIATE(d)                                                      \
+  template std::vector<double>       tributary_volumes(const ParticleCloud<d> &, \
+                                                       const FESpace<d> &);      \
+  template std::vector<unsigned int> damage_released_particles(                  \
+    const StepResult<d> &,                                                       \
+    const FESpace<d> &,                                                          \
+    const ParticleCloud<d> &,                                                    \
+    const std::vector<std::unique_ptr<Material<d>>> &);
+  PFEM_INSTANTIATE(2)
+  PFEM_INSTANTIATE(3)
+#undef PFEM_INSTANTIATE
 
   template <int dim>
   class DamageRelease : public StepModule<dim>
   {
   public:
     void
-      parse_parameters(ParameterHandler &,
-                       const ModelDescription<dim> &model) override
+      read_model(const ModelDescription<dim> &model) override
     {
       materials                   = &model.materials;
       remesh                      = model.remesh;

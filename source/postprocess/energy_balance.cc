@@ -13,8 +13,7 @@ namespace pfem
   {
   public:
     void
-      parse_parameters(ParameterHandler &,
-                       const ModelDescription<dim> &model) override
+      read_model(const ModelDescription<dim> &model) override
     {
       quasi_static = model.quasi_static;
     }

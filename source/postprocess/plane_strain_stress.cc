@@ -14,11 +14,6 @@ namespace pfem
   class PlaneStrainStress : public StepModule<dim>, public OutOfPlaneStress<dim>
   {
   public:
-    void
-      parse_parameters(ParameterHandler &,
-                       const ModelDescription<dim> &) override
-    {
-    }
     bool
       enabled() const override
     {

@@ -14,8 +14,7 @@ namespace pfem
   {
   public:
     void
-      parse_parameters(ParameterHandler &,
-                       const ModelDescription<dim> &model) override
+      read_model(const ModelDescription<dim> &model) override
     {
       reactions.assign(model.conditions.size(), Tensor<1, dim>());
     }

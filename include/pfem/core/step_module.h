@@ -121,6 +121,7 @@ namespace pfem
    * The interface. Every hook has an empty default; a module overrides the
    * ones it needs. Order of the calls in a run (doc/architecture.md):
    *   parse_parameters, enabled  -- once, after the input is read
+   *                                 (read_model for a module without entries)
    *   initialize, lend           -- once, after the particles are made
    *   write_header               -- fresh runs: with the run's header
    *   at_start                   -- fresh runs: t = 0, after the initial mesh
@@ -137,9 +138,18 @@ namespace pfem
     virtual ~StepModule() = default;
 
     /// Read the module's entries (the module enters its own subsection
-    /// if it declared one) and decide whether the input enables it.
+    /// if it declared one) and decide whether the input enables it. The
+    /// default hands the model to read_model: a module without entries of
+    /// its own overrides that instead.
     virtual void
-      parse_parameters(ParameterHandler &, const ModelDescription<dim> &)
+      parse_parameters(ParameterHandler &, const ModelDescription<dim> &model)
+    {
+      read_model(model);
+    }
+    /// What a module without entries of its own takes from the model, and
+    /// whether it is enabled (called by the default parse_parameters).
+    virtual void
+      read_model(const ModelDescription<dim> &)
     {
     }
     /// Whether the input enables the module (after parse_parameters); the
