@@ -3,7 +3,6 @@
 // classification into body and interface elements and the contact domain
 // (Fig. 8). The Reuse Delaunay test is in still_delaunay.cc, the measures
 // of a mesh in mesh_topology.cc.
-#include <pfem/core/input.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
 #include <pfem/meshing/simplex_geometry.h>
 
@@ -23,10 +22,8 @@
 
 namespace pfem
 {
-  using meshing_internal::declare_meshing_entries;
   using meshing_internal::Facet;
   using meshing_internal::orient_positively;
-  using meshing_internal::read_meshing_numbers;
   using meshing_internal::sorted_facets;
   using meshing_internal::vertices_of;
 
@@ -424,116 +421,6 @@ namespace pfem
       return cells;
     }
   } // namespace
-
-  namespace
-  {
-    /// The entries of subsection Meshing that AlphaShapeMesher reads.
-    template <int dim>
-    const auto &
-      mesher_entries()
-    {
-      static const AlphaShapeMesher<dim> defaults;
-
-      static const ParameterEntry<AlphaShapeMesher<dim>> entries[] = {
-        {"Alpha",
-         Patterns::Tools::to_string(defaults.alpha),
-         Patterns::Double(0.).clone(),
-         "Alpha-shape parameter of Eq. (2), dimensionless: a Delaunay element "
-         "is kept when its circumradius R <= Alpha * h_e, h_e being the mean "
-         "alpha size (Eq. 1) of its nodes. Defaults: 0.78 in 2D, 0.88 in 3D. "
-         "Undistorted meshes have R/h_e <= 0.68 (2D lattice and Gmsh) and <= "
-         "0.75 (3D lattice; <= 0.85 in Gmsh tetrahedra), so they are recovered "
-         "exactly. Across a gap of 1.5 h the elements have R/h_e >= 0.75 in 2D "
-         "(kept open with Box 2) and 0.73-0.82 in 3D (bridged; gaps of 2 h and "
-         "more, R/h_e >= 0.90, stay open).",
-         &AlphaShapeMesher<dim>::alpha},
-        {"Sliver threshold",
-         Patterns::Tools::to_string(defaults.sliver_threshold),
-         Patterns::Double(0., 1.).clone(),
-         "Minimum shape quality of a kept element, dimensionless: the quality "
-         "is V / l_rms^dim divided by the same ratio of the regular simplex (1 "
-         "for the equilateral triangle / regular tetrahedron, 0 for a "
-         "degenerate one; l_rms is the root mean square edge length). Elements "
-         "below it (slivers, near-collinear triangles) are dropped.",
-         &AlphaShapeMesher<dim>::sliver_threshold},
-        {"Contact band",
-         Patterns::Tools::to_string(defaults.contact_band),
-         Patterns::Double(0.).clone(),
-         "Radius of the contact search, dimensionless, times the larger alpha "
-         "size of a particle pair: a surface particle takes part in the "
-         "tessellation of the contact domain between bodies (Fig. 8) when a "
-         "surface particle of another body faces it within this distance. Must "
-         "exceed Contact/Detection distance plus about half a spacing.",
-         &AlphaShapeMesher<dim>::contact_band},
-        {"Reuse Delaunay",
-         defaults.reuse_delaunay ? "true" : "false",
-         Patterns::Bool().clone(),
-         "Keep a body's tessellation from the last remesh while it is still a "
-         "Delaunay tessellation of the moved particles (to Reuse tolerance) "
-         "and the body has the same particles; otherwise tessellate it anew. "
-         "The alpha test, Box 2 and the sliver test run on it as on a new one. "
-         "Points in degenerate position (a lattice: four cocircular or five "
-         "cospherical points) have many Delaunay tessellations, and a new one "
-         "of slightly moved points splits them another way at every step, in "
-         "3D with flat slivers between the splits; keeping the last one keeps "
-         "the elements the state was computed on. false: a new CGAL Delaunay "
-         "of every body at every step.",
-         nullptr},
-        {"Reuse tolerance",
-         Patterns::Tools::to_string(defaults.reuse_tolerance),
-         Patterns::Double(0., 1.).clone(),
-         "Relative tolerance of the test of Reuse Delaunay, dimensionless: a "
-         "kept tessellation must have positive element volumes, every node "
-         "across an interior facet must lie at least (1 - tolerance) R from "
-         "the circumcentre of the element (R its circumradius), and the hull "
-         "must stay convex (a node at most tolerance times its distance to the "
-         "shared ridge outside a neighbouring hull facet's plane). 0 accepts "
-         "only exact Delaunay tessellations (rounding then rejects degenerate "
-         "ones).",
-         &AlphaShapeMesher<dim>::reuse_tolerance},
-        {"Box 2 refinement",
-         defaults.box2_refinement ? "true" : "false",
-         Patterns::Bool().clone(),
-         "Apply the boundary refinement of Box 2: body elements whose nodes "
-         "all lay on the previous free surface are dropped when their centre "
-         "lies outside the body as seen along the inward normals of their "
-         "nodes.",
-         nullptr},
-        {"Box 2 tolerance",
-         Patterns::Tools::to_string(defaults.box2_tolerance),
-         Patterns::Double(0., 1.).clone(),
-         "Box 2 marks a vertex false when n_in . d < -tolerance * |d|, with d "
-         "the vector from the vertex to the element centre, dimensionless (the "
-         "sine of the angle by which d may point out of the tangent plane "
-         "before the vertex counts as outside; absorbs the error of normals "
-         "averaged from the previous mesh).",
-         &AlphaShapeMesher<dim>::box2_tolerance},
-      };
-      return entries;
-    }
-  } // namespace
-
-  template <int dim>
-  void
-    AlphaShapeMesher<dim>::declare_parameters(ParameterHandler &prm)
-  {
-    declare_meshing_entries(prm, mesher_entries<dim>());
-  }
-
-  template <int dim>
-  void
-    AlphaShapeMesher<dim>::parse_parameters(ParameterHandler &prm)
-  {
-    read_meshing_numbers(prm, mesher_entries<dim>(), *this);
-    prm.enter_subsection("Meshing");
-    box2_refinement = prm.get_bool("Box 2 refinement");
-    reuse_delaunay  = prm.get_bool("Reuse Delaunay");
-    prm.leave_subsection();
-    if (!(alpha > 0.))
-      throw InputError("Meshing/Alpha",
-                       "must be > 0: with Alpha = 0 the alpha-shape test "
-                       "keeps no element and every body vanishes");
-  }
 
   namespace
   {

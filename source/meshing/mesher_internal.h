@@ -1,16 +1,10 @@
 // Helpers of the mesher (§2.3) shared by its source files: the vertices of
-// an element, its positive orientation, the facets of a set of elements
-// sorted so that neighbours are adjacent, and the tables the entries of
-// subsection Meshing are declared and read from. Private to
-// source/meshing.
+// an element, its positive orientation, and the facets of a set of elements
+// sorted so that neighbours are adjacent. Private to source/meshing.
 #pragma once
 
-#include <pfem/core/parameter_table.h>
 #include <pfem/core/particle_cloud.h>
 #include <pfem/meshing/simplex_geometry.h>
-
-#include <deal.II/base/parameter_handler.h>
-#include <deal.II/base/patterns.h>
 
 #include <algorithm>
 #include <array>
@@ -25,31 +19,6 @@ namespace pfem
 {
   namespace meshing_internal
   {
-    /// Declares the entries of a table (core/parameter_table.h) in
-    /// subsection Meshing.
-    template <class Parameters, std::size_t n>
-    void
-      declare_meshing_entries(ParameterHandler &prm,
-                              const ParameterEntry<Parameters> (&entries)[n])
-    {
-      prm.enter_subsection("Meshing");
-      declare_entries(prm, entries);
-      prm.leave_subsection();
-    }
-
-    /// Reads the entries of a table that have a member from subsection
-    /// Meshing into `parameters`.
-    template <class Parameters, std::size_t n>
-    void
-      read_meshing_numbers(ParameterHandler &prm,
-                           const ParameterEntry<Parameters> (&entries)[n],
-                           Parameters &parameters)
-    {
-      prm.enter_subsection("Meshing");
-      read_numbers(prm, entries, parameters);
-      prm.leave_subsection();
-    }
-
     /// The positions of the nodes of an element.
     template <int dim>
     std::array<Point<dim>, dim + 1>

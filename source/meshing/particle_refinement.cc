@@ -11,64 +11,6 @@
 
 namespace pfem
 {
-  using meshing_internal::declare_meshing_entries;
-  using meshing_internal::read_meshing_numbers;
-
-  namespace
-  {
-    /// The entries of subsection Meshing that ParticleRefinement reads.
-    template <int dim>
-    const auto &
-      refinement_entries()
-    {
-      static const ParticleRefinement<dim> defaults;
-
-      static const ParameterEntry<ParticleRefinement<dim>> entries[] = {
-        {"Particle refinement",
-         defaults.enabled ? "true" : "false",
-         Patterns::Bool().clone(),
-         "Insert and release particles before each remesh (Box 4 step 4).",
-         nullptr},
-        {"Insertion size factor",
-         Patterns::Tools::to_string(defaults.insertion_factor),
-         Patterns::Double(1.).clone(),
-         "A particle is inserted at the centroid of a body element whose "
-         "longest edge exceeds this factor times h_e (the mean alpha size of "
-         "its nodes, Eq. 1), dimensionless. Undistorted meshes have longest "
-         "edge / h_e <= 1.6, so the default acts only on elements stretched by "
-         "about 25 % or more.",
-         &ParticleRefinement<dim>::insertion_factor},
-        {"Release distance factor",
-         Patterns::Tools::to_string(defaults.release_factor),
-         Patterns::Double(0., 1.).clone(),
-         "A particle is released when it is closer than this factor times the "
-         "mean alpha size of the pair to another particle of its body it "
-         "shares an element with, dimensionless. Of each close pair at most "
-         "one particle is released per call; prescribed particles never are, "
-         "interior ones before free-surface ones.",
-         &ParticleRefinement<dim>::release_factor},
-      };
-      return entries;
-    }
-  } // namespace
-
-  template <int dim>
-  void
-    ParticleRefinement<dim>::declare_parameters(ParameterHandler &prm)
-  {
-    declare_meshing_entries(prm, refinement_entries<dim>());
-  }
-
-  template <int dim>
-  void
-    ParticleRefinement<dim>::parse_parameters(ParameterHandler &prm)
-  {
-    read_meshing_numbers(prm, refinement_entries<dim>(), *this);
-    prm.enter_subsection("Meshing");
-    enabled = prm.get_bool("Particle refinement");
-    prm.leave_subsection();
-  }
-
   template <int dim>
   RefinementStatistics
     ParticleRefinement<dim>::refine(ParticleCloud<dim>      &cloud,

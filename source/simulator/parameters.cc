@@ -9,6 +9,8 @@
 #include <pfem/simulator/time_stepper.h>
 #include <pfem/transfer/transfer.h>
 
+#include "run_settings.h"
+
 #include <sstream>
 
 namespace pfem
@@ -83,21 +85,44 @@ namespace pfem
         "order whatever the threads.");
     }
 
-    /// Meshing: the strategy's entries, then the mesher's and the
-    /// refinement's (which enter the subsection themselves).
+    /// Subsections "<name> 1" to "<name> n", each with the entries of
+    /// Part<dim> (a body, a boundary condition).
+    template <template <int> class Part>
     void
-      declare_meshing_entries(ParameterHandler &prm, const InputLayout &layout)
+      declare_numbered(ParameterHandler  &prm,
+                       const std::string &name,
+                       const unsigned int n,
+                       const InputLayout &layout)
     {
-      prm.enter_subsection("Meshing");
-      {
-        prm.declare_entry("Remesh",
-                          "true",
-                          Patterns::Bool(),
-                          "true: PFEM, a new Delaunay / alpha-shape mesh of "
-                          "the particles every step. false: plain updated-"
-                          "Lagrangian FEM on the initial connectivity (no "
-                          "remeshing, no particle refinement).");
-        prm.declare_entry(
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          prm.enter_subsection(name + " " + std::to_string(k + 1));
+          if (layout.dimension == 2)
+            Part<2>::declare_parameters(prm);
+          else
+            Part<3>::declare_parameters(prm);
+          prm.leave_subsection();
+        }
+    }
+  } // namespace
+
+  template <int dim>
+  const ParameterTable<MeshingSettings<dim>> &
+    MeshingSettings<dim>::table()
+  {
+    // the loop's entries, then the transfer's, the mesher's and the
+    // refinement's: one subsection, one table
+    static const auto rows =
+      ParameterTable<MeshingSettings<dim>>()
+        .add("Remesh",
+             "true",
+             Patterns::Bool(),
+             "true: PFEM, a new Delaunay / alpha-shape mesh of "
+             "the particles every step. false: plain updated-"
+             "Lagrangian FEM on the initial connectivity (no "
+             "remeshing, no particle refinement).",
+             &MeshingSettings<dim>::remesh)
+        .add(
           "Reuse FE space",
           "true",
           Patterns::Bool(),
@@ -108,86 +133,95 @@ namespace pfem
           "triangulation, DoF numbering and particle maps and move their "
           "vertices, instead of building them anew (most of the mesh time in "
           "3D). The result is the same either way: the kept space is what the "
-          "rebuild would give. CSV column fe_space_reused.");
-        TransferParameters::declare_parameters(prm);
-      }
-      prm.leave_subsection();
-      // The meshing room enters subsection "Meshing" itself.
-      if (layout.dimension == 2)
-        {
-          AlphaShapeMesher<2>::declare_parameters(prm);
-          ParticleRefinement<2>::declare_parameters(prm);
-        }
-      else
-        {
-          AlphaShapeMesher<3>::declare_parameters(prm);
-          ParticleRefinement<3>::declare_parameters(prm);
-        }
-    }
+          "rebuild would give. CSV column fe_space_reused.",
+          &MeshingSettings<dim>::reuse_space)
+        .add(TransferParameters::table(), &MeshingSettings<dim>::transfer)
+        .add(AlphaShapeMesher<dim>::table(), &MeshingSettings<dim>::mesher)
+        .add(ParticleRefinement<dim>::table(),
+             &MeshingSettings<dim>::refinement);
+    return rows;
+  }
 
-    /// Output and Checkpoint.
-    void
-      declare_output_entries(ParameterHandler &prm)
-    {
-      prm.enter_subsection("Output");
-      {
-        prm.declare_entry("Directory",
-                          "results",
-                          Patterns::Anything(),
-                          "Where the VTU/PVD files and the CSV time series "
-                          "go (created if needed), relative to the working "
-                          "directory.");
-        prm.declare_entry("Base name",
-                          "solution",
-                          Patterns::Anything(),
-                          "Prefix of the output files: <base>.pvd, "
-                          "<base>_NNNNN.vtu, <base>.csv.");
-        prm.declare_entry("Write VTU",
-                          "true",
-                          Patterns::Bool(),
-                          "Write the mesh and particle fields for ParaView.");
-        prm.declare_entry("Interval",
-                          "1",
-                          Patterns::Integer(1),
-                          "Write VTU every this many steps (and at the end).");
-        prm.declare_entry("Time interval",
-                          "0",
-                          Patterns::Double(0.),
-                          "If > 0: write VTU every this much simulated time "
-                          "instead, s.");
-        prm.declare_entry("Print timings",
-                          "true",
-                          Patterns::Bool(),
-                          "Print the phase times and the ETA on the progress "
-                          "line (turn off for reproducible output).");
-        prm.declare_entry("Progress",
-                          "true",
-                          Patterns::Bool(),
-                          "Print one progress line per step.");
-      }
-      prm.leave_subsection();
-      prm.enter_subsection("Checkpoint");
-      {
-        prm.declare_entry("Interval",
-                          "0",
-                          Patterns::Integer(0),
-                          "Write a checkpoint (the whole run state, HDF5) "
-                          "to <Output/Directory>/checkpoint-<step>.h5 every "
-                          "this many steps, and at the end of the run; 0: "
-                          "off. The two newest checkpoints are kept. "
-                          "'pfem input.prm --resume' continues from the "
-                          "newest. SIGTERM / SIGINT / SIGUSR1 / SIGUSR2 "
-                          "always write one and stop (exit status 3, see "
-                          "Stop at a signal); under MPI launch with "
-                          "scripts/pfem-mpirun and signal it, or send "
-                          "SIGUSR1 to mpirun (doc/checkpoint.md).");
-        prm.declare_entry("Wall time interval",
-                          "0",
-                          Patterns::Double(0.),
-                          "Also write a checkpoint when this much wall-clock "
-                          "time has passed since the last one (or the start), "
-                          "minutes; 0: off.");
-        prm.declare_entry(
+  template struct MeshingSettings<2>;
+  template struct MeshingSettings<3>;
+
+  const ParameterTable<OutputSettings> &
+    OutputSettings::table()
+  {
+    static const auto rows =
+      ParameterTable<OutputSettings>()
+        .add("Directory",
+             "results",
+             Patterns::Anything(),
+             "Where the VTU/PVD files and the CSV time series "
+             "go (created if needed), relative to the working "
+             "directory.",
+             &OutputSettings::directory)
+        .add("Base name",
+             "solution",
+             Patterns::Anything(),
+             "Prefix of the output files: <base>.pvd, "
+             "<base>_NNNNN.vtu, <base>.csv.",
+             &OutputSettings::base_name)
+        .add("Write VTU",
+             "true",
+             Patterns::Bool(),
+             "Write the mesh and particle fields for ParaView.",
+             &OutputSettings::write_vtu)
+        .add("Interval",
+             "1",
+             Patterns::Integer(1),
+             "Write VTU every this many steps (and at the end).",
+             &OutputSettings::interval)
+        .add("Time interval",
+             "0",
+             Patterns::Double(0.),
+             "If > 0: write VTU every this much simulated time "
+             "instead, s.",
+             &OutputSettings::time_interval)
+        .add("Print timings",
+             "true",
+             Patterns::Bool(),
+             "Print the phase times and the ETA on the progress "
+             "line (turn off for reproducible output).",
+             &OutputSettings::print_timings)
+        .add("Progress",
+             "true",
+             Patterns::Bool(),
+             "Print one progress line per step.",
+             &OutputSettings::progress);
+    return rows;
+  }
+
+  const ParameterTable<CheckpointSettings> &
+    CheckpointSettings::table()
+  {
+    static const auto rows =
+      ParameterTable<CheckpointSettings>()
+        .add("Interval",
+             "0",
+             Patterns::Integer(0),
+             "Write a checkpoint (the whole run state, HDF5) "
+             "to <Output/Directory>/checkpoint-<step>.h5 every "
+             "this many steps, and at the end of the run; 0: "
+             "off. The two newest checkpoints are kept. "
+             "'pfem input.prm --resume' continues from the "
+             "newest. SIGTERM / SIGINT / SIGUSR1 / SIGUSR2 "
+             "always write one and stop (exit status 3, see "
+             "Stop at a signal); under MPI launch with "
+             "scripts/pfem-mpirun and signal it, or send "
+             "SIGUSR1 to mpirun (doc/checkpoint.md).",
+             &CheckpointSettings::interval)
+        .add("Wall time interval",
+             "0",
+             Patterns::Double(0.),
+             "Also write a checkpoint when this much wall-clock "
+             "time has passed since the last one (or the start), "
+             "minutes; 0: off.",
+             [](ParameterHandler &prm, CheckpointSettings &c) {
+               c.wall_time = 60. * prm.get_double("Wall time interval");
+             })
+        .add(
           "Stop at a signal",
           "at once",
           Patterns::Selection("at once|after the step"),
@@ -198,23 +232,25 @@ namespace pfem
           "takes the abandoned step again. The state a step starts from is "
           "kept in memory for that (a copy of the particles). after the "
           "step: the step is finished first (a 3D step can take minutes, "
-          "longer than a batch scheduler waits before SIGKILL).");
-        prm.declare_entry("Resume with changed input",
-                          "false",
-                          Patterns::Bool(),
-                          "false: --resume refuses a checkpoint written by "
-                          "a run whose input differs in an entry other than "
-                          "the end time, the time step, the solver, "
-                          "checkpoint and output schedules (doc/checkpoint.md)"
-                          ", naming the first such entry. true: a staged "
-                          "analysis, resumed on purpose with other loads, "
-                          "friction or materials; the run's header names "
-                          "the first difference. The bodies, their particles "
-                          "and the step modules must still match.");
-      }
-      prm.leave_subsection();
-    }
-  } // namespace
+          "longer than a batch scheduler waits before SIGKILL).",
+          [](ParameterHandler &prm, CheckpointSettings &c) {
+            c.stop_at_once = prm.get("Stop at a signal") == "at once";
+          })
+        .add("Resume with changed input",
+             "false",
+             Patterns::Bool(),
+             "false: --resume refuses a checkpoint written by "
+             "a run whose input differs in an entry other than "
+             "the end time, the time step, the solver, "
+             "checkpoint and output schedules (doc/checkpoint.md)"
+             ", naming the first such entry. true: a staged "
+             "analysis, resumed on purpose with other loads, "
+             "friction or materials; the run's header names "
+             "the first difference. The bodies, their particles "
+             "and the step modules must still match.",
+             &CheckpointSettings::resume_with_changed_input);
+    return rows;
+  }
 
   InputLayout
     read_input_layout(const std::string &filename)
@@ -251,30 +287,21 @@ namespace pfem
     prm.enter_subsection("Newton");
     NewtonParameters::declare_parameters(prm);
     prm.leave_subsection();
-    declare_meshing_entries(prm, layout);
-    declare_output_entries(prm);
+    if (layout.dimension == 2)
+      MeshingSettings<2>::table().declare(prm, "Meshing");
+    else
+      MeshingSettings<3>::table().declare(prm, "Meshing");
+    OutputSettings::table().declare(prm, "Output");
+    CheckpointSettings::table().declare(prm, "Checkpoint");
     ContactParameters::declare_parameters(prm);
     // each step module declares its own entries
     for (const auto &module : registered_step_modules())
       module.declare_parameters(prm, layout);
-    for (unsigned int b = 0; b < layout.n_bodies; ++b)
-      {
-        prm.enter_subsection("Body " + std::to_string(b + 1));
-        if (layout.dimension == 2)
-          BodyDescription<2>::declare_parameters(prm);
-        else
-          BodyDescription<3>::declare_parameters(prm);
-        prm.leave_subsection();
-      }
-    for (unsigned int c = 0; c < layout.n_conditions; ++c)
-      {
-        prm.enter_subsection("Boundary condition " + std::to_string(c + 1));
-        if (layout.dimension == 2)
-          BoundaryCondition<2>::declare_parameters(prm);
-        else
-          BoundaryCondition<3>::declare_parameters(prm);
-        prm.leave_subsection();
-      }
+    declare_numbered<BodyDescription>(prm, "Body", layout.n_bodies, layout);
+    declare_numbered<BoundaryCondition>(prm,
+                                        "Boundary condition",
+                                        layout.n_conditions,
+                                        layout);
   }
 
 } // namespace pfem

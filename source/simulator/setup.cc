@@ -216,13 +216,8 @@ namespace pfem
     prm.enter_subsection("Newton");
     m.newton.parse_parameters(prm);
     prm.leave_subsection();
-    prm.enter_subsection("Meshing");
-    const bool remesh = prm.get_bool("Remesh");
-    m.reuse_space     = prm.get_bool("Reuse FE space");
-    m.transfer.parse_parameters(prm);
-    prm.leave_subsection();
-    m.mesher.parse_parameters(prm);
-    m.refinement.parse_parameters(prm);
+    MeshingSettings<dim>::table().parse(prm, "Meshing", m.meshing_settings);
+    const bool remesh = m.meshing_settings.remesh;
 
     m.parse_output_and_checkpoint(prm);
     const std::vector<std::string> names =
@@ -259,32 +254,20 @@ namespace pfem
   void
     Simulator<dim>::Impl::parse_output_and_checkpoint(ParameterHandler &prm)
   {
-    prm.enter_subsection("Output");
-    output_directory = prm.get("Directory");
-    base_name        = prm.get("Base name");
-    write_vtu        = prm.get_bool("Write VTU");
-    stepper.set_output_schedule(prm.get_integer("Interval"),
-                                prm.get_double("Time interval"));
-    print_timings = prm.get_bool("Print timings");
-    progress      = prm.get_bool("Progress");
-    prm.leave_subsection();
-    if (output_directory.empty())
+    OutputSettings::table().parse(prm, "Output", output);
+    stepper.set_output_schedule(output.interval, output.time_interval);
+    if (output.directory.empty())
       throw InputError("Output/Directory", "the directory is empty");
-    if (Utilities::trim(base_name).empty())
+    if (Utilities::trim(output.base_name).empty())
       throw InputError("Output/Base name",
                        "is empty: the output files would be hidden "
                        "(.pvd, _00000.vtu, .csv)");
-    if (base_name.find('/') != std::string::npos)
+    if (output.base_name.find('/') != std::string::npos)
       throw InputError("Output/Base name",
-                       "'" + base_name +
+                       "'" + output.base_name +
                          "' holds a '/': set the folder in Output/Directory");
 
-    prm.enter_subsection("Checkpoint");
-    checkpoint_interval       = prm.get_integer("Interval");
-    checkpoint_wall_time      = 60. * prm.get_double("Wall time interval");
-    resume_with_changed_input = prm.get_bool("Resume with changed input");
-    stop_at_once              = prm.get("Stop at a signal") == "at once";
-    prm.leave_subsection();
+    CheckpointSettings::table().parse(prm, "Checkpoint", checkpoints);
   }
 
   template <int dim>
@@ -431,7 +414,7 @@ namespace pfem
         for (auto &module : modules)
           module.second->write_header(c, out);
       }
-    if (write_vtu)
+    if (output.write_vtu)
       vtu->write(0.,
                  cloud,
                  topology.cells,
@@ -448,12 +431,12 @@ namespace pfem
     // Rank 0 picks the file, so that every rank reads the same one.
     std::string file;
     if (root)
-      file = newest_checkpoint(output_directory);
+      file = newest_checkpoint(output.directory);
     file = Utilities::MPI::broadcast(comm, file, 0);
     if (file.empty())
       throw std::runtime_error("--resume: there is no checkpoint-<step>.h5 "
                                "in '" +
-                               output_directory + "' to resume from");
+                               output.directory + "' to resume from");
     RunState<dim> state;
     for (const auto &module : modules)
       state.modules.emplace_back(module.first.name, CheckpointGroup());
@@ -462,7 +445,7 @@ namespace pfem
       fingerprint_difference(state.inputs,
                              checkpoint_layout.inputs,
                              checkpoint_layout.default_inputs);
-    if (!changed.empty() && !resume_with_changed_input)
+    if (!changed.empty() && !checkpoints.resume_with_changed_input)
       throw std::runtime_error(
         "checkpoint " + file + " was written by another run: " + changed +
         ". At a resume only the end time, the time step, the solver, "
@@ -572,7 +555,8 @@ namespace pfem
     // tessellation (the FE space keeps the element order).
     sort_cells_spatially<dim>(m.initial_cells, cloud);
     // Eq. (1) on the initial mesh (Box 4 step 2).
-    m.initial_topology = m.mesher.from_cells(cloud, m.initial_cells);
+    m.initial_topology =
+      m.meshing_settings.mesher.from_cells(cloud, m.initial_cells);
     compute_alpha_sizes(m.initial_topology, cloud);
 
     check_bodies_apart(cloud, m.bodies, m.initial_cells);

@@ -31,7 +31,7 @@ namespace pfem
     int interrupted = 0;
     while (!impl->stepper.done())
       {
-        if (impl->stop_at_once)
+        if (impl->checkpoints.stop_at_once)
           {
             // what a signal during the step checkpoints
             *impl->snapshot_cloud = cloud;
@@ -63,15 +63,15 @@ namespace pfem
     Impl &m = *impl;
     // the directory is this run's while it writes there; a fresh run
     // moves what an earlier one left out of the way (never mixes them)
-    m.lock = std::make_unique<OutputDirectoryLock>(m.comm, m.output_directory);
+    m.lock = std::make_unique<OutputDirectoryLock>(m.comm, m.output.directory);
     if (m.root && !m.lock->notice.empty())
       m.out << "pfem: " << m.lock->notice << "\n";
     if (!m.resume)
       {
         const std::string moved =
           move_earlier_run_aside(m.comm,
-                                 m.output_directory,
-                                 m.base_name,
+                                 m.output.directory,
+                                 m.output.base_name,
                                  m.checkpoint_layout.inputs,
                                  m.checkpoint_layout.default_inputs);
         if (m.root && !moved.empty())
@@ -84,20 +84,21 @@ namespace pfem
                                                       m.newton,
                                                       m.model.gravity);
     m.solver->set_thickness(m.model.thickness);
-    if (m.stop_at_once)
+    if (m.checkpoints.stop_at_once)
       {
         m.snapshot_cloud = std::make_unique<ParticleCloud<dim>>();
         m.solver->set_stop_check([&m]() { return m.stop_requested() != 0; });
       }
-    m.vtu =
-      std::make_unique<VtuWriter<dim>>(m.comm, m.output_directory, m.base_name);
+    m.vtu             = std::make_unique<VtuWriter<dim>>(m.comm,
+                                             m.output.directory,
+                                             m.output.base_name);
     bool track_damage = false;
     for (const auto &law : m.materials)
       track_damage = track_damage || law->has_damage();
     m.meshing = create_meshing_strategy<dim>(m.model.remesh,
-                                             m.mesher,
-                                             m.refinement,
-                                             m.transfer,
+                                             m.meshing_settings.mesher,
+                                             m.meshing_settings.refinement,
+                                             m.meshing_settings.transfer,
                                              track_damage,
                                              m.initial_cells,
                                              m.initial_topology);
@@ -126,7 +127,7 @@ namespace pfem
     Simulator<dim>::start_step()
   {
     Impl &m = *impl;
-    if (m.reuse_space && m.step.space)
+    if (m.meshing_settings.reuse_space && m.step.space)
       m.space_cache = std::move(m.step.space);
     m.step       = typename Impl::Step();
     m.advanced   = false;
@@ -178,7 +179,7 @@ namespace pfem
     Impl &m = *impl;
     auto &s = m.step;
     // a signal during the remesh: before the first Newton iteration
-    if (m.stop_at_once && m.stop_requested() != 0)
+    if (m.checkpoints.stop_at_once && m.stop_requested() != 0)
       return false;
     if (!m.free_motion.empty())
       m.check_bodies_held(s.contact_elements);
@@ -254,10 +255,8 @@ namespace pfem
     const StepResult<dim> &result = s.result;
     {
       ScopedPhase phase(s.timings.transfer);
-      integration_points_to_particles(result,
-                                      *s.space,
-                                      cloud,
-                                      m.transfer.stress_transfer);
+      integration_points_to_particles(
+        result, *s.space, cloud, m.meshing_settings.transfer.stress_transfer);
     }
     const double         dt = s.dt;
     const Tensor<1, dim> g  = m.model.gravity;
@@ -292,7 +291,7 @@ namespace pfem
   {
     Impl &m = *impl;
     auto &s = m.step;
-    if (m.stepper.output_due() && m.write_vtu)
+    if (m.stepper.output_due() && m.output.write_vtu)
       {
         ScopedPhase phase(s.timings.output);
         m.vtu->write(m.stepper.time(),
@@ -336,8 +335,8 @@ namespace pfem
       {
         m.csv_columns = row.columns();
         m.csv         = std::make_unique<CsvWriter>(m.comm,
-                                            m.output_directory + "/" +
-                                              m.base_name + ".csv",
+                                            m.output.directory + "/" +
+                                              m.output.base_name + ".csv",
                                             m.csv_columns,
                                             m.csv_continue_after);
       }
@@ -345,13 +344,13 @@ namespace pfem
       throw std::logic_error("the statistics columns changed during the run");
     m.csv->write_row(row.values());
 
-    if (m.root && m.progress)
+    if (m.root && m.output.progress)
       m.out << m.progress_line->line(m.stepper.step(),
                                      m.stepper.time(),
                                      s.dt,
                                      s.result.newton_iterations,
                                      s.timings,
-                                     m.print_timings)
+                                     m.output.print_timings)
             << "\n"
             << std::flush;
     m.meshing->finish_step(s.result, *s.space, cloud, std::move(s.topology));
@@ -365,16 +364,16 @@ namespace pfem
     // The signal and the wall clock can differ between ranks, so the ranks
     // agree on them first (all must take part in the write).
     int stop_and_clock[2] = {stop_signal_received(),
-                             m.root && m.checkpoint_wall_time > 0. &&
+                             m.root && m.checkpoints.wall_time > 0. &&
                                std::chrono::duration<double>(
                                  Impl::Clock::now() - m.last_checkpoint_wall)
-                                   .count() >= m.checkpoint_wall_time};
+                                   .count() >= m.checkpoints.wall_time};
     MPI_Allreduce(MPI_IN_PLACE, stop_and_clock, 2, MPI_INT, MPI_MAX, m.comm);
     const bool last = m.stepper.done();
     const bool checkpointing =
-      m.checkpoint_interval > 0 || m.checkpoint_wall_time > 0.;
-    const bool due = (m.checkpoint_interval > 0 &&
-                      m.stepper.step() % m.checkpoint_interval == 0) ||
+      m.checkpoints.interval > 0 || m.checkpoints.wall_time > 0.;
+    const bool due = (m.checkpoints.interval > 0 &&
+                      m.stepper.step() % m.checkpoints.interval == 0) ||
                      stop_and_clock[1] != 0 || (checkpointing && last);
     if (due || stop_and_clock[0] != 0)
       m.write_and_report_checkpoint(cloud, m.run_state());
@@ -390,13 +389,13 @@ namespace pfem
   {
     const auto        start = Clock::now();
     const std::string file =
-      write_checkpoint(comm, output_directory, checkpoint_layout, cloud, state);
+      write_checkpoint(comm, output.directory, checkpoint_layout, cloud, state);
     last_checkpoint_wall = Clock::now();
     if (root)
       {
         out << "checkpoint: step " << state.step << ", t = " << state.time
             << " s, " << file << note;
-        if (print_timings)
+        if (output.print_timings)
           out << " (" << std::setprecision(3)
               << std::filesystem::file_size(file) / 1048576. << " MiB, "
               << std::chrono::duration<double>(Clock::now() - start).count()
@@ -463,10 +462,10 @@ namespace pfem
                      });
     for (const auto *module : by_report)
       module->second->write_summary(c, m.out);
-    if (m.write_vtu)
-      m.out << "output: " << m.output_directory << "/" << m.base_name
-            << ".pvd (ParaView), " << m.output_directory << "/" << m.base_name
-            << ".csv\n";
+    if (m.output.write_vtu)
+      m.out << "output: " << m.output.directory << "/" << m.output.base_name
+            << ".pvd (ParaView), " << m.output.directory << "/"
+            << m.output.base_name << ".csv\n";
     return summary;
   }
 

@@ -18,6 +18,8 @@
 #include <pfem/simulator/time_stepper.h>
 #include <pfem/transfer/transfer.h>
 
+#include "run_settings.h"
+
 #include <deal.II/base/utilities.h>
 
 #include <chrono>
@@ -55,9 +57,7 @@ namespace pfem
     BoundaryTagRegistry                         registry;
     TimeIntegrationParameters                   time_parameters;
     NewtonParameters                            newton;
-    AlphaShapeMesher<dim>                       mesher;
-    ParticleRefinement<dim>                     refinement;
-    TransferParameters                          transfer;
+    MeshingSettings<dim>                        meshing_settings;
     ContactParameters                           contact_parameters;
     Contact<dim>                                contact;
     ModelDescription<dim>                       model;
@@ -66,14 +66,9 @@ namespace pfem
       modules;
 
     // ---- output and checkpoints ----
-    std::string  output_directory, base_name;
-    bool         write_vtu = true, print_timings = true, progress = true;
-    unsigned int checkpoint_interval       = 0;  ///< steps; 0: off
-    double       checkpoint_wall_time      = 0.; ///< s; 0: off
-    bool         resume                    = false;
-    bool         resume_with_changed_input = false;
-    /// Checkpoint/Stop at a signal = at once: abandon a step at a signal.
-    bool stop_at_once = true;
+    OutputSettings     output;
+    CheckpointSettings checkpoints;
+    bool               resume = false;
     /// The state the step in progress started from (stop_at_once): what
     /// a signal during the step checkpoints.
     std::unique_ptr<ParticleCloud<dim>> snapshot_cloud;
@@ -108,7 +103,6 @@ namespace pfem
     /// elements; dropped otherwise, and not checkpointed: a run that
     /// rebuilds the space at every step gives the same digits
     /// (tests/app/*_rebuilt_2d).
-    bool                          reuse_space = true;
     std::unique_ptr<FESpace<dim>> space_cache;
 
     // ---- the step being taken (lives for one step) ----

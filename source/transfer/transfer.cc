@@ -10,88 +10,91 @@
 
 namespace pfem
 {
-  void
-    TransferParameters::declare_parameters(ParameterHandler &prm)
+  const ParameterTable<TransferParameters> &
+    TransferParameters::table()
   {
-    prm.declare_entry(
-      "Stress transfer",
-      "volume average",
-      Patterns::Selection("volume average|patch recovery"),
-      "How the increments of stress, strain and deformation gradient go "
-      "from the integration points back to the particles (Box 1 step 4). "
-      "'volume average': the volume-weighted mean of the increments of the "
-      "elements around the particle; it smooths linear fields at the "
-      "boundary (a boundary particle only sees inner elements), which "
-      "accumulates over the steps. 'patch recovery': the linear polynomial "
-      "fitted by volume-weighted least squares to the element-centroid "
-      "increments of the elements around the particle (enlarged by the "
-      "elements around its neighbours where they are too few or badly "
-      "placed), evaluated at the particle (SPR, §2.2); exact for linear "
-      "fields. Internal variables always take the volume average. With "
-      "Remesh = false the mechanics keeps its integration-point states and "
-      "this only changes the particle output.");
-    prm.declare_entry(
-      "Deformation gradient",
-      "reference positions",
-      Patterns::Selection("reference positions|transferred"),
-      "Where the total deformation gradient F of a new element comes from "
-      "(used by the laws written on F: Neo-Hookean and the damage laws). "
-      "'reference positions': F = dx/dX of the linear map from its "
-      "particles' initial positions to their current ones, exact and "
-      "unsmoothed (the same F as FEM on that element); elements whose "
-      "particles were not neighbours at t = 0 (a principal stretch of F "
-      "outside [1/4, 4]) "
-      "fall back to 'transferred'. 'transferred': Box 1, the mean of the "
-      "particles' F, which carry the increments of the elements around "
-      "them (smooths F near stress concentrations at every remesh).");
-    prm.declare_entry(
-      "Deformation gradient tolerance",
-      "1",
-      Patterns::Double(0.),
-      "Deformation gradient = reference positions: an element takes the F "
-      "of its particles' reference positions only where it differs from the "
-      "mean of its particles' F (Box 1) by at most this, in the Frobenius "
-      "norm; otherwise the mean. Where the two differ much, the element "
-      "joins particles whose relative motion since t = 0 their own F does "
-      "not know: in the 3D roadheader a face particle dragged 3 cm along "
-      "the face by a pick, meshed anew with the rock under it, got a "
-      "reference F with a shear of 0.14 (about 1 GPa of stress where its "
-      "particles carried 0.3 MPa), and every Newton correction inverted the "
-      "element; cases/roadheader_3d.prm sets 0.05 (the rock's elastic "
-      "strains are near 1e-3). The default 1 leaves bodies in large "
-      "deformation to the reference F: with 0.05 the squeezed ring of "
-      "tests/validation/test_self_contact.cc (bending, Box 1 smoothing F "
-      "there by more than 0.05) came 0.69 g^ close instead of 0.78 g^ and "
-      "gained an element across its gap.");
-    prm.declare_entry(
-      "Carry states of an unchanged mesh",
-      "false",
-      Patterns::Bool(),
-      "When a remesh gives exactly the last step's body elements (the same "
-      "particles, every body's tessellation kept: Reuse Delaunay), carry "
-      "their integration-point states (stress, deformation gradient, "
-      "internal variables) to the new step, as plain FEM does, instead of "
-      "mapping them from the particles (Box 1 step 2): the mapping of an "
-      "unchanged mesh only smooths the state. The particles still receive "
-      "the increments (Box 1 step 4). PFEM then steps like FEM on the "
-      "kept elements (the 3D bench of bench/run.sh: within 0.004 % of FEM "
-      "over 10 steps, against 1.6 % with Box 1), and so does its damage: "
-      "the crack band of tests/app/damage_bar_2d locks as in plain FEM "
-      "(2695 N left at the end instead of 11 N), which is why it is off by "
-      "default. false: Box 1 at every step.");
-  }
-
-  void
-    TransferParameters::parse_parameters(ParameterHandler &prm)
-  {
-    const std::string rule = prm.get("Stress transfer");
-    stress_transfer        = (rule == "patch recovery") ?
-                               StressTransfer::patch_recovery :
-                               StressTransfer::volume_average;
-    deformation_gradient_from_reference =
-      prm.get("Deformation gradient") == "reference positions";
-    reference_tolerance = prm.get_double("Deformation gradient tolerance");
-    carry_unchanged     = prm.get_bool("Carry states of an unchanged mesh");
+    static const auto rows =
+      ParameterTable<TransferParameters>()
+        .add(
+          "Stress transfer",
+          "volume average",
+          Patterns::Selection("volume average|patch recovery"),
+          "How the increments of stress, strain and deformation gradient go "
+          "from the integration points back to the particles (Box 1 step 4). "
+          "'volume average': the volume-weighted mean of the increments of the "
+          "elements around the particle; it smooths linear fields at the "
+          "boundary (a boundary particle only sees inner elements), which "
+          "accumulates over the steps. 'patch recovery': the linear polynomial "
+          "fitted by volume-weighted least squares to the element-centroid "
+          "increments of the elements around the particle (enlarged by the "
+          "elements around its neighbours where they are too few or badly "
+          "placed), evaluated at the particle (SPR, §2.2); exact for linear "
+          "fields. Internal variables always take the volume average. With "
+          "Remesh = false the mechanics keeps its integration-point states and "
+          "this only changes the particle output.",
+          [](ParameterHandler &prm, TransferParameters &t) {
+            t.stress_transfer = prm.get("Stress transfer") == "patch recovery" ?
+                                  StressTransfer::patch_recovery :
+                                  StressTransfer::volume_average;
+          })
+        .add(
+          "Deformation gradient",
+          "reference positions",
+          Patterns::Selection("reference positions|transferred"),
+          "Where the total deformation gradient F of a new element comes from "
+          "(used by the laws written on F: Neo-Hookean and the damage laws). "
+          "'reference positions': F = dx/dX of the linear map from its "
+          "particles' initial positions to their current ones, exact and "
+          "unsmoothed (the same F as FEM on that element); elements whose "
+          "particles were not neighbours at t = 0 (a principal stretch of F "
+          "outside [1/4, 4]) "
+          "fall back to 'transferred'. 'transferred': Box 1, the mean of the "
+          "particles' F, which carry the increments of the elements around "
+          "them (smooths F near stress concentrations at every remesh).",
+          [](ParameterHandler &prm, TransferParameters &t) {
+            t.deformation_gradient_from_reference =
+              prm.get("Deformation gradient") == "reference positions";
+          })
+        .add(
+          "Deformation gradient tolerance",
+          "1",
+          Patterns::Double(0.),
+          "Deformation gradient = reference positions: an element takes the F "
+          "of its particles' reference positions only where it differs from "
+          "the "
+          "mean of its particles' F (Box 1) by at most this, in the Frobenius "
+          "norm; otherwise the mean. Where the two differ much, the element "
+          "joins particles whose relative motion since t = 0 their own F does "
+          "not know: in the 3D roadheader a face particle dragged 3 cm along "
+          "the face by a pick, meshed anew with the rock under it, got a "
+          "reference F with a shear of 0.14 (about 1 GPa of stress where its "
+          "particles carried 0.3 MPa), and every Newton correction inverted "
+          "the "
+          "element; cases/roadheader_3d.prm sets 0.05 (the rock's elastic "
+          "strains are near 1e-3). The default 1 leaves bodies in large "
+          "deformation to the reference F: with 0.05 the squeezed ring of "
+          "tests/validation/test_self_contact.cc (bending, Box 1 smoothing F "
+          "there by more than 0.05) came 0.69 g^ close instead of 0.78 g^ and "
+          "gained an element across its gap.",
+          &TransferParameters::reference_tolerance)
+        .add(
+          "Carry states of an unchanged mesh",
+          "false",
+          Patterns::Bool(),
+          "When a remesh gives exactly the last step's body elements (the same "
+          "particles, every body's tessellation kept: Reuse Delaunay), carry "
+          "their integration-point states (stress, deformation gradient, "
+          "internal variables) to the new step, as plain FEM does, instead of "
+          "mapping them from the particles (Box 1 step 2): the mapping of an "
+          "unchanged mesh only smooths the state. The particles still receive "
+          "the increments (Box 1 step 4). PFEM then steps like FEM on the "
+          "kept elements (the 3D bench of bench/run.sh: within 0.004 % of FEM "
+          "over 10 steps, against 1.6 % with Box 1), and so does its damage: "
+          "the crack band of tests/app/damage_bar_2d locks as in plain FEM "
+          "(2695 N left at the end instead of 11 N), which is why it is off by "
+          "default. false: Box 1 at every step.",
+          &TransferParameters::carry_unchanged);
+    return rows;
   }
 
   /// Principal stretch of F = Dx DX^-1 beyond which (or below whose

@@ -329,13 +329,13 @@ TEST(MeshingAlphaShape2D, DeterministicAndParameters)
   EXPECT_EQ(a.boundary_faces, b.boundary_faces);
 
   ParameterHandler prm;
-  AlphaShapeMesher<2>::declare_parameters(prm);
+  AlphaShapeMesher<2>::table().declare(prm, "Meshing");
   prm.enter_subsection("Meshing");
   EXPECT_EQ(prm.get_double("Alpha"), AlphaShapeMesher<2>::default_alpha);
   prm.set("Alpha", "0.9");
   prm.set("Box 2 refinement", "false");
   prm.leave_subsection();
-  mesher.parse_parameters(prm);
+  AlphaShapeMesher<2>::table().parse(prm, "Meshing", mesher);
   EXPECT_EQ(mesher.alpha, 0.9);
   EXPECT_FALSE(mesher.box2_refinement);
 }

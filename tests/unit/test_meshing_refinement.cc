@@ -261,15 +261,15 @@ TEST(MeshingRefinement, WhichOfAClosePairIsReleased)
 TEST(MeshingRefinement, Parameters)
 {
   ParameterHandler prm;
-  ParticleRefinement<3>::declare_parameters(prm);
-  AlphaShapeMesher<3>::declare_parameters(prm);
   prm.enter_subsection("Meshing");
+  ParticleRefinement<3>::table().declare(prm);
+  AlphaShapeMesher<3>::table().declare(prm);
   prm.set("Insertion size factor", "3");
   prm.set("Release distance factor", "0.1");
   prm.set("Particle refinement", "false");
   prm.leave_subsection();
   ParticleRefinement<3> r;
-  r.parse_parameters(prm);
+  ParticleRefinement<3>::table().parse(prm, "Meshing", r);
   EXPECT_EQ(r.insertion_factor, 3.);
   EXPECT_EQ(r.release_factor, 0.1);
   EXPECT_FALSE(r.enabled);

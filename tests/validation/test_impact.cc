@@ -286,7 +286,7 @@ namespace
       density.push_back(std::stod(
         get_entry(prm, "Body " + std::to_string(b) + "/Material/Density")));
     AlphaShapeMesher<dim> mesher;
-    mesher.parse_parameters(prm);
+    AlphaShapeMesher<dim>::table().parse(prm, "Meshing", mesher);
     std::filesystem::remove_all(directory);
 
     Impact<dim>         result;

@@ -68,6 +68,26 @@ namespace pfem
       return std::move(*this);
     }
 
+    /// The rows of another table, read into the member `part` of
+    /// Settings: a subsection whose entries several classes read, as one
+    /// table (Meshing: the loop's, the transfer's, the mesher's and the
+    /// refinement's entries).
+    template <typename Part>
+    ParameterTable &&
+      add(const ParameterTable<Part> &part_rows, Part Settings::*part) &&
+    {
+      for (const auto &row : part_rows.rows)
+        rows.push_back(
+          {row.name,
+           row.default_value,
+           row.pattern->clone(),
+           row.documentation,
+           [part, parse = row.parse](ParameterHandler &prm, Settings &s) {
+             parse(prm, s.*part);
+           }});
+      return std::move(*this);
+    }
+
     /// Declare every row, in the table's order (in the current subsection).
     void
       declare(ParameterHandler &prm) const
@@ -87,7 +107,30 @@ namespace pfem
         row.parse(prm, settings);
     }
 
+    /// Declare every row in subsection `subsection` (of the current one).
+    void
+      declare(ParameterHandler &prm, const std::string &subsection) const
+    {
+      prm.enter_subsection(subsection);
+      declare(prm);
+      prm.leave_subsection();
+    }
+
+    /// Read every row of subsection `subsection` into `settings`.
+    void
+      parse(ParameterHandler  &prm,
+            const std::string &subsection,
+            Settings          &settings) const
+    {
+      prm.enter_subsection(subsection);
+      parse(prm, settings);
+      prm.leave_subsection();
+    }
+
   private:
+    template <typename>
+    friend class ParameterTable;
+
     template <typename T>
     static T
       read(ParameterHandler &prm, const std::string &name)
@@ -114,7 +157,7 @@ namespace pfem
 
   // The lighter form, for subsections whose entries are numbers read into
   // members of double type and a few read by hand: a static array of rows
-  // (materials, bodies, contact, meshing).
+  // (materials, bodies, contact).
 
   /**
    * One entry of a subsection: its name, default value, pattern and

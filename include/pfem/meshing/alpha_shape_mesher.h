@@ -3,6 +3,7 @@
 // the classification of elements into bodies and interface elements.
 #pragma once
 
+#include <pfem/core/parameter_table.h>
 #include <pfem/core/particle_cloud.h>
 #include <pfem/meshing/mesh_topology.h>
 
@@ -21,11 +22,10 @@ namespace pfem
   class AlphaShapeMesher
   {
   public:
-    /// Entries of subsection "Meshing".
-    static void
-      declare_parameters(ParameterHandler &prm);
-    void
-      parse_parameters(ParameterHandler &prm);
+    /// The mesher's entries of subsection "Meshing": the loop declares
+    /// and reads them with the rest of the subsection, as one table.
+    static const ParameterTable<AlphaShapeMesher> &
+      table();
 
     /// Delaunay + alpha test + Box 2 + sliver removal + classification.
     /// Box 2 uses the free-surface flags and normals the cloud carries from
@@ -53,11 +53,11 @@ namespace pfem
     /// <= 0.85 (3D: Kuhn lattice 0.75, Gmsh tetrahedra 0.85); elements
     /// across a gap of 1.5 h >= 0.75 (2D), across 2 h >= 0.90 (3D). 2D takes
     /// the margin towards distorted bodies (a 20 % jitter keeps its interior
-    /// at 0.78, not at 0.72); see declare_parameters.
+    /// at 0.78, not at 0.72); see table().
     static constexpr double default_alpha = (dim == 2) ? 0.78 : 0.88;
 
-    // parameters (public for tests; set through parse_parameters in runs)
-    double alpha           = default_alpha; ///< see declare_parameters
+    // parameters (public for tests; set through table() in runs)
+    double alpha           = default_alpha; ///< see table()
     bool   box2_refinement = true;
     double box2_tolerance  = 0.0;
     /// Elements of shape quality (simplex::quality) below this are
@@ -65,11 +65,11 @@ namespace pfem
     /// tetrahedra); a Delaunay of nearly coplanar surface points gives
     /// 1e-16.
     double sliver_threshold = 0.01;
-    /// Radius of the contact search, times h (see declare_parameters).
+    /// Radius of the contact search, times h (see table()).
     double contact_band = 2.0;
     /// Keep a body's previous tessellation while still Delaunay.
     bool reuse_delaunay = true;
-    /// Relative tolerance of that test (see declare_parameters).
+    /// Relative tolerance of that test (see table()).
     double reuse_tolerance = 0.05;
   };
 
@@ -168,10 +168,10 @@ namespace pfem
   class ParticleRefinement
   {
   public:
-    static void
-      declare_parameters(ParameterHandler &prm);
-    void
-      parse_parameters(ParameterHandler &prm);
+    /// The refinement's entries of subsection "Meshing" (with the rest of
+    /// the subsection, as AlphaShapeMesher::table).
+    static const ParameterTable<ParticleRefinement> &
+      table();
 
     /// Modifies the cloud; the topology is invalid afterwards.
     RefinementStatistics
@@ -179,7 +179,7 @@ namespace pfem
              const MeshTopology<dim> &topology) const;
 
     bool   enabled          = true;
-    double insertion_factor = 2.0;  ///< see declare_parameters
-    double release_factor   = 0.25; ///< see declare_parameters
+    double insertion_factor = 2.0;  ///< see table()
+    double release_factor   = 0.25; ///< see table()
   };
 } // namespace pfem

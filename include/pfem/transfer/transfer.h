@@ -4,6 +4,7 @@
 // increment computed there goes back to the particles.
 #pragma once
 
+#include <pfem/core/parameter_table.h>
 #include <pfem/core/particle_cloud.h>
 #include <pfem/fem/fe_space.h>
 #include <pfem/fem/step_result.h>
@@ -53,11 +54,10 @@ namespace pfem
     /// carried instead of mapped from the particles.
     bool carry_unchanged = false;
 
-    /// Declares the entries; the caller enters subsection "Meshing".
-    static void
-      declare_parameters(ParameterHandler &prm);
-    void
-      parse_parameters(ParameterHandler &prm);
+    /// The transfer's entries of subsection "Meshing" (the loop declares
+    /// and reads them with the rest of the subsection, as one table).
+    static const ParameterTable<TransferParameters> &
+      table();
   };
 
   /// What one call of integration_points_to_particles did (same on every
