@@ -174,16 +174,12 @@ namespace pfem
   // -------------------------------------------------------------------
 
   // the hooks the module's vtable names (wear_excavation.cc makes it)
-  template void
-    WearExcavation<2>::add_statistics(const StepContext<2> &,
-                                      Statistics &) const;
-  template void
-    WearExcavation<2>::write_summary(const StepContext<2> &,
-                                     std::ostream &) const;
-  template void
-    WearExcavation<3>::add_statistics(const StepContext<3> &,
-                                      Statistics &) const;
-  template void
-    WearExcavation<3>::write_summary(const StepContext<3> &,
-                                     std::ostream &) const;
+#define PFEM_INSTANTIATE(d)                                               \
+  template void WearExcavation<d>::add_statistics(const StepContext<d> &, \
+                                                  Statistics &) const;    \
+  template void WearExcavation<d>::write_summary(const StepContext<d> &,  \
+                                                 std::ostream &) const;
+  PFEM_INSTANTIATE(2)
+  PFEM_INSTANTIATE(3)
+#undef PFEM_INSTANTIATE
 } // namespace pfem

@@ -335,16 +335,11 @@ namespace pfem
   // -------------------------------------------------------------------
 
   // the hooks the module's vtable names (wear_excavation.cc makes it)
-  template void
-    WearExcavation<2>::before_mesh(StepContext<2> &);
-  template void
-    WearExcavation<2>::after_solve(StepContext<2> &);
-  template void
-    WearExcavation<2>::after_update(StepContext<2> &);
-  template void
-    WearExcavation<3>::before_mesh(StepContext<3> &);
-  template void
-    WearExcavation<3>::after_solve(StepContext<3> &);
-  template void
-    WearExcavation<3>::after_update(StepContext<3> &);
+#define PFEM_INSTANTIATE(d)                                       \
+  template void WearExcavation<d>::before_mesh(StepContext<d> &); \
+  template void WearExcavation<d>::after_solve(StepContext<d> &); \
+  template void WearExcavation<d>::after_update(StepContext<d> &);
+  PFEM_INSTANTIATE(2)
+  PFEM_INSTANTIATE(3)
+#undef PFEM_INSTANTIATE
 } // namespace pfem

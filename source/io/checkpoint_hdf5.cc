@@ -7,6 +7,8 @@
 #include <cstring>
 #include <map>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
 
 namespace pfem
 {
@@ -22,62 +24,49 @@ namespace pfem
       // not; above the number of datasets of a checkpoint.
       constexpr unsigned int max_compact_links = 1000;
 
+      // The HDF5 types of T in memory (native) and in the file:
+      // little-endian whatever the machine, so that a checkpoint moves
+      // between machines.
       template <typename T>
-      hid_t
-        memory_type();
-      template <>
-      hid_t
-        memory_type<double>()
+      std::pair<hid_t, hid_t>
+        memory_and_file_types()
       {
-        return H5T_NATIVE_DOUBLE;
+        if constexpr (std::is_same_v<T, double>)
+          return {H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE};
+        else if constexpr (std::is_same_v<T, std::uint64_t>)
+          return {H5T_NATIVE_UINT64, H5T_STD_U64LE};
+        else if constexpr (std::is_same_v<T, std::uint32_t>)
+          return {H5T_NATIVE_UINT32, H5T_STD_U32LE};
+        else
+          {
+            static_assert(std::is_same_v<T, std::uint8_t>);
+            return {H5T_NATIVE_UINT8, H5T_STD_U8LE};
+          }
       }
-      template <>
+      // The dataset `name` of loc, opened (the caller closes it); throws
+      // where it is missing or cannot be opened.
       hid_t
-        memory_type<std::uint64_t>()
+        open_dataset(const hid_t loc, const std::string &name)
       {
-        return H5T_NATIVE_UINT64;
-      }
-      template <>
-      hid_t
-        memory_type<std::uint32_t>()
-      {
-        return H5T_NATIVE_UINT32;
-      }
-      template <>
-      hid_t
-        memory_type<std::uint8_t>()
-      {
-        return H5T_NATIVE_UINT8;
+        if (H5Lexists(loc, name.c_str(), H5P_DEFAULT) <= 0)
+          throw std::runtime_error("dataset " + name + " is missing");
+        const hid_t set = H5Dopen2(loc, name.c_str(), H5P_DEFAULT);
+        if (set < 0)
+          throw std::runtime_error("dataset " + name + " cannot be opened");
+        return set;
       }
 
-      // Files are little-endian whatever the machine, so that a checkpoint
-      // moves between machines.
       template <typename T>
       hid_t
-        file_type();
-      template <>
-      hid_t
-        file_type<double>()
+        memory_type()
       {
-        return H5T_IEEE_F64LE;
+        return memory_and_file_types<T>().first;
       }
-      template <>
+      template <typename T>
       hid_t
-        file_type<std::uint64_t>()
+        file_type()
       {
-        return H5T_STD_U64LE;
-      }
-      template <>
-      hid_t
-        file_type<std::uint32_t>()
-      {
-        return H5T_STD_U32LE;
-      }
-      template <>
-      hid_t
-        file_type<std::uint8_t>()
-      {
-        return H5T_STD_U8LE;
+        return memory_and_file_types<T>().second;
       }
 
       /// Keeps the buffer of an in-memory (core driver) HDF5 file when the
@@ -188,11 +177,7 @@ namespace pfem
     DatasetShape
       shape(const hid_t loc, const std::string &name)
     {
-      if (H5Lexists(loc, name.c_str(), H5P_DEFAULT) <= 0)
-        throw std::runtime_error("dataset " + name + " is missing");
-      Handle set(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose);
-      if (set.id < 0)
-        throw std::runtime_error("dataset " + name + " cannot be opened");
+      Handle       set(open_dataset(loc, name), H5Dclose);
       Handle       space(H5Dget_space(set.id), H5Sclose);
       Handle       type(H5Dget_type(set.id), H5Tclose);
       hsize_t      dims[2] = {0, 0};
@@ -222,11 +207,7 @@ namespace pfem
     std::vector<T>
       get(const hid_t loc, const std::string &name, const hsize_t columns)
     {
-      if (H5Lexists(loc, name.c_str(), H5P_DEFAULT) <= 0)
-        throw std::runtime_error("dataset " + name + " is missing");
-      Handle set(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose);
-      if (set.id < 0)
-        throw std::runtime_error("dataset " + name + " cannot be opened");
+      Handle  set(open_dataset(loc, name), H5Dclose);
       Handle  space(H5Dget_space(set.id), H5Sclose);
       hsize_t dims[2] = {0, 0};
       if (H5Sget_simple_extent_ndims(space.id) != 2 ||
@@ -372,53 +353,22 @@ namespace pfem
       return image;
     }
 
-    template void
-      put(const hid_t,
-          const std::string &,
-          const std::vector<double> &,
-          const hsize_t);
-    template std::vector<double>
-      get(const hid_t, const std::string &, const hsize_t);
-    template std::vector<double>
-      get_rows(const hid_t,
-               const std::string &,
-               const hsize_t,
-               const std::size_t);
-    template void
-      put(const hid_t,
-          const std::string &,
-          const std::vector<std::uint64_t> &,
-          const hsize_t);
-    template std::vector<std::uint64_t>
-      get(const hid_t, const std::string &, const hsize_t);
-    template std::vector<std::uint64_t>
-      get_rows(const hid_t,
-               const std::string &,
-               const hsize_t,
-               const std::size_t);
-    template void
-      put(const hid_t,
-          const std::string &,
-          const std::vector<std::uint32_t> &,
-          const hsize_t);
-    template std::vector<std::uint32_t>
-      get(const hid_t, const std::string &, const hsize_t);
-    template std::vector<std::uint32_t>
-      get_rows(const hid_t,
-               const std::string &,
-               const hsize_t,
-               const std::size_t);
-    template void
-      put(const hid_t,
-          const std::string &,
-          const std::vector<std::uint8_t> &,
-          const hsize_t);
-    template std::vector<std::uint8_t>
-      get(const hid_t, const std::string &, const hsize_t);
-    template std::vector<std::uint8_t>
-      get_rows(const hid_t,
-               const std::string &,
-               const hsize_t,
-               const std::size_t);
+#define PFEM_INSTANTIATE(T)                             \
+  template void           put(const hid_t,              \
+                              const std::string &,      \
+                              const std::vector<T> &,   \
+                              const hsize_t);           \
+  template std::vector<T> get(const hid_t,              \
+                              const std::string &,      \
+                              const hsize_t);           \
+  template std::vector<T> get_rows(const hid_t,         \
+                                   const std::string &, \
+                                   const hsize_t,       \
+                                   const std::size_t);
+    PFEM_INSTANTIATE(double)
+    PFEM_INSTANTIATE(std::uint64_t)
+    PFEM_INSTANTIATE(std::uint32_t)
+    PFEM_INSTANTIATE(std::uint8_t)
+#undef PFEM_INSTANTIATE
   } // namespace checkpoint_internal
 } // namespace pfem

@@ -259,20 +259,16 @@ namespace pfem
                                                     initial_topology);
   }
 
-  template std::unique_ptr<MeshingStrategy<2>>
-    create_meshing_strategy(const bool,
-                            const AlphaShapeMesher<2> &,
-                            const ParticleRefinement<2> &,
-                            const TransferParameters &,
-                            const bool,
-                            const std::vector<std::array<unsigned int, 3>> &,
-                            const MeshTopology<2> &);
-  template std::unique_ptr<MeshingStrategy<3>>
-    create_meshing_strategy(const bool,
-                            const AlphaShapeMesher<3> &,
-                            const ParticleRefinement<3> &,
-                            const TransferParameters &,
-                            const bool,
-                            const std::vector<std::array<unsigned int, 4>> &,
-                            const MeshTopology<3> &);
+#define PFEM_INSTANTIATE(d)                                             \
+  template std::unique_ptr<MeshingStrategy<d>> create_meshing_strategy( \
+    const bool,                                                         \
+    const AlphaShapeMesher<d> &,                                        \
+    const ParticleRefinement<d> &,                                      \
+    const TransferParameters &,                                         \
+    const bool,                                                         \
+    const std::vector<std::array<unsigned int, d + 1>> &,               \
+    const MeshTopology<d> &);
+  PFEM_INSTANTIATE(2)
+  PFEM_INSTANTIATE(3)
+#undef PFEM_INSTANTIATE
 } // namespace pfem
