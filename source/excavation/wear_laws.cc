@@ -107,20 +107,13 @@ namespace pfem
   {
     if (!(coefficient > 0.))
       bad(name + " coefficient", coefficient, "must be > 0");
-    if (name == "drag pick")
-      return std::make_unique<VolumeLossLaw>(name,
-                                             "Eqs. (23), (24), (27)-(29)",
-                                             coefficient,
-                                             strength,
-                                             acceleration_factor,
-                                             true);
-    if (name == "disc cutter")
-      return std::make_unique<VolumeLossLaw>(name,
-                                             "Eqs. (25)-(29)",
-                                             coefficient,
-                                             strength,
-                                             acceleration_factor,
-                                             true);
+    // the two laws differ only in the paper's equations they cite
+    const char *equations = name == "drag pick" ? "Eqs. (23), (24), (27)-(29)" :
+                            name == "disc cutter" ? "Eqs. (25)-(29)" :
+                                                    nullptr;
+    if (equations != nullptr)
+      return std::make_unique<VolumeLossLaw>(
+        name, equations, coefficient, strength, acceleration_factor, true);
     throw std::invalid_argument("'" + name +
                                 "' is not an excavation law; known: drag "
                                 "pick, disc cutter");

@@ -43,6 +43,19 @@ namespace pfem
 
   template <int dim>
   double
+    IsotropicDamage<dim>::damage(const double kappa,
+                                 const double l,
+                                 double      &derivative) const
+  {
+    const double kappa_0 = onset();
+    derivative           = 0.;
+    if (kappa <= kappa_0)
+      return 0.;
+    return softening(kappa, kappa_0, l, derivative);
+  }
+
+  template <int dim>
+  double
     IsotropicDamage<dim>::maximum_element_size() const
   {
     const double ft = tensile_strength();
@@ -258,14 +271,11 @@ namespace pfem
 
   template <int dim>
   double
-    SimoJuDamage<dim>::damage(const double kappa,
-                              const double l,
-                              double      &derivative) const
+    SimoJuDamage<dim>::softening(const double kappa,
+                                 const double kappa_0,
+                                 const double l,
+                                 double      &derivative) const
   {
-    const double kappa_0 = this->onset();
-    derivative           = 0.;
-    if (kappa <= kappa_0)
-      return 0.;
     // 1/A = E G_f / (l f_t^2) - 1/2 = (ratio - 1) / 2: the area under the
     // uniaxial curve, f_t kappa_0 (1/2 + 1/A), is G_f / l.
     const double A = 2. / (this->energy_ratio(l) - 1.);
@@ -375,14 +385,11 @@ namespace pfem
 
   template <int dim>
   double
-    DruckerPragerDamage<dim>::damage(const double kappa,
-                                     const double l,
-                                     double      &derivative) const
+    DruckerPragerDamage<dim>::softening(const double kappa,
+                                        const double kappa_0,
+                                        const double l,
+                                        double      &derivative) const
   {
-    const double kappa_0 = this->onset();
-    derivative           = 0.;
-    if (kappa <= kappa_0)
-      return 0.;
     // q / E = kappa_0 (1 - H (kappa/kappa_0 - 1)), d = 1 - q / (E kappa)
     //       = 1 + H - kappa_0 (1 + H) / kappa, until q = 0 at
     // kappa_u = kappa_0 (1 + 1/H); 1/H = ratio - 1 makes the triangle

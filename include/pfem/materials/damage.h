@@ -76,9 +76,16 @@ namespace pfem
       tensile_strength() const = 0;
 
     /// Damage d(kappa) for an element of size l and its derivative
-    /// d'(kappa); d = 0 for kappa <= kappa_0.
+    /// d'(kappa): 0 up to the onset kappa_0, the law's softening above.
+    double
+      damage(const double kappa, const double l, double &derivative) const;
+
+    /// The law's d(kappa) and d'(kappa) above the onset, kappa > kappa_0.
     virtual double
-      damage(const double kappa, const double l, double &derivative) const = 0;
+      softening(const double kappa,
+                const double kappa_0,
+                const double l,
+                double      &derivative) const = 0;
 
     /// Largest element size the regularisation accepts, 2 E G_f / f_t^2, m.
     double
@@ -128,9 +135,10 @@ namespace pfem
     double
       tensile_strength() const override;
     double
-      damage(const double kappa,
-             const double l,
-             double      &derivative) const override;
+      softening(const double kappa,
+                const double kappa_0,
+                const double l,
+                double      &derivative) const override;
     std::string
       name() const override;
     bool
@@ -174,9 +182,10 @@ namespace pfem
     double
       tensile_strength() const override;
     double
-      damage(const double kappa,
-             const double l,
-             double      &derivative) const override;
+      softening(const double kappa,
+                const double kappa_0,
+                const double l,
+                double      &derivative) const override;
     std::string
       name() const override;
 
