@@ -30,7 +30,11 @@ string(APPEND CMAKE_EXE_LINKER_FLAGS " -Wl,--as-needed")
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # With precompiled headers ccache caches nothing unless it may ignore
+  # the PCH's defines and __TIME__ (it reported 100 % uncacheable, "could
+  # not use precompiled header", without these).
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
+    "CCACHE_SLOPPINESS=pch_defines,time_macros" ${CCACHE_PROGRAM})
   message(STATUS "Using ccache: ${CCACHE_PROGRAM}")
 endif()
 

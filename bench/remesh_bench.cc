@@ -8,9 +8,9 @@
 //   remesh_bench DIM SPACING REPEATS LX LY [LZ]
 //
 // The cloud is the box / rectangle [0, L] filled at SPACING, jittered.
-#include <pfem/system/fe_space.h>
 #include <pfem/geometry/initial_mesh.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
+#include <pfem/system/fe_space.h>
 #include <pfem/transfer/transfer.h>
 
 #include <deal.II/base/mpi.h>

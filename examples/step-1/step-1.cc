@@ -20,11 +20,11 @@
 // and integration points.
 #include <pfem/bodies/body.h>
 #include <pfem/core/particle_cloud.h>
-#include <pfem/system/fe_space.h>
 #include <pfem/fem/mechanics.h>
 #include <pfem/geometry/initial_mesh.h>
 #include <pfem/materials/material.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
+#include <pfem/system/fe_space.h>
 #include <pfem/transfer/transfer.h>
 
 #include <deal.II/base/mpi.h>

@@ -6,18 +6,6 @@ namespace pfem
 {
   template <int dim>
   unsigned int
-    ParticleCloud<dim>::add_particle(const Point<dim>  &x,
-                                     const unsigned int body_id,
-                                     const unsigned int material_id,
-                                     const double       h)
-  {
-    const unsigned int i = add_core_particle(x, body_id, material_id, h);
-    fields.push_zero();
-    return i;
-  }
-
-  template <int dim>
-  unsigned int
     ParticleCloud<dim>::add_core_particle(const Point<dim>  &x,
                                           const unsigned int body_id,
                                           const unsigned int material_id,

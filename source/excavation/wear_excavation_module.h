@@ -15,9 +15,9 @@
 #include <pfem/excavation/excavation_summary.h>
 #include <pfem/excavation/release_marks.h>
 #include <pfem/excavation/wear_laws.h>
-#include <pfem/system/fe_space.h>
 #include <pfem/meshing/mesh_topology.h>
 #include <pfem/meshing/simplex_geometry.h>
+#include <pfem/system/fe_space.h>
 
 #include <deal.II/base/utilities.h>
 

@@ -1,5 +1,7 @@
 #include <pfem/fem/direct_solver.h>
 
+#include "epetra_rows.h"
+
 #include <Epetra_CrsMatrix.h>
 #include <Epetra_Import.h>
 #include <Epetra_Map.h>
@@ -77,18 +79,16 @@ namespace pfem
       new_idx.reserve(M.NumMyNonzeros());
       values.reserve(M.NumMyNonzeros());
       std::vector<std::pair<int, double>> row;
+      std::vector<int>                    columns;
       for (int i = 0; i < n; ++i)
         {
           if (M.RowMap().GID(i) != i)
             throw std::logic_error("direct solver: the rows are not in the "
                                    "order of the global DoFs");
-          int     length  = 0;
-          double *entries = nullptr;
-          int    *columns = nullptr;
-          M.ExtractMyRowView(i, length, entries, columns);
-          row.resize(length);
-          for (int k = 0; k < length; ++k)
-            row[k] = {M.ColMap().GID(columns[k]), entries[k]};
+          const double *entries = fem_internal::global_row(M, i, columns);
+          row.resize(columns.size());
+          for (std::size_t k = 0; k < columns.size(); ++k)
+            row[k] = {columns[k], entries[k]};
           std::sort(row.begin(), row.end(), [](const auto &a, const auto &b) {
             return a.first < b.first;
           });

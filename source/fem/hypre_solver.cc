@@ -1,5 +1,7 @@
 #include <pfem/fem/hypre_solver.h>
 
+#include "epetra_rows.h"
+
 #include <deal.II/lac/solver_control.h>
 
 #include <Epetra_CrsMatrix.h>
@@ -25,22 +27,7 @@ namespace pfem
                                  ")");
     }
 
-    /// Row i (local) of M: its entries (returned, M's storage) and their
-    /// global column indices (in `columns`).
-    const double *
-      global_row(const Epetra_CrsMatrix &M,
-                 const int               i,
-                 std::vector<PetscInt>  &columns)
-    {
-      int     length  = 0;
-      double *entries = nullptr;
-      int    *local   = nullptr;
-      M.ExtractMyRowView(i, length, entries, local);
-      columns.resize(length);
-      for (int k = 0; k < length; ++k)
-        columns[k] = M.ColMap().GID(local[k]);
-      return entries;
-    }
+    using fem_internal::global_row;
   } // namespace
 
   struct HypreSolver::Impl

@@ -1,7 +1,7 @@
-#include <pfem/system/fe_space.h>
 #include <pfem/fem/loads.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
 #include <pfem/meshing/simplex_geometry.h>
+#include <pfem/system/fe_space.h>
 
 #include <algorithm>
 

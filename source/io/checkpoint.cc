@@ -65,6 +65,15 @@ namespace pfem
 
     // ---- writing
 
+    /// A one-column dataset of values stored as the integer type T (the
+    /// checkpoint's width for them, whatever the container holds).
+    template <typename T, typename V>
+    void
+      put_column(const hid_t f, const std::string &name, const V &values)
+    {
+      put(f, name, std::vector<T>(values.begin(), values.end()), 1);
+    }
+
     /// format, layout, inputs, the loop's state (run.*) and the PVD
     /// records (output.*).
     template <int dim>
@@ -128,15 +137,8 @@ namespace pfem
       put_field(f, "cloud.strain", cloud.strain);
       put_field(f, "cloud.deformation_gradient", cloud.deformation_gradient);
       put_field(f, "cloud.internal", cloud.internal);
-      put(f,
-          "cloud.body",
-          std::vector<std::uint32_t>(cloud.body.begin(), cloud.body.end()),
-          1);
-      put(f,
-          "cloud.material",
-          std::vector<std::uint32_t>(cloud.material.begin(),
-                                     cloud.material.end()),
-          1);
+      put_column<std::uint32_t>(f, "cloud.body", cloud.body);
+      put_column<std::uint32_t>(f, "cloud.material", cloud.material);
       put(f, "cloud.boundary_mask", cloud.boundary_mask, 1);
       put(f, "cloud.id", cloud.id, 1);
       put(f, "cloud.alpha_size", cloud.alpha_size, 1);
@@ -167,35 +169,26 @@ namespace pfem
       put_topology(const hid_t f, const MeshTopology<dim> &t)
     {
       put(f, "topology.cells", flatten_cells(t.cells), dim + 1);
-      put(f,
-          "topology.cell_body",
-          std::vector<std::uint32_t>(t.cell_body.begin(), t.cell_body.end()),
-          1);
+      put_column<std::uint32_t>(f, "topology.cell_body", t.cell_body);
       put(f,
           "topology.interface_cells",
           flatten_cells(t.interface_cells),
           dim + 1);
       put(f, "topology.boundary_faces", flatten_cells(t.boundary_faces), dim);
-      put(f,
-          "topology.boundary_face_cell",
-          std::vector<std::uint32_t>(t.boundary_face_cell.begin(),
-                                     t.boundary_face_cell.end()),
-          1);
-      put(f,
-          "topology.particle_in_mesh",
-          std::vector<std::uint8_t>(t.particle_in_mesh.begin(),
-                                    t.particle_in_mesh.end()),
-          1);
+      put_column<std::uint32_t>(f,
+                                "topology.boundary_face_cell",
+                                t.boundary_face_cell);
+      put_column<std::uint8_t>(f,
+                               "topology.particle_in_mesh",
+                               t.particle_in_mesh);
       std::vector<std::uint64_t> ids;
       ids.reserve(t.tessellation.size() * (dim + 1));
       for (const auto &cell : t.tessellation)
         ids.insert(ids.end(), cell.begin(), cell.end());
       put(f, "topology.tessellation", ids, dim + 1);
-      put(f,
-          "topology.tessellation_body",
-          std::vector<std::uint32_t>(t.tessellation_body.begin(),
-                                     t.tessellation_body.end()),
-          1);
+      put_column<std::uint32_t>(f,
+                                "topology.tessellation_body",
+                                t.tessellation_body);
       put<std::uint32_t>(
         f,
         "topology.statistics",

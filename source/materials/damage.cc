@@ -27,14 +27,6 @@ namespace pfem
   // ---------------------------------------------------------------------
 
   template <int dim>
-  IsotropicDamage<dim>::IsotropicDamage(const MaterialProperties &properties)
-      : Material<dim>(properties)
-      , lambda(properties.lambda())
-      , mu(properties.mu())
-  {
-  }
-
-  template <int dim>
   double
     IsotropicDamage<dim>::energy_ratio(const double l) const
   {

@@ -10,14 +10,6 @@
 namespace pfem
 {
   template <int dim>
-  LinearElastic<dim>::LinearElastic(const MaterialProperties &properties)
-      : Material<dim>(properties)
-      , lambda(properties.lambda())
-      , mu(properties.mu())
-  {
-  }
-
-  template <int dim>
   void
     LinearElastic<dim>::evaluate(const Tensor<2, dim>          &f,
                                  const MaterialPointState<dim> &old_state,

@@ -14,14 +14,6 @@ namespace pfem
   using materials_internal::throw_inverted;
 
   template <int dim>
-  NeoHookean<dim>::NeoHookean(const MaterialProperties &properties)
-      : Material<dim>(properties)
-      , lambda(properties.lambda())
-      , mu(properties.mu())
-  {
-  }
-
-  template <int dim>
   void
     NeoHookean<dim>::evaluate(const Tensor<2, dim>          &f,
                               const MaterialPointState<dim> &old_state,

@@ -254,10 +254,7 @@ namespace pfem
 
       update_surface_flags_and_normals(topology, cloud);
     }
-  } // namespace
 
-  namespace
-  {
     /**
      * The surface particles that face a surface particle of another body
      * within band * h (h the larger alpha size of the two): the points of
@@ -340,10 +337,7 @@ namespace pfem
           result.push_back(p);
       return result;
     }
-  } // namespace
 
-  namespace
-  {
     /// A body's previous tessellation in current particle indices, when
     /// its nodes are exactly the body's particles now (`index`) and it is
     /// still Delaunay; empty otherwise.
@@ -420,10 +414,7 @@ namespace pfem
         return {};
       return cells;
     }
-  } // namespace
 
-  namespace
-  {
     /// The Delaunay elements of the particles `index` of the cloud, in
     /// particle indices (CGAL's order).
     template <int dim>

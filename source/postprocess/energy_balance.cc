@@ -2,8 +2,8 @@
 // the work of the loads, and their total, which a conservative dynamic run
 // keeps at its initial value.
 #include <pfem/core/step_module.h>
-#include <pfem/system/step_result.h>
 #include <pfem/postprocess/summaries.h>
+#include <pfem/system/step_result.h>
 
 #include <ostream>
 
@@ -78,14 +78,8 @@ namespace pfem
     void
       fill_summary(const StepContext<dim> &, RunSummary<dim> &s) const override
     {
-      EnergySummary e;
-      e.kinetic_energy       = kinetic;
-      e.strain_energy        = strain;
-      e.contact_energy       = contact;
-      e.gravity_energy       = gravity;
-      e.external_work        = external_work;
-      e.initial_total_energy = initial_total;
-      s.parts.put(e);
+      s.parts.put(EnergySummary{
+        kinetic, strain, gravity, contact, external_work, initial_total});
     }
 
     void

@@ -3,8 +3,8 @@
 #include <pfem/bodies/body.h>
 #include <pfem/core/format.h>
 #include <pfem/core/step_module.h>
-#include <pfem/system/step_result.h>
 #include <pfem/postprocess/summaries.h>
+#include <pfem/system/step_result.h>
 
 #include <ostream>
 

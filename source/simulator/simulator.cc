@@ -106,9 +106,7 @@ namespace pfem
     // the modules see the particles as made (they declare their fields
     // before a checkpoint is read into them)
     m.setup_contact();
-    m.call([](StepModule<dim> &module, StepContext<dim> &c) {
-      module.initialize(c);
-    });
+    m.call(&StepModule<dim>::initialize);
     for (auto &module : m.modules)
       module.second->lend(m.model.parts);
     if (m.resume)
@@ -137,9 +135,7 @@ namespace pfem
       ScopedPhase phase(m.step.timings.mesh);
       m.step.refined = m.meshing->refine(cloud);
     }
-    m.call([](StepModule<dim> &module, StepContext<dim> &c) {
-      module.before_mesh(c);
-    });
+    m.call(&StepModule<dim>::before_mesh);
   }
 
   template <int dim>
@@ -240,9 +236,7 @@ namespace pfem
             << " iterations; accepted on the residual (Contact/Active set "
                "iterations)\n";
     s.solved = true;
-    m.call([](StepModule<dim> &module, StepContext<dim> &c) {
-      module.after_solve(c);
-    });
+    m.call(&StepModule<dim>::after_solve);
     return true;
   }
 
@@ -280,9 +274,7 @@ namespace pfem
     m.stepper.advance(dt, s.cuts);
     m.advanced = true;
     m.newton_iterations += result.newton_iterations;
-    m.call([](StepModule<dim> &module, StepContext<dim> &c) {
-      module.after_update(c);
-    });
+    m.call(&StepModule<dim>::after_update);
   }
 
   template <int dim>

@@ -7,7 +7,6 @@
 #include <pfem/core/input.h>
 #include <pfem/core/progress.h>
 #include <pfem/core/step_module.h>
-#include <pfem/system/fe_space.h>
 #include <pfem/fem/mechanics.h>
 #include <pfem/io/checkpoint.h>
 #include <pfem/io/output.h>
@@ -16,6 +15,7 @@
 #include <pfem/simulator/meshing_strategy.h>
 #include <pfem/simulator/simulator.h>
 #include <pfem/simulator/time_stepper.h>
+#include <pfem/system/fe_space.h>
 #include <pfem/transfer/transfer.h>
 
 #include "run_settings.h"
@@ -204,6 +204,16 @@ namespace pfem
       StepContext<dim> c = context();
       for (auto &m : modules)
         hook(*m.second, c);
+    }
+    /// Call one hook of every module in the run's order (the hooks that
+    /// see the step's context and nothing else: initialize, before_mesh,
+    /// after_solve, after_update).
+    void
+      call(void (StepModule<dim>::*hook)(StepContext<dim> &))
+    {
+      call([hook](StepModule<dim> &module, StepContext<dim> &c) {
+        (module.*hook)(c);
+      });
     }
 
     /// 2D plane strain: sigma_zz of the particles for the VTU (what the

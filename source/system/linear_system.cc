@@ -1,5 +1,5 @@
-#include <pfem/system/linear_system.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
+#include <pfem/system/linear_system.h>
 
 #include <deal.II/base/parallel.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>

@@ -3,8 +3,8 @@
 // whose elements are given a damage field by hand.
 #include <pfem/excavation/damage_release.h>
 #include <pfem/excavation/release_marks.h>
-#include <pfem/system/fe_space.h>
 #include <pfem/materials/material.h>
+#include <pfem/system/fe_space.h>
 
 #include <deal.II/base/mpi.h>
 

@@ -17,8 +17,8 @@
 // converges quadratically (at most 6 iterations from 0 for this
 // smooth, convex problem).
 #include <pfem/fem/linear_solver.h>
-#include <pfem/system/linear_system.h>
 #include <pfem/fem/newton.h>
+#include <pfem/system/linear_system.h>
 
 #include <deal.II/base/index_set.h>
 

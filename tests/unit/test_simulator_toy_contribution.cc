@@ -18,11 +18,11 @@
 // 1e-12 of the right-hand side on a system of condition ~1e3), and a
 // reaction below 1e-6 of the weight.
 #include <pfem/core/step_module.h>
-#include <pfem/system/contribution.h>
-#include <pfem/system/fe_space.h>
 #include <pfem/fem/linear_solver.h>
 #include <pfem/postprocess/summaries.h>
 #include <pfem/simulator/simulator.h>
+#include <pfem/system/contribution.h>
+#include <pfem/system/fe_space.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/lac/solver_cg.h>

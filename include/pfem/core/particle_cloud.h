@@ -67,7 +67,13 @@ namespace pfem
       add_particle(const Point<dim>  &x,
                    const unsigned int body_id,
                    const unsigned int material_id,
-                   const double       alpha_size);
+                   const double       alpha_size)
+    {
+      const unsigned int i =
+        add_core_particle(x, body_id, material_id, alpha_size);
+      fields.push_zero();
+      return i;
+    }
 
     /// Append a particle whose state is the weighted combination
     /// sum_k w_k * state(parents[k]) (weights should sum to one). Position,

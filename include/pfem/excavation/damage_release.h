@@ -4,9 +4,9 @@
 #pragma once
 
 #include <pfem/core/particle_cloud.h>
+#include <pfem/materials/material.h>
 #include <pfem/system/fe_space.h>
 #include <pfem/system/step_result.h>
-#include <pfem/materials/material.h>
 
 #include <memory>
 #include <vector>

@@ -11,14 +11,14 @@
 #include <pfem/bodies/body.h>
 #include <pfem/core/particle_cloud.h>
 #include <pfem/fem/assembly.h>
-#include <pfem/system/contribution.h>
-#include <pfem/system/fe_space.h>
 #include <pfem/fem/linear_solver.h>
 #include <pfem/fem/parameters.h>
-#include <pfem/system/step_input.h>
-#include <pfem/system/step_result.h>
 #include <pfem/materials/material.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
+#include <pfem/system/contribution.h>
+#include <pfem/system/fe_space.h>
+#include <pfem/system/step_input.h>
+#include <pfem/system/step_result.h>
 
 #include <functional>
 #include <memory>

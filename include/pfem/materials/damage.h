@@ -50,7 +50,7 @@ namespace pfem
   class IsotropicDamage : public Material<dim>
   {
   public:
-    explicit IsotropicDamage(const MaterialProperties &properties);
+    using Material<dim>::Material;
 
     void
       evaluate(const Tensor<2, dim>          &f,
@@ -92,8 +92,8 @@ namespace pfem
       maximum_element_size() const;
 
   protected:
-    const double lambda;
-    const double mu;
+    using Material<dim>::lambda;
+    using Material<dim>::mu;
     /// kappa_0 = f_t / E.
     double
       onset() const

@@ -30,7 +30,7 @@ namespace pfem
     /// The name this law is registered under (the input's `set Model`).
     static constexpr const char *model_name = "linear elastic";
 
-    explicit LinearElastic(const MaterialProperties &properties);
+    using Material<dim>::Material;
 
     void
       evaluate(const Tensor<2, dim>          &f,
@@ -52,7 +52,7 @@ namespace pfem
       name() const override;
 
   private:
-    const double lambda;
-    const double mu;
+    using Material<dim>::lambda;
+    using Material<dim>::mu;
   };
 } // namespace pfem

@@ -137,6 +137,8 @@ namespace pfem
   public:
     explicit Material(const MaterialProperties &properties)
         : props(properties)
+        , lambda(properties.lambda())
+        , mu(properties.mu())
     {
     }
     virtual ~Material() = default;
@@ -203,6 +205,10 @@ namespace pfem
 
   protected:
     MaterialProperties props;
+    /// The Lamé constants of props (MaterialProperties::lambda(), mu()),
+    /// read once: every law of pfem is built on isotropic elasticity.
+    const double lambda;
+    const double mu;
   };
 
   /// Names of the registered laws: "linear elastic", "Neo-Hookean",

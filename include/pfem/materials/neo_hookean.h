@@ -31,7 +31,7 @@ namespace pfem
     /// The name this law is registered under (the input's `set Model`).
     static constexpr const char *model_name = "Neo-Hookean";
 
-    explicit NeoHookean(const MaterialProperties &properties);
+    using Material<dim>::Material;
 
     void
       evaluate(const Tensor<2, dim>          &f,
@@ -55,7 +55,7 @@ namespace pfem
                           const Tensor<2, dim>          &F) const override;
 
   private:
-    const double lambda;
-    const double mu;
+    using Material<dim>::lambda;
+    using Material<dim>::mu;
   };
 } // namespace pfem

@@ -10,10 +10,10 @@
 #pragma once
 
 #include <pfem/core/particle_cloud.h>
-#include <pfem/system/fe_space.h>
-#include <pfem/system/step_result.h>
 #include <pfem/io/checkpoint.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
+#include <pfem/system/fe_space.h>
+#include <pfem/system/step_result.h>
 #include <pfem/transfer/transfer.h>
 
 #include <memory>

@@ -6,9 +6,9 @@
 
 #include <pfem/core/parameter_table.h>
 #include <pfem/core/particle_cloud.h>
+#include <pfem/materials/material.h>
 #include <pfem/system/fe_space.h>
 #include <pfem/system/step_result.h>
-#include <pfem/materials/material.h>
 
 #include <deal.II/base/parameter_handler.h>
 
