@@ -1,4 +1,4 @@
-// pfem: ./pfem input.prm [--resume]
+// pfem: ./pfem input.prm [--resume] [--set "Path/Entry=value"]...
 //
 // Reads Dimension (and the lengths of the lists of bodies and boundary
 // conditions) in a first pass, declares every entry, parses the file
@@ -11,6 +11,7 @@
 #include <pfem/core/input.h>
 #include <pfem/core/step_module.h>
 #include <pfem/io/checkpoint.h>
+#include <pfem/simulator/overrides.h>
 #include <pfem/simulator/simulator.h>
 
 #include <deal.II/base/mpi.h>
@@ -29,7 +30,8 @@
 namespace
 {
   const char *usage =
-    "usage: pfem [options] input.prm [--resume]\n"
+    "usage: pfem [options] input.prm [--resume] [--set "
+    "\"Path/Entry=value\"]...\n"
     "\n"
     "Particle finite element method for tunnelling: elastic bodies whose\n"
     "mesh is rebuilt from the particles every step (CGAL Delaunay +\n"
@@ -42,6 +44,11 @@ namespace
     "  --print-parameters [N B C] every input entry with its documentation\n"
     "                             and default, for dimension N (2) with B\n"
     "                             bodies (1) and C boundary conditions (1)\n"
+    "  --set \"Path/Entry=value\"  set an entry over the file's value\n"
+    "                             (repeatable; e.g. --set \"Time/End "
+    "time=0.4\"\n"
+    "                             --set \"Body 1/Material/Young's "
+    "modulus=2e9\")\n"
     "\n"
     "Run in parallel with: mpirun -np 4 pfem input.prm\n"
     "Examples: prm/*.prm; reference: doc/parameters.md\n";
@@ -291,12 +298,40 @@ int
     return print_help(root);
   if (args[0] == "--print-parameters")
     return print_parameters(root, args);
-  bool resume = false;
+  bool                             resume = false;
+  std::vector<pfem::InputOverride> overrides;
   for (auto a = args.begin(); a != args.end();)
     if (*a == "--resume")
       {
         resume = true;
         a      = args.erase(a);
+      }
+    else if (*a == "--set" || a->rfind("--set=", 0) == 0)
+      {
+        std::string text = a->substr(std::min<std::size_t>(a->size(), 6));
+        if (*a == "--set")
+          {
+            a = args.erase(a);
+            if (a == args.end())
+              {
+                if (root)
+                  std::cerr << "pfem: --set needs an argument "
+                               "\"Subsection/Entry=value\"\n";
+                return 2;
+              }
+            text = *a;
+          }
+        a = args.erase(a);
+        try
+          {
+            overrides.push_back(pfem::parse_override(text));
+          }
+        catch (const pfem::OverrideError &e)
+          {
+            if (root)
+              std::cerr << "pfem: error in " << e.what() << "\n";
+            return 2;
+          }
       }
     else
       ++a;
@@ -358,6 +393,18 @@ int
         std::cerr << parse_error_line(e.what(), *input, filename);
       return 2;
     }
+  // the command line's entries over the file's (relative file names in
+  // them, like the file's, are taken from the input's directory)
+  try
+    {
+      pfem::apply_overrides(prm, overrides);
+    }
+  catch (const pfem::OverrideError &e)
+    {
+      if (root)
+        std::cerr << "pfem: error in " << e.what() << "\n";
+      return 2;
+    }
 
   try
     {
@@ -369,13 +416,17 @@ int
     {
       if (root)
         {
-          const pfem::InputOrigin where = input->entry(e.entry);
+          const pfem::InputOrigin    where = input->entry(e.entry);
+          const pfem::InputOverride *set =
+            pfem::find_override(overrides, e.entry);
           std::cerr << "pfem: error in "
-                    << (where.line > 0 ? pfem::InputFile::describe(where) :
+                    << (set != nullptr ? "--set '" + set->text + "'" :
+                        where.line > 0 ? pfem::InputFile::describe(where) :
                                          filename)
                     << ": entry '" << e.entry << "'"
-                    << (where.line == 0 ? " (default value)" : "") << ": "
-                    << e.what() << "\n";
+                    << (set == nullptr && where.line == 0 ? " (default value)" :
+                                                            "")
+                    << ": " << e.what() << "\n";
         }
       return 2;
     }
