@@ -19,7 +19,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Release or Debug" FORCE)
 endif()
 deal_ii_initialize_cached_variables()
-project(pfem CXX)
+project(pfem VERSION 0.1.0 LANGUAGES CXX)
 
 # Link only the libraries a binary names. deal.II's link interface lists
 # every Trilinos package (Tpetra, Stokhos, Kokkos, MueLu, ...), about 120
@@ -80,6 +80,17 @@ function(pfem_add_room _room)
 endfunction()
 
 pfem_add_room(core)
+# pfem --version: the version above and the git commit of the sources,
+# written at every build into build/pfem_commit.cc (when it changes)
+set(PFEM_COMMIT_SOURCE ${CMAKE_BINARY_DIR}/pfem_commit.cc)
+add_custom_target(pfem_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR}
+    -DOUT=${PFEM_COMMIT_SOURCE} -DVERSION=${PROJECT_VERSION}
+    -P ${CMAKE_SOURCE_DIR}/cmake/pfem_version.cmake
+  BYPRODUCTS ${PFEM_COMMIT_SOURCE}
+  COMMENT "pfem: the version and git commit of the sources")
+target_sources(pfem_core PRIVATE ${PFEM_COMMIT_SOURCE})
+add_dependencies(pfem_core pfem_commit)
 pfem_add_room(geometry core)
 # .geo bodies are meshed through the Gmsh API (libgmsh-dev)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)

@@ -10,6 +10,7 @@
 // from the newest checkpoint in the output directory.
 #include <pfem/core/input.h>
 #include <pfem/core/step_module.h>
+#include <pfem/core/version.h>
 #include <pfem/io/checkpoint.h>
 #include <pfem/simulator/overrides.h>
 #include <pfem/simulator/simulator.h>
@@ -39,6 +40,8 @@ namespace
     "\n"
     "options:\n"
     "  -h, --help                 this text\n"
+    "  --version                  pfem's version and git commit, and the\n"
+    "                             versions of the libraries it uses\n"
     "  --resume                   continue from the newest checkpoint in the\n"
     "                             output directory (subsection Checkpoint)\n"
     "  --print-parameters [N B C] every input entry with its documentation\n"
@@ -298,6 +301,12 @@ int
     return print_help(root);
   if (args[0] == "--print-parameters")
     return print_parameters(root, args);
+  if (args[0] == "--version")
+    {
+      if (root)
+        std::cout << pfem::version_line() << "\n" << pfem::library_versions();
+      return 0;
+    }
   bool                             resume = false;
   std::vector<pfem::InputOverride> overrides;
   for (auto a = args.begin(); a != args.end();)

@@ -58,3 +58,16 @@ if(PFEM_DEBIAN_PYTHON3)
       LABELS scripts TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAILED")
   endforeach()
 endif()
+
+# The copy of a run's complete input that the run writes beside its results
+# (<base>.input.prm) runs it again: the same fingerprint and report
+# (tests/run_input_copy_test.cmake). Two bodies from relative .msh files,
+# whose names the copy makes absolute.
+add_test(NAME app/input_copy
+  COMMAND ${CMAKE_COMMAND} -DPFEM=$<TARGET_FILE:pfem>
+    -DINPUT=${CMAKE_SOURCE_DIR}/prm/cylinder_on_block_2d.prm
+    -DBASE=cylinder_on_block_2d
+    -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/input-copy
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_input_copy_test.cmake)
+set_tests_properties(app/input_copy PROPERTIES LABELS app TIMEOUT 300
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

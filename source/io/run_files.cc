@@ -1,3 +1,4 @@
+#include <pfem/core/version.h>
 #include <pfem/io/collective.h>
 #include <pfem/io/run_files.h>
 
@@ -349,6 +350,55 @@ namespace pfem
         throw std::runtime_error("cannot write '" + run_file +
                                  "': " + std::strerror(errno));
       return said;
+    });
+  }
+
+  std::string
+    input_copy(const ParameterHandler &prm, const std::string &input_directory)
+  {
+    std::ostringstream printed;
+    prm.print_parameters(printed, ParameterHandler::ShortPRM);
+    std::ostringstream out;
+    out << "# The complete input of a run, written by " << version_line()
+        << ": every entry\n"
+        << "# with the value the run used (its file's, the included files',\n"
+        << "# the command line's --set, the defaults). Run it again with\n"
+        << "#   pfem <this file>\n";
+    std::istringstream in(printed.str());
+    std::string        line;
+    while (std::getline(in, line))
+      {
+        const std::string entry = Utilities::trim(line);
+        const auto        eq    = entry.find('=');
+        if (entry.rfind("set Mesh file", 0) == 0 && eq != std::string::npos)
+          {
+            const std::string value = Utilities::trim(entry.substr(eq + 1));
+            if (!value.empty() && fs::path(value).is_relative())
+              line = line.substr(0, line.find('=') + 1) + " " +
+                     (fs::absolute(fs::path(input_directory) / value))
+                       .lexically_normal()
+                       .string();
+          }
+        out << line << "\n";
+      }
+    return out.str();
+  }
+
+  void
+    write_input_copy(const MPI_Comm     comm,
+                     const std::string &directory,
+                     const std::string &base,
+                     const std::string &text)
+  {
+    on_root_collectively(comm, [&]() -> std::string {
+      const std::string file = directory + "/" + base + ".input.prm";
+      std::ofstream     out(file);
+      out << text;
+      out.close();
+      if (!out)
+        throw std::runtime_error("cannot write '" + file +
+                                 "': " + std::strerror(errno));
+      return "";
     });
   }
 } // namespace pfem

@@ -242,6 +242,7 @@ namespace pfem
     m.checkpoint_layout.n_conditions = layout.n_conditions;
     m.checkpoint_layout.remesh       = remesh;
     m.checkpoint_layout.inputs       = run_fingerprint(prm, input_directory);
+    m.input_copy                     = input_copy(prm, input_directory);
     {
       ParameterHandler unread;
       declare_all_parameters(unread, layout);

@@ -76,6 +76,10 @@ namespace pfem
                                  m.checkpoint_layout.default_inputs);
         if (m.root && !moved.empty())
           m.out << "pfem: " << moved << "\n";
+        write_input_copy(m.comm,
+                         m.output.directory,
+                         m.output.base_name,
+                         m.input_copy);
       }
     m.solver = std::make_unique<MechanicsSolver<dim>>(m.comm,
                                                       m.materials,

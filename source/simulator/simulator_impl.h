@@ -78,6 +78,8 @@ namespace pfem
     /// contact can hold; empty otherwise.
     std::vector<std::string> free_motion;
     CheckpointLayout         checkpoint_layout;
+    /// The run's complete input (<base>.input.prm of a fresh run).
+    std::string input_copy;
     /// The output directory, held while the run writes there.
     std::unique_ptr<OutputDirectoryLock> lock;
 

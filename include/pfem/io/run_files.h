@@ -83,4 +83,19 @@ namespace pfem
                            const std::string &base,
                            const std::string &fingerprint,
                            const std::string &defaults = "");
+
+  /// The complete input of a run as a parameter file that runs it again:
+  /// every entry of prm (the file's, its includes', the command line's and
+  /// the defaults), relative mesh files made absolute from
+  /// input_directory, after a header saying what wrote it.
+  std::string
+    input_copy(const ParameterHandler &prm, const std::string &input_directory);
+
+  /// Rank 0 writes `text` to <directory>/<base>.input.prm (collective;
+  /// throws on every rank when it cannot be written).
+  void
+    write_input_copy(const MPI_Comm     comm,
+                     const std::string &directory,
+                     const std::string &base,
+                     const std::string &text);
 } // namespace pfem
