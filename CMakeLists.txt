@@ -46,7 +46,7 @@ if(NOT NUMDIFF_EXECUTABLE)
 endif()
 
 # ---- the library: one shared library per room of source/ ----
-# A room links only the rooms it reads (DESIGN.md), so the dependency graph
+# A room links only the rooms it reads (doc/architecture.md), so the dependency graph
 # is written down here and a room can be built and tested on its own.
 function(pfem_add_room _room)
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/${_room}/*.cc)

@@ -100,8 +100,8 @@ namespace pfem
     unsigned int                          step_cuts = 0, newton_iterations = 0;
     Clock::time_point                     last_checkpoint_wall;
 
-    /// Meshing/Reuse FE space: a cache (DESIGN.md), the last step's FE
-    /// space, moved to the next step when the remesh gives the same body
+    /// Meshing/Reuse FE space: a cache (doc/architecture.md), the last step's
+    /// FE space, moved to the next step when the remesh gives the same body
     /// elements; dropped otherwise, and not checkpointed: a run that
     /// rebuilds the space at every step gives the same digits
     /// (tests/app/*_rebuilt_2d).

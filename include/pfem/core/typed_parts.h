@@ -1,8 +1,9 @@
-// Typed data that one room lends the others (DESIGN.md, "Rooms": modules ask
-// each other for typed data, not for CSV columns or names): the loop lends
-// the contact room's Contact and the step's contact elements, a module lends
-// its summary. Looked up by type, so that core names no type of the rooms
-// above it and a reader gets a compile-time-checked type, not a string.
+// Typed data that one room lends the others (doc/architecture.md, "The rooms":
+// modules ask each other for typed data, not for CSV columns or names): the
+// loop lends the contact room's Contact and the step's contact elements, a
+// module lends its summary. Looked up by type, so that core names no type of
+// the rooms above it and a reader gets a compile-time-checked type, not a
+// string.
 #pragma once
 
 #include <any>

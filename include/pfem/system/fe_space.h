@@ -23,10 +23,10 @@
 namespace pfem
 {
   /**
-   * Lives for one step (DESIGN.md), or longer as the simulator's cache
-   * of the last step's space (move_to). Under MPI every rank builds the same
-   * triangulation (parallel::shared::Triangulation) from the same topology;
-   * the cells are partitioned for the assembly and the solve.
+   * Lives for one step (doc/architecture.md), or longer as the simulator's
+   * cache of the last step's space (move_to). Under MPI every rank builds the
+   * same triangulation (parallel::shared::Triangulation) from the same
+   * topology; the cells are partitioned for the assembly and the solve.
    */
   template <int dim>
   class FESpace
