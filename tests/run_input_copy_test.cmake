@@ -1,4 +1,5 @@
-# The re-runnable copy of a run's input (<base>.input.prm): run INPUT with
+# The files that say what a run was: its log (<base>.log) is its screen
+# output, and the re-runnable copy of its input (<base>.input.prm): run INPUT with
 # a --set into WORKDIR/first, run the copy it wrote into WORKDIR/second, and
 # require the same fingerprint of the inputs (<base>.run: every entry that
 # defines the results, and the content of each mesh file, which the copy
@@ -14,6 +15,7 @@ function(run_pfem _out)
   if(NOT _rc EQUAL 0)
     message(FATAL_ERROR "FAILED: pfem ${ARGN} exited with ${_rc}:\n${_stderr}")
   endif()
+  set(${_out}_stdout "${_stdout}" PARENT_SCOPE)
   # the report: the lines after "done:" (the step lines carry timings)
   string(FIND "${_stdout}" "done:" _at)
   if(_at LESS 0)
@@ -27,6 +29,11 @@ endfunction()
 
 run_pfem(_first "${INPUT}" --set "Time/End time=0.4"
   --set "Output/Directory=first" --set "Output/Write VTU=false")
+# the run's log is what it printed
+file(READ "${WORKDIR}/first/${BASE}.log" _log)
+if(NOT _log STREQUAL _first_stdout)
+  message(FATAL_ERROR "FAILED: ${BASE}.log is not the run's screen output")
+endif()
 set(_copy "${WORKDIR}/first/${BASE}.input.prm")
 if(NOT EXISTS "${_copy}")
   message(FATAL_ERROR "FAILED: the run wrote no ${_copy}")

@@ -81,6 +81,12 @@ namespace pfem
                          m.output.base_name,
                          m.input_copy);
       }
+    // what the run prints, beside its results (a resumed run's appended)
+    if (m.root &&
+        !m.tee.open(m.output.directory + "/" + m.output.base_name + ".log",
+                    m.resume))
+      m.out << "pfem: cannot write the log '" << m.output.directory << "/"
+            << m.output.base_name << ".log'; the run goes on without it\n";
     m.solver = std::make_unique<MechanicsSolver<dim>>(m.comm,
                                                       m.materials,
                                                       m.conditions,

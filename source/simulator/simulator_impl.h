@@ -18,6 +18,7 @@
 #include <pfem/system/fe_space.h>
 #include <pfem/transfer/transfer.h>
 
+#include "log_tee.h"
 #include "run_settings.h"
 
 #include <deal.II/base/utilities.h>
@@ -34,21 +35,27 @@ namespace pfem
   {
     using Clock = std::chrono::steady_clock;
 
-    Impl(const MPI_Comm comm, std::ostream &out, ParticleCloud<dim> &cloud)
+    Impl(const MPI_Comm comm, std::ostream &screen, ParticleCloud<dim> &cloud)
         : comm(comm)
-        , out(out)
+        , tee(screen.rdbuf())
+        , out(&tee)
         , root(Utilities::MPI::this_mpi_process(comm) == 0)
         , cloud(cloud)
         , model{bodies, 0, materials, conditions, {}, {}, false, true}
     {
+      if (!root)
+        tee.hold_nothing();
       // the contact room's Contact, for the modules (run_contact)
       model.parts.lend(contact);
     }
 
-    MPI_Comm            comm;
-    std::ostream       &out;
-    bool                root;
-    ParticleCloud<dim> &cloud;
+    MPI_Comm comm;
+    /// The screen and, from start_run on, <base>.log (rank 0).
+    LogTee tee;
+    /// mutable: the const hooks print too
+    mutable std::ostream out;
+    bool                 root;
+    ParticleCloud<dim>  &cloud;
 
     // ---- the model, read from the input ----
     std::vector<BodyDescription<dim>>           bodies;
