@@ -116,6 +116,19 @@ namespace pfem
         return true;
       return name.rfind("checkpoint-", 0) == 0;
     }
+
+    /// A Mesh file entry's file: relative names are taken from the input's
+    /// directory (absolute, normalised).
+    std::string
+      mesh_file(const std::string &value, const std::string &input_directory)
+    {
+      const fs::path file(value);
+      if (file.is_absolute())
+        return value;
+      return fs::absolute(fs::path(input_directory) / file)
+        .lexically_normal()
+        .string();
+    }
   } // namespace
 
   const std::vector<std::string> &
@@ -167,9 +180,9 @@ namespace pfem
             result += entry + " = " + value + "\n";
             if (name == "Mesh file" && !value.empty())
               {
-                const std::string file =
-                  value[0] == '/' ? value : input_directory + "/" + value;
-                result += entry + " (content) = " + content_hash(file) + "\n";
+                result += entry + " (content) = " +
+                          content_hash(mesh_file(value, input_directory)) +
+                          "\n";
               }
           }
       }
@@ -373,11 +386,9 @@ namespace pfem
         if (entry.rfind("set Mesh file", 0) == 0 && eq != std::string::npos)
           {
             const std::string value = Utilities::trim(entry.substr(eq + 1));
-            if (!value.empty() && fs::path(value).is_relative())
+            if (!value.empty())
               line = line.substr(0, line.find('=') + 1) + " " +
-                     (fs::absolute(fs::path(input_directory) / value))
-                       .lexically_normal()
-                       .string();
+                     mesh_file(value, input_directory);
           }
         out << line << "\n";
       }

@@ -67,7 +67,11 @@ namespace pfem
                               "--set \"Subsection/Entry=value\")");
         o.path += (o.path.empty() ? "" : "/") + part;
         if (slash == std::string::npos)
-          break;
+          {
+            o.entry = part;
+            break;
+          }
+        o.subsections.push_back(part);
         start = slash + 1;
       }
     for (const char *layout :
@@ -102,15 +106,8 @@ namespace pfem
             throw OverrideError(quoted(o) + ": entry '" + o.path +
                                 "' is set twice on the command line (also " +
                                 quoted(overrides[j]) + "); set each once");
-        std::vector<std::string> subsections;
-        std::size_t              start = 0;
-        for (std::size_t slash = o.path.find('/'); slash != std::string::npos;
-             slash             = o.path.find('/', start))
-          {
-                        subsections.push_back(o.path.substr(start, slash - start));
-                        start = slash + 1;
-          }
-        const std::string entry = o.path.substr(start);
+        const std::vector<std::string> &subsections = o.subsections;
+        const std::string              &entry       = o.entry;
         // the longest declared part of the path, for the message
         for (std::size_t n = 1; n <= subsections.size(); ++n)
           if (!prm.subsection_path_exists(std::vector<std::string>(
@@ -137,7 +134,8 @@ namespace pfem
               quoted(o) + ": there is no entry '" + entry + "'" +
               (subsections.empty() ?
                  std::string(" at the top level") :
-                 " in subsection '" + o.path.substr(0, start - 1) + "'") +
+                 " in subsection '" +
+                   o.path.substr(0, o.path.size() - entry.size() - 1) + "'") +
               " (pfem --print-parameters lists the entries)");
           }
         catch (const dealii::ParameterHandler::ExcValueDoesNotMatchPattern &e)

@@ -22,6 +22,9 @@ namespace pfem
     /// The entry's path, subsections and entry joined by '/', with the
     /// spaces around each part removed ("Time/End time").
     std::string path;
+    /// The path's parts: the subsections, then the entry.
+    std::vector<std::string> subsections;
+    std::string              entry;
     /// The value, without the spaces around it.
     std::string value;
   };
