@@ -363,6 +363,22 @@ namespace pfem
     return v;
   }
 
+  std::vector<std::string>
+    split_trimmed(const std::string &text, const char delimiter)
+  {
+    std::vector<std::string> pieces;
+    std::size_t              start = 0;
+    while (true)
+      {
+        const std::size_t end = text.find(delimiter, start);
+        pieces.push_back(Utilities::trim(text.substr(
+          start, end == std::string::npos ? std::string::npos : end - start)));
+        if (end == std::string::npos)
+          return pieces;
+        start = end + 1;
+      }
+  }
+
   std::string
     entry_path(const std::vector<std::string> &subsections,
                const std::string              &entry)

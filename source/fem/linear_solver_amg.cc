@@ -135,21 +135,17 @@ namespace pfem
     LinearSolverInfo
       amg_info(const bool gmres)
     {
-      LinearSolverInfo info;
-      info.name      = gmres ? "gmres-amg" : "cg-amg";
-      info.order     = gmres ? 11 : 10;
-      info.iterative = true;
-      info.description =
+      return solver_without_entries(
+        gmres ? "gmres-amg" : "cg-amg",
+        gmres ? 11 : 10,
+        true,
         gmres ? "the same preconditioner with GMRES, which does not assume "
                 "symmetry" :
                 "conjugate gradients preconditioned by Trilinos ML algebraic "
                 "multigrid with the rigid-body modes as near-null space, for "
                 "large 3D problems (the tangent with friction or pressure is "
-                "not symmetric, which CG assumes)";
-      info.create = [gmres](const MPI_Comm, const std::any &) {
-        return std::make_unique<AmgSolver>(gmres);
-      };
-      return info;
+                "not symmetric, which CG assumes)",
+        [gmres](const MPI_Comm) { return std::make_unique<AmgSolver>(gmres); });
     }
   } // namespace
 } // namespace pfem

@@ -66,20 +66,20 @@ namespace pfem
     LinearSolverInfo
       suitesparse_info()
     {
-      LinearSolverInfo info;
-      info.name        = "direct";
-      info.order       = 0;
-      info.description = "sparse Cholesky (SuiteSparse CHOLMOD) when "
-                         "the tangent is symmetric and positive definite, "
-                         "else sparse LU (UMFPACK), on rank 0, the ordering "
-                         "kept while the sparsity pattern does not change, "
-                         "and a matrix of that pattern first solved by "
-                         "iterative refinement with the last factorization "
-                         "(to 1e-12 of the right-hand side, else factored)";
-      info.create      = [](const MPI_Comm comm, const std::any &) {
-        return std::make_unique<SuiteSparseSolver>(comm);
-      };
-      return info;
+      return solver_without_entries(
+        "direct",
+        0,
+        false,
+        "sparse Cholesky (SuiteSparse CHOLMOD) when "
+        "the tangent is symmetric and positive definite, "
+        "else sparse LU (UMFPACK), on rank 0, the ordering "
+        "kept while the sparsity pattern does not change, "
+        "and a matrix of that pattern first solved by "
+        "iterative refinement with the last factorization "
+        "(to 1e-12 of the right-hand side, else factored)",
+        [](const MPI_Comm comm) {
+          return std::make_unique<SuiteSparseSolver>(comm);
+        });
     }
 
     LinearSolverInfo
@@ -88,14 +88,10 @@ namespace pfem
                   const int          order,
                   const std::string &description)
     {
-      LinearSolverInfo info;
-      info.name        = name;
-      info.order       = order;
-      info.description = description;
-      info.create      = [package](const MPI_Comm, const std::any &) {
-        return std::make_unique<AmesosSolver>(package);
-      };
-      return info;
+      return solver_without_entries(
+        name, order, false, description, [package](const MPI_Comm) {
+          return std::make_unique<AmesosSolver>(package);
+        });
     }
   } // namespace
 } // namespace pfem

@@ -65,22 +65,20 @@ namespace pfem
     LinearSolverInfo
       hypre_info(const bool gmres)
     {
-      LinearSolverInfo info;
-      info.name      = gmres ? "gmres-hypre" : "cg-hypre";
-      info.order     = gmres ? 21 : 20;
-      info.iterative = true;
-      info.description =
+      return solver_without_entries(
+        gmres ? "gmres-hypre" : "cg-hypre",
+        gmres ? 21 : 20,
+        true,
         gmres ? "GMRES (PETSc's) preconditioned by hypre's BoomerAMG, as "
                 "cg-hypre" :
                 "CG (PETSc's) preconditioned by hypre's BoomerAMG with nodal "
                 "coarsening, the matrix copied into PETSc at each Newton "
                 "iteration; 2.6 times slower than cg-amg on the 3D bench of "
                 "162 k DoFs, offered to compare (the environment variable "
-                "PFEM_PETSC_OPTIONS passes PETSc options, prefix -pfem_)";
-      info.create = [gmres](const MPI_Comm comm, const std::any &) {
-        return std::make_unique<BoomerAmgSolver>(comm, gmres);
-      };
-      return info;
+                "PFEM_PETSC_OPTIONS passes PETSc options, prefix -pfem_)",
+        [gmres](const MPI_Comm comm) {
+          return std::make_unique<BoomerAmgSolver>(comm, gmres);
+        });
     }
   } // namespace
 } // namespace pfem

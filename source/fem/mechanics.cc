@@ -155,41 +155,30 @@ namespace pfem
       double
         setup();
 
-      bool
-        assemble(std::string &why) override;
-      bool
-        inverted() const override
+      NewtonAssembly
+        assemble() override
       {
-        return inverted_;
+        NewtonAssembly a;
+        a.ok = assemble_system(a.why);
+        if (!a.ok)
+          {
+            a.inverted = inverted_;
+            return a;
+          }
+        a.residual_norm = system.rhs().l2_norm();
+        a.force_scale =
+          std::sqrt(Utilities::MPI::sum(system.force_scale(), run.comm));
+        a.state_changes = changes;
+        return a;
       }
-      double
-        residual_norm() const override
+      NewtonCorrection
+        solve_and_correct() override
       {
-        return system.rhs().l2_norm();
+        NewtonCorrection c;
+        c.ok = solve_system(c.why);
+        return c.ok ? measured(c) : c;
       }
-      double
-        force_scale() const override
-      {
-        return std::sqrt(Utilities::MPI::sum(system.force_scale(), run.comm));
-      }
-      unsigned int
-        state_changes() const override
-      {
-        return changes;
-      }
-      bool
-        solve_and_correct(std::string &why) override;
-      double
-        correction_norm() const override
-      {
-        return correction;
-      }
-      double
-        iterate_norm() const override
-      {
-        return du.l2_norm();
-      }
-      void
+      NewtonCorrection
         halve_correction() override;
       bool
         stop_requested() override
@@ -216,6 +205,23 @@ namespace pfem
       bool fatal = false;
 
     private:
+      /// The element terms and the contributions at du; false when an
+      /// element fails (on any rank; why says why, inverted_ whether it is
+      /// at det F <= 0).
+      bool
+        assemble_system(std::string &why);
+      /// The linear solve and du += its correction; false when the solver
+      /// fails (on any rank).
+      bool
+        solve_system(std::string &why);
+      /// c with the norms of the last correction and of du.
+      NewtonCorrection
+        measured(NewtonCorrection c) const
+      {
+        c.correction_norm = last_delta.l2_norm();
+        c.iterate_norm    = du.l2_norm();
+        return c;
+      }
       void
         setup_geometry();
       void
@@ -279,7 +285,6 @@ namespace pfem
       double       kinetic = 0., strain = 0., pe = 0., mass = 0.;
       unsigned int changes       = 0;
       double       stored_energy = 0.;
-      double       correction    = 0.;
       /// the last Newton correction, halved when its iterate inverts an
       /// element
       Vector<double> last_delta;
@@ -488,7 +493,7 @@ namespace pfem
      */
     template <int dim>
     bool
-      StepProblem<dim>::assemble(std::string &why)
+      StepProblem<dim>::assemble_system(std::string &why)
     {
       ScopedPhase phase(result.timings.build);
       inverted_ = false;
@@ -677,7 +682,7 @@ namespace pfem
     /// iteration together.
     template <int dim>
     bool
-      StepProblem<dim>::solve_and_correct(std::string &why)
+      StepProblem<dim>::solve_system(std::string &why)
     {
       {
         ScopedPhase        phase(result.timings.solve);
@@ -713,14 +718,13 @@ namespace pfem
       }
       Vector<double> delta;
       system.correction(delta);
-      correction = delta.l2_norm();
       du += delta;
       last_delta.swap(delta);
       return true;
     }
 
     template <int dim>
-    void
+    NewtonCorrection
       StepProblem<dim>::halve_correction()
     {
       for (types::global_dof_index i = 0; i < du.size(); ++i)
@@ -729,7 +733,9 @@ namespace pfem
             last_delta[i] *= 0.5;
             du[i] -= last_delta[i];
           }
-      correction = last_delta.l2_norm();
+      NewtonCorrection c;
+      c.ok = true;
+      return measured(c);
     }
 
     // ---- results on every rank ----

@@ -32,15 +32,21 @@ namespace pfem
     NewtonDriver::solve_linear(NewtonProblem &problem) const
   {
     NewtonOutcome outcome;
-    outcome.iterations = 1;
-    if (!problem.assemble(outcome.failure))
-      return outcome;
-    if (!std::isfinite(problem.residual_norm()))
+    outcome.iterations            = 1;
+    const NewtonAssembly assembly = problem.assemble();
+    if (!assembly.ok)
+      {
+        outcome.failure = assembly.why;
+        return outcome;
+      }
+    if (!std::isfinite(assembly.residual_norm))
       {
         outcome.failure = "the residual is not finite";
         return outcome;
       }
-    outcome.converged = problem.solve_and_correct(outcome.failure);
+    const NewtonCorrection correction = problem.solve_and_correct();
+    outcome.converged                 = correction.ok;
+    outcome.failure                   = correction.why;
     return outcome;
   }
 
@@ -77,9 +83,9 @@ namespace pfem
       if (parameters.log_iterations)
         outcome.log.push_back("  newton " + std::to_string(it) + ": " + line);
     };
-    const auto relative_correction = [&]() {
-      return problem.correction_norm() /
-             std::max(problem.iterate_norm(), 1e-300);
+    NewtonCorrection last; // of the previous iteration
+    const auto       relative_correction = [&]() {
+      return last.correction_norm / std::max(last.iterate_norm, 1e-300);
     };
     for (; it <= parameters.max_iterations; ++it)
       {
@@ -89,15 +95,17 @@ namespace pfem
             why               = "abandoned at a stop signal";
             break;
           }
-        if (!problem.assemble(why))
+        const NewtonAssembly assembly = problem.assemble();
+        if (!assembly.ok)
           {
+            why = assembly.why;
             // An overshoot: the correction took an element through det F
             // = 0. Halve it (the free DoFs: the prescribed motion stays)
             // and assemble the iterate again.
-            if (problem.inverted() && it > 0 &&
+            if (assembly.inverted && it > 0 &&
                 outcome.halvings < parameters.max_halvings)
               {
-                problem.halve_correction();
+                last = problem.halve_correction();
                 ++outcome.halvings;
                 log(why + "; the correction halved");
                 why.clear();
@@ -107,7 +115,7 @@ namespace pfem
             log(why);
             break;
           }
-        const double residual = problem.residual_norm();
+        const double residual = assembly.residual_norm;
         if (!std::isfinite(residual))
           {
             why = "the residual is not finite";
@@ -116,7 +124,7 @@ namespace pfem
         if (it == 0)
           reference = std::max(residual, external_norm);
         const double       tol     = parameters.residual_tolerance * reference;
-        const unsigned int changes = problem.state_changes();
+        const unsigned int changes = assembly.state_changes;
         if (parameters.log_iterations)
           {
             std::ostringstream line;
@@ -135,7 +143,7 @@ namespace pfem
         // for the sum over the elements of a node and the linear solve). A
         // body at rest, a stiff body under a small load or a fine mesh
         // reach it before the relative tolerance.
-        floor = round_off_margin * eps * problem.force_scale();
+        floor = round_off_margin * eps * assembly.force_scale;
         if (changes > 0 && it > 0)
           ++outcome.active_set_iterations;
         // Box 4 step 5h: the contact active set must be stable, unless it
@@ -145,8 +153,8 @@ namespace pfem
           outcome.active_set_iterations >= active_set_iterations;
         // a correction at machine precision: nothing left to gain
         const bool correction_at_round_off =
-          it > 0 && problem.correction_norm() <=
-                      round_off_margin * eps * problem.iterate_norm();
+          it > 0 &&
+          last.correction_norm <= round_off_margin * eps * last.iterate_norm;
         if ((residual <= std::max(tol, floor) || correction_at_round_off) &&
             active_set_ok)
           {
@@ -154,8 +162,8 @@ namespace pfem
             outcome.active_set_unstable = (it > 0 && changes > 0);
             if (it == 0 || residual <= std::max(1e-3 * tol, floor) ||
                 correction_at_round_off ||
-                problem.correction_norm() <=
-                  parameters.displacement_tolerance * problem.iterate_norm())
+                last.correction_norm <=
+                  parameters.displacement_tolerance * last.iterate_norm)
               {
                 outcome.converged = true;
                 break;
@@ -171,8 +179,12 @@ namespace pfem
             why = "Newton diverged";
             break;
           }
-        if (!problem.solve_and_correct(why))
-          break;
+        last = problem.solve_and_correct();
+        if (!last.ok)
+          {
+            why = last.why;
+            break;
+          }
       }
     outcome.iterations = it;
     return outcome;

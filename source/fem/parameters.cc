@@ -101,10 +101,8 @@ namespace pfem
              "still converges to the Linear tolerance: 3D 162k "
              "DoFs, the solves of a step 1.7 times faster), or "
              "build it at every iteration.",
-             [](ParameterHandler &prm, NewtonParameters &n) {
-               n.amg_every_iteration =
-                 prm.get("AMG setup") == "every iteration";
-             })
+             &NewtonParameters::amg_every_iteration,
+             "every iteration")
         .add("Linear tolerance",
              "1e-6",
              Patterns::Double(0.),
@@ -154,10 +152,8 @@ namespace pfem
              "(the run's log, CSV linear_fallbacks); none: the "
              "step fails and is retried with half the time step, "
              "which rarely helps the iterative solver.",
-             [](ParameterHandler &prm, NewtonParameters &n) {
-               n.fallback_to_direct =
-                 prm.get("Linear solver fallback") == "direct";
-             });
+             &NewtonParameters::fallback_to_direct,
+             "direct");
     return rows;
   }
 

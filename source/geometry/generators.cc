@@ -49,6 +49,16 @@ namespace pfem
                                       ": the spacing h must be > 0");
       }
 
+      /// The checks of a round shape: a positive spacing and radius.
+      void
+        check_radius(const double h, const double radius, const char *generator)
+      {
+        check_spacing(h, generator);
+        if (!(radius > 0.))
+          throw std::invalid_argument(std::string(generator) +
+                                      ": the radius must be > 0");
+      }
+
       unsigned int
         n_intervals(const double length, const double h)
       {
@@ -338,28 +348,71 @@ namespace pfem
       return mesh;
     }
 
-    InitialMesh<2>
-      disk(const Point<2> &center, const double radius, const double h)
+    /// Rings first..n_rings of n_rings + 1 at equidistant radii from r0
+    /// to r1 (lattice: the ends exactly), about h apart along each.
+    void
+      add_rings(InitialMesh<2>    &mesh,
+                std::vector<int>  &ring_of_vertex,
+                const Point<2>    &center,
+                const double       r0,
+                const double       r1,
+                const unsigned int first,
+                const unsigned int n_rings,
+                const double       h)
     {
-      check_spacing(h, "disk");
-      if (!(radius > 0.))
-        throw std::invalid_argument("disk: the radius must be > 0");
-      const unsigned int n_rings = n_intervals(radius, ring_spacing_factor * h);
-      InitialMesh<2>     mesh;
-      std::vector<int>   ring_of_vertex;
-      mesh.vertices.push_back(center);
-      ring_of_vertex.push_back(0);
-      for (unsigned int k = 1; k <= n_rings; ++k)
+      for (unsigned int k = first; k <= n_rings; ++k)
         {
-          // k / n_rings is exactly 1 on the outer ring: r is the radius.
-          const double r = radius * (double(k) / n_rings);
+          const double r = lattice(r0, r1, k, n_rings);
           add_ring(
             mesh.vertices, ring_of_vertex, center, r, n_on_circle(r, h), k);
         }
-      // A disk is convex: all its Delaunay triangles are inside.
-      mesh.cells = delaunay_2d(mesh.vertices);
-      finish_rings(mesh, ring_of_vertex, n_rings, false, "disk");
+    }
+
+    /// A disk (inner_radius 0: its centre, then rings) or an annulus, as
+    /// rings of vertices about h apart and their Delaunay triangles.
+    InitialMesh<2>
+      ring_mesh(const Point<2> &center,
+                const double    inner_radius,
+                const double    outer_radius,
+                const double    h,
+                const char     *shape)
+    {
+      const bool         hole = inner_radius > 0.;
+      const unsigned int n_rings =
+        n_intervals(outer_radius - inner_radius, ring_spacing_factor * h);
+      InitialMesh<2>   mesh;
+      std::vector<int> ring_of_vertex;
+      if (!hole)
+        {
+          mesh.vertices.push_back(center);
+          ring_of_vertex.push_back(0);
+        }
+      add_rings(mesh,
+                ring_of_vertex,
+                center,
+                inner_radius,
+                outer_radius,
+                hole ? 0 : 1,
+                n_rings,
+                h);
+      // The Delaunay triangulation covers the convex hull: all of a disk;
+      // of an annulus the hole too, whose triangles are exactly those with
+      // three vertices on the inner circle (any three points of a circle
+      // span a triangle inside it, and the inner ring's edges are Delaunay
+      // edges because the next ring is about h away).
+      for (const auto &c : delaunay_2d(mesh.vertices))
+        if (!hole || ring_of_vertex[c[0]] != 0 || ring_of_vertex[c[1]] != 0 ||
+            ring_of_vertex[c[2]] != 0)
+          mesh.cells.push_back(c);
+      finish_rings(mesh, ring_of_vertex, n_rings, hole, shape);
       return mesh;
+    }
+
+    InitialMesh<2>
+      disk(const Point<2> &center, const double radius, const double h)
+    {
+      check_radius(h, radius, "disk");
+      return ring_mesh(center, 0., radius, h, "disk");
     }
 
     InitialMesh<2>
@@ -372,27 +425,7 @@ namespace pfem
       if (!(inner_radius > 0. && outer_radius > inner_radius))
         throw std::invalid_argument(
           "annulus: needs 0 < inner_radius < outer_radius");
-      const unsigned int n_rings =
-        n_intervals(outer_radius - inner_radius, ring_spacing_factor * h);
-      InitialMesh<2>   mesh;
-      std::vector<int> ring_of_vertex;
-      for (unsigned int k = 0; k <= n_rings; ++k)
-        {
-          const double r = lattice(inner_radius, outer_radius, k, n_rings);
-          add_ring(
-            mesh.vertices, ring_of_vertex, center, r, n_on_circle(r, h), k);
-        }
-      // The Delaunay triangulation covers the convex hull, hole included;
-      // the triangles inside the hole are exactly those with three
-      // vertices on the inner circle (any three points of a circle span a
-      // triangle inside it, and the inner ring's edges are Delaunay edges
-      // because the next ring is about h away).
-      for (const auto &c : delaunay_2d(mesh.vertices))
-        if (ring_of_vertex[c[0]] != 0 || ring_of_vertex[c[1]] != 0 ||
-            ring_of_vertex[c[2]] != 0)
-          mesh.cells.push_back(c);
-      finish_rings(mesh, ring_of_vertex, n_rings, true, "annulus");
-      return mesh;
+      return ring_mesh(center, inner_radius, outer_radius, h, "annulus");
     }
 
     InitialMesh<3>
@@ -459,9 +492,7 @@ namespace pfem
     InitialMesh<3>
       sphere(const Point<3> &center, const double radius, const double h)
     {
-      check_spacing(h, "sphere");
-      if (!(radius > 0.))
-        throw std::invalid_argument("sphere: the radius must be > 0");
+      check_radius(h, radius, "sphere");
 
       // The icosahedron: 12 vertices on the unit sphere, 20 faces (the
       // triples at mutual distance 2 before normalisation).

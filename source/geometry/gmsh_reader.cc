@@ -92,13 +92,21 @@ namespace pfem
                "), found " + std::to_string(tokens.size()));
       }
 
+      /// Column i (from 0) of the line, which must have it; `what` the
+      /// value expected there, for the message.
+      const std::string &
+        column(const unsigned int i, const std::string &what) const
+      {
+        if (i >= tokens.size())
+          fail("expected " + what + " in column " + std::to_string(i + 1) +
+               ", the line is too short");
+        return tokens[i];
+      }
+
       long long
         integer(const unsigned int i) const
       {
-        if (i >= tokens.size())
-          fail("expected an integer in column " + std::to_string(i + 1) +
-               ", the line is too short");
-        const char *begin = tokens[i].c_str();
+        const char *begin = column(i, "an integer").c_str();
         char       *end   = nullptr;
         errno             = 0;
         const long long v = std::strtoll(begin, &end, 10);
@@ -110,10 +118,7 @@ namespace pfem
       double
         real(const unsigned int i) const
       {
-        if (i >= tokens.size())
-          fail("expected a number in column " + std::to_string(i + 1) +
-               ", the line is too short");
-        const char  *begin = tokens[i].c_str();
+        const char  *begin = column(i, "a number").c_str();
         char        *end   = nullptr;
         const double v     = std::strtod(begin, &end);
         if (end == begin || *end != '\0' || !std::isfinite(v))
@@ -340,50 +345,72 @@ namespace pfem
         node_tag.push_back(tag);
       }
 
+      /// A section of $Nodes or $Elements: in format 2 a count, then
+      /// that many records, each read by `record`; in format 4 a header of
+      /// four numbers (`header`: what they are), the first the count of
+      /// blocks, each read by `block` from its first line on.
+      template <typename Record, typename Block>
       void
-        read_nodes()
+        read_counted_section(const std::string &section,
+                             const char        *header,
+                             const Record      &record,
+                             const Block       &block)
       {
-        in.require("$Nodes");
+        in.require(section);
         if (!v4())
           {
             const std::size_t n = in.count(0);
             for (std::size_t i = 0; i < n; ++i)
               {
-                in.require("$Nodes");
-                in.expect_tokens(4, "node tag and x y z");
-                add_node(in.integer(0),
-                         Point<3>(in.real(1), in.real(2), in.real(3)),
-                         in.line_number);
+                in.require(section);
+                record();
               }
           }
         else
           {
-            in.expect_tokens(4, "blocks, nodes, min tag, max tag");
+            in.expect_tokens(4, header);
             const std::size_t n_blocks = in.count(0);
             for (std::size_t b = 0; b < n_blocks; ++b)
               {
-                in.require("$Nodes");
-                in.expect_tokens(4,
-                                 "entity dim, entity tag, parametric, "
-                                 "number of nodes");
-                const std::size_t      n = in.count(3);
-                std::vector<long long> tags(n);
-                for (std::size_t i = 0; i < n; ++i)
-                  {
-                    in.require("$Nodes");
-                    tags[i] = in.integer(0);
-                  }
-                for (std::size_t i = 0; i < n; ++i)
-                  {
-                    in.require("$Nodes");
-                    in.expect_tokens(3, "x y z");
-                    add_node(tags[i],
-                             Point<3>(in.real(0), in.real(1), in.real(2)),
-                             in.line_number);
-                  }
+                in.require(section);
+                block();
               }
           }
-        in.expect_end("$Nodes");
+        in.expect_end(section);
+      }
+
+      void
+        read_nodes()
+      {
+        read_counted_section(
+          "$Nodes",
+          "blocks, nodes, min tag, max tag",
+          [this]() {
+            in.expect_tokens(4, "node tag and x y z");
+            add_node(in.integer(0),
+                     Point<3>(in.real(1), in.real(2), in.real(3)),
+                     in.line_number);
+          },
+          [this]() {
+            in.expect_tokens(4,
+                             "entity dim, entity tag, parametric, "
+                             "number of nodes");
+            const std::size_t      n = in.count(3);
+            std::vector<long long> tags(n);
+            for (std::size_t i = 0; i < n; ++i)
+              {
+                in.require("$Nodes");
+                tags[i] = in.integer(0);
+              }
+            for (std::size_t i = 0; i < n; ++i)
+              {
+                in.require("$Nodes");
+                in.expect_tokens(3, "x y z");
+                add_node(tags[i],
+                         Point<3>(in.real(0), in.real(1), in.real(2)),
+                         in.line_number);
+              }
+          });
       }
 
       /// One element line; `first_node` is the column of its first node.
@@ -416,69 +443,54 @@ namespace pfem
                            std::string(v4() ? "" : "type, tags, ") +
                            std::to_string(n_nodes) + " nodes");
         if (d == dim)
-          {
-            RawElement<dim + 1> e;
-            for (unsigned int v = 0; v < dim + 1; ++v)
-              e.nodes[v] = in.integer(first_node + v);
-            e.tag  = physical;
-            e.line = in.line_number;
-            e.id   = in.integer(0);
-            raw_cells.push_back(e);
-          }
+          raw_cells.push_back(element_of_line<dim + 1>(physical, first_node));
         else
-          {
-            RawElement<dim> e;
-            for (unsigned int v = 0; v < dim; ++v)
-              e.nodes[v] = in.integer(first_node + v);
-            e.tag  = physical;
-            e.line = in.line_number;
-            e.id   = in.integer(0);
-            raw_facets.push_back(e);
-          }
+          raw_facets.push_back(element_of_line<dim>(physical, first_node));
+      }
+
+      /// The element of n nodes on the current line.
+      template <int n>
+      RawElement<n>
+        element_of_line(const int physical, const unsigned int first_node) const
+      {
+        RawElement<n> e;
+        for (unsigned int v = 0; v < n; ++v)
+          e.nodes[v] = in.integer(first_node + v);
+        e.tag  = physical;
+        e.line = in.line_number;
+        e.id   = in.integer(0);
+        return e;
       }
 
       void
         read_elements()
       {
-        in.require("$Elements");
-        if (!v4())
-          {
-            const std::size_t n = in.count(0);
+        read_counted_section(
+          "$Elements",
+          "blocks, elements, min tag, max tag",
+          [this]() {
+            in.expect_tokens(3, "element tag, type, number of tags");
+            const std::size_t n_tags = in.count(2);
+            // The first tag is the physical group (0: none).
+            const int physical = (n_tags > 0) ? int(in.integer(3)) : 0;
+            add_element(in.integer(1), physical, 3 + n_tags);
+          },
+          [this]() {
+            in.expect_tokens(4,
+                             "entity dim, entity tag, element type, "
+                             "number of elements");
+            const int         entity_dim = int(in.integer(0));
+            const int         entity_tag = int(in.integer(1));
+            const long long   type       = in.integer(2);
+            const std::size_t n          = in.count(3);
+            const auto it      = entity_physical.find({entity_dim, entity_tag});
+            const int physical = (it != entity_physical.end()) ? it->second : 0;
             for (std::size_t i = 0; i < n; ++i)
               {
                 in.require("$Elements");
-                in.expect_tokens(3, "element tag, type, number of tags");
-                const std::size_t n_tags = in.count(2);
-                // The first tag is the physical group (0: none).
-                const int physical = (n_tags > 0) ? int(in.integer(3)) : 0;
-                add_element(in.integer(1), physical, 3 + n_tags);
+                add_element(type, physical, 1);
               }
-          }
-        else
-          {
-            in.expect_tokens(4, "blocks, elements, min tag, max tag");
-            const std::size_t n_blocks = in.count(0);
-            for (std::size_t b = 0; b < n_blocks; ++b)
-              {
-                in.require("$Elements");
-                in.expect_tokens(4,
-                                 "entity dim, entity tag, element type, "
-                                 "number of elements");
-                const int         entity_dim = int(in.integer(0));
-                const int         entity_tag = int(in.integer(1));
-                const long long   type       = in.integer(2);
-                const std::size_t n          = in.count(3);
-                const auto it = entity_physical.find({entity_dim, entity_tag});
-                const int  physical =
-                  (it != entity_physical.end()) ? it->second : 0;
-                for (std::size_t i = 0; i < n; ++i)
-                  {
-                    in.require("$Elements");
-                    add_element(type, physical, 1);
-                  }
-              }
-          }
-        in.expect_end("$Elements");
+          });
       }
 
       unsigned int

@@ -1,6 +1,9 @@
 // Region predicates: the text forms of region.h and the inside test.
 
+#include <pfem/core/input.h>
 #include <pfem/geometry/region.h>
+
+#include <deal.II/base/utilities.h>
 
 #include <algorithm>
 #include <cctype>
@@ -14,16 +17,6 @@ namespace pfem
 {
   namespace
   {
-    std::string
-      trim(const std::string &s)
-    {
-      const auto b = s.find_first_not_of(" \t\r\n");
-      if (b == std::string::npos)
-        return "";
-      const auto e = s.find_last_not_of(" \t\r\n");
-      return s.substr(b, e - b + 1);
-    }
-
     std::string
       lower(std::string s)
     {
@@ -44,24 +37,16 @@ namespace pfem
       numbers_of(const std::string &list, const std::string &text)
     {
       std::vector<double> result;
-      std::size_t         start = 0;
-      while (true)
+      for (const std::string &piece : split_trimmed(list, ','))
         {
-          const std::size_t comma = list.find(',', start);
-          const std::string piece =
-            trim(list.substr(start,
-                             comma == std::string::npos ? std::string::npos :
-                                                          comma - start));
           const char  *begin = piece.c_str();
           char        *end   = nullptr;
           const double v     = std::strtod(begin, &end);
           if (piece.empty() || *end != '\0' || !std::isfinite(v))
             fail(text, "'" + piece + "' is not a finite number");
           result.push_back(v);
-          if (comma == std::string::npos)
-            return result;
-          start = comma + 1;
         }
+      return result;
     }
   } // namespace
 
@@ -70,7 +55,7 @@ namespace pfem
     Region<dim>::parse(const std::string &input)
   {
     Region<dim>       r;
-    const std::string text = trim(input);
+    const std::string text = Utilities::trim(input);
     r.text                 = text;
     if (lower(text) == "everywhere")
       {
@@ -85,12 +70,12 @@ namespace pfem
       "(for a boundary condition's Region) boundary id(N)";
     if (open == std::string::npos)
       fail(text, forms);
-    const std::string name = lower(trim(text.substr(0, open)));
+    const std::string name = lower(Utilities::trim(text.substr(0, open)));
     if (name != "box" && name != "ball" && name != "half-space")
       fail(text, "unknown region '" + name + "': " + forms);
     if (close == std::string::npos || close < open)
       fail(text, name + "(...) has no closing ')'");
-    if (!trim(text.substr(close + 1)).empty())
+    if (!Utilities::trim(text.substr(close + 1)).empty())
       fail(text, "unexpected text after ')'");
 
     const std::string inside    = text.substr(open + 1, close - open - 1);

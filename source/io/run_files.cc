@@ -25,6 +25,21 @@ namespace pfem
   {
     namespace fs = std::filesystem;
 
+    /// Writes `text` as the whole of `file`; throws naming the file and
+    /// the system's reason when it cannot.
+    void
+      write_text_file(const std::string &file, const std::string &text)
+    {
+      errno = 0;
+      std::ofstream out(file);
+      out << text;
+      out.close();
+      if (!out)
+        throw std::runtime_error(
+          "cannot write '" + file +
+          "': " + (errno != 0 ? std::strerror(errno) : "write error"));
+    }
+
     /// FNV-1a, 64 bits, of a file's bytes, in hex; "unreadable" if it
     /// cannot be read.
     std::string
@@ -355,13 +370,7 @@ namespace pfem
                    difference + ") to " + previous.string() + "/";
         }
       // this run's inputs, beside its outputs
-      const std::string run_file = directory + "/" + base + ".run";
-      std::ofstream     out(run_file);
-      out << fingerprint;
-      out.close();
-      if (!out)
-        throw std::runtime_error("cannot write '" + run_file +
-                                 "': " + std::strerror(errno));
+      write_text_file(directory + "/" + base + ".run", fingerprint);
       return said;
     });
   }
@@ -402,13 +411,7 @@ namespace pfem
                      const std::string &text)
   {
     on_root_collectively(comm, [&]() -> std::string {
-      const std::string file = directory + "/" + base + ".input.prm";
-      std::ofstream     out(file);
-      out << text;
-      out.close();
-      if (!out)
-        throw std::runtime_error("cannot write '" + file +
-                                 "': " + std::strerror(errno));
+      write_text_file(directory + "/" + base + ".input.prm", text);
       return "";
     });
   }

@@ -64,11 +64,9 @@ namespace pfem
                                    MaterialPointState<dim> &new_state) const
   {
     const Tensor<2, dim> &F_t = old_state.deformation_gradient;
-    positive_determinant(f, *this, "det f");
-    const double         det_F_t = positive_determinant(F_t, *this, "det F_t");
-    const Tensor<2, dim> F       = f * F_t;
-    const double         J       = positive_determinant(F, *this, "det F");
-    const double         l       = old_state.element_size;
+    const auto [F, J, det_F_t] =
+      materials_internal::total_deformation(f, F_t, *this);
+    const double l = old_state.element_size;
     if (!(l > 0.))
       throw std::logic_error(this->name() +
                              ": the element size of the point is "

@@ -34,5 +34,32 @@ namespace pfem
         throw_inverted(law.name(), what, det);
       return det;
     }
+
+    /// The deformation of a point at the end of a step, F = f F_t, with
+    /// the determinants of F_t and F.
+    template <int dim>
+    struct TotalDeformation
+    {
+      Tensor<2, dim> F;
+      double         J;
+      double         det_F_t;
+    };
+
+    /// F = f F_t from the step's f and the point's F_t; f, F_t and F must
+    /// each have a positive determinant (else positive_determinant throws,
+    /// naming the first that does not).
+    template <int dim>
+    TotalDeformation<dim>
+      total_deformation(const Tensor<2, dim> &f,
+                        const Tensor<2, dim> &F_t,
+                        const Material<dim>  &law)
+    {
+      positive_determinant(f, law, "det f");
+      TotalDeformation<dim> d;
+      d.det_F_t = positive_determinant(F_t, law, "det F_t");
+      d.F       = f * F_t;
+      d.J       = positive_determinant(d.F, law, "det F");
+      return d;
+    }
   } // namespace materials_internal
 } // namespace pfem

@@ -11,7 +11,6 @@
 namespace pfem
 {
   using materials_internal::positive_determinant;
-  using materials_internal::throw_inverted;
 
   template <int dim>
   void
@@ -22,13 +21,9 @@ namespace pfem
                               MaterialPointState<dim>       &new_state) const
   {
     const Tensor<2, dim> &F_t = old_state.deformation_gradient;
-    positive_determinant(f, *this, "det f");
-    const double         det_F_t = determinant(F_t);
-    const Tensor<2, dim> F       = f * F_t;
-    // det F = det f det F_t; computed from F to see the state actually used.
-    const double J = determinant(F);
-    if (!(J > 0.) || !(det_F_t > 0.))
-      throw_inverted(model_name, "det F", J);
+    // det F computed from F (not det f det F_t) to see the state used
+    const auto [F, J, det_F_t] =
+      materials_internal::total_deformation(f, F_t, *this);
     const double ln_J = std::log(J);
 
     // Relative to the configuration at t, with F = f F_t and

@@ -1,4 +1,7 @@
+#include <pfem/core/input.h>
 #include <pfem/simulator/overrides.h>
+
+#include <deal.II/base/utilities.h>
 
 #include <sstream>
 
@@ -6,16 +9,6 @@ namespace pfem
 {
   namespace
   {
-    std::string
-      trimmed(const std::string &s)
-    {
-      const auto first = s.find_first_not_of(" \t");
-      if (first == std::string::npos)
-        return "";
-      const auto last = s.find_last_not_of(" \t");
-      return s.substr(first, last - first + 1);
-    }
-
     std::string
       quoted(const InputOverride &o)
     {
@@ -51,29 +44,19 @@ namespace pfem
                           "': write --set \"Subsection/Entry=value\" (no "
                           "'=' in it)");
     std::string path = text.substr(0, eq);
-    o.value          = trimmed(text.substr(eq + 1));
+    o.value          = Utilities::trim(text.substr(eq + 1));
     // the parts of the path, each trimmed
-    std::size_t start = 0;
-    while (true)
+    const std::vector<std::string> parts = split_trimmed(path, '/');
+    for (const std::string &part : parts)
       {
-        const std::size_t slash = path.find('/', start);
-        const std::string part =
-          trimmed(path.substr(start,
-                              slash == std::string::npos ? std::string::npos :
-                                                           slash - start));
         if (part.empty())
           throw OverrideError("--set '" + text +
                               "': the entry's path has an empty part (write "
                               "--set \"Subsection/Entry=value\")");
         o.path += (o.path.empty() ? "" : "/") + part;
-        if (slash == std::string::npos)
-          {
-            o.entry = part;
-            break;
-          }
-        o.subsections.push_back(part);
-        start = slash + 1;
       }
+    o.entry = parts.back();
+    o.subsections.assign(parts.begin(), parts.end() - 1);
     for (const char *layout :
          {"Dimension", "Number of bodies", "Number of boundary conditions"})
       if (o.path == layout)

@@ -233,9 +233,8 @@ namespace pfem
           "kept in memory for that (a copy of the particles). after the "
           "step: the step is finished first (a 3D step can take minutes, "
           "longer than a batch scheduler waits before SIGKILL).",
-          [](ParameterHandler &prm, CheckpointSettings &c) {
-            c.stop_at_once = prm.get("Stop at a signal") == "at once";
-          })
+          &CheckpointSettings::stop_at_once,
+          "at once")
         .add("Resume with changed input",
              "false",
              Patterns::Bool(),

@@ -51,10 +51,8 @@ namespace pfem
           "fall back to 'transferred'. 'transferred': Box 1, the mean of the "
           "particles' F, which carry the increments of the elements around "
           "them (smooths F near stress concentrations at every remesh).",
-          [](ParameterHandler &prm, TransferParameters &t) {
-            t.deformation_gradient_from_reference =
-              prm.get("Deformation gradient") == "reference positions";
-          })
+          &TransferParameters::deformation_gradient_from_reference,
+          "reference positions")
         .add(
           "Deformation gradient tolerance",
           "1",
@@ -195,6 +193,32 @@ namespace pfem
 
   namespace
   {
+    /// n rows of `width` numbers in one vector (one MPI sum adds them
+    /// all).
+    class PackedRows
+    {
+    public:
+      PackedRows(const std::size_t n, const unsigned int width)
+          : width(width)
+          , values(n * width, 0.)
+      {
+      }
+      double *
+        operator[](const std::size_t i)
+      {
+        return &values[i * width];
+      }
+      void
+        sum_over_ranks(const MPI_Comm comm)
+      {
+        Utilities::MPI::sum(values, comm, values);
+      }
+
+    private:
+      std::size_t         width;
+      std::vector<double> values;
+    };
+
     /// Packed increments of one element: stress, strain, F (the fields the
     /// patch fit acts on), then the internal variables.
     template <int dim>
@@ -429,22 +453,16 @@ namespace pfem
                      const FESpace<dim>    &space,
                      ParticleCloud<dim>    &cloud)
     {
-      using P                     = Packing<dim>;
-      const unsigned int  n_cells = space.cell_particles.size();
-      std::vector<double> increments(static_cast<std::size_t>(n_cells) *
-                                       P::n_per,
-                                     0.);
+      using P                    = Packing<dim>;
+      const unsigned int n_cells = space.cell_particles.size();
+      PackedRows         increments(n_cells, P::n_per);
       for (unsigned int c = 0; c < n_cells; ++c)
         if (result.cell_owned[c])
-          P::pack(result,
-                  c,
-                  &increments[static_cast<std::size_t>(c) * P::n_per]);
+          P::pack(result, c, increments[c]);
 
       const PatchGeometry<dim> geometry(cloud, space);
       TransferStatistics       statistics;
-      std::vector<double>      sums(static_cast<std::size_t>(cloud.size()) *
-                                 P::n_per,
-                               0.);
+      PackedRows               sums(cloud.size(), P::n_per);
       std::vector<double>      weights;
       for (unsigned int p = 0; p < cloud.size(); ++p)
         {
@@ -493,12 +511,11 @@ namespace pfem
           statistics.max_lebesgue_constant =
             std::max(statistics.max_lebesgue_constant, lebesgue);
 
-          double *s = &sums[static_cast<std::size_t>(p) * P::n_per];
+          double *s = sums[p];
           for (unsigned int k = 0; k < patch.size(); ++k)
             if (result.cell_owned[patch[k]])
               {
-                const double *d =
-                  &increments[static_cast<std::size_t>(patch[k]) * P::n_per];
+                const double *d = increments[patch[k]];
                 for (unsigned int i = 0; i < P::n_smooth; ++i)
                   s[i] += weights[k] * d[i];
               }
@@ -506,19 +523,18 @@ namespace pfem
           for (const unsigned int c : around)
             if (result.cell_owned[c])
               {
-                const double *d =
-                  &increments[static_cast<std::size_t>(c) * P::n_per];
-                const double v = geometry.volume[c] / V;
+                const double *d = increments[c];
+                const double  v = geometry.volume[c] / V;
                 for (unsigned int i = P::n_smooth; i < P::n_per; ++i)
                   s[i] += v * d[i];
               }
         }
       // The weights are the same on every rank; each rank has added its
       // owned elements' share of every particle's fit.
-      Utilities::MPI::sum(sums, space.comm, sums);
+      sums.sum_over_ranks(space.comm);
       for (unsigned int p = 0; p < cloud.size(); ++p)
         if (geometry.offset[p + 1] > geometry.offset[p])
-          P::add(&sums[static_cast<std::size_t>(p) * P::n_per], p, cloud);
+          P::add(sums[p], p, cloud);
       return statistics;
     }
 
@@ -531,9 +547,8 @@ namespace pfem
       // Packed per particle: weight, then the increments of Packing.
       using P                      = Packing<dim>;
       constexpr unsigned int n_per = 1 + P::n_per;
-      std::vector<double> sums(static_cast<std::size_t>(cloud.size()) * n_per,
-                               0.);
-      double              d[P::n_per];
+      PackedRows             sums(cloud.size(), n_per);
+      double                 d[P::n_per];
       for (unsigned int c = 0; c < space.cell_particles.size(); ++c)
         {
           if (!result.cell_owned[c])
@@ -542,16 +557,16 @@ namespace pfem
           P::pack(result, c, d);
           for (const unsigned int p : space.cell_particles[c])
             {
-              double *s = &sums[static_cast<std::size_t>(p) * n_per];
+              double *s = sums[p];
               s[0] += V;
               for (unsigned int i = 0; i < P::n_per; ++i)
                 s[1 + i] += V * d[i];
             }
         }
-      Utilities::MPI::sum(sums, space.comm, sums);
+      sums.sum_over_ranks(space.comm);
       for (unsigned int p = 0; p < cloud.size(); ++p)
         {
-          double *s = &sums[static_cast<std::size_t>(p) * n_per];
+          double *s = sums[p];
           if (!(s[0] > 0.))
             continue;
           const double inv = 1. / s[0];

@@ -96,8 +96,8 @@ namespace
       system.reinit(cells, {true, true}, cell_dofs, node_dofs, couplings);
     }
 
-    bool
-      assemble(std::string &) override
+    NewtonAssembly
+      assemble() override
     {
       system.zero(true);
       for (unsigned int e = 0; e < cells.size(); ++e)
@@ -146,20 +146,14 @@ namespace
             }
         }
       system.compress(true);
-      return true;
+      NewtonAssembly a;
+      a.ok            = true;
+      a.residual_norm = system.rhs().l2_norm();
+      a.force_scale   = std::sqrt(system.force_scale());
+      return a;
     }
-    double
-      residual_norm() const override
-    {
-      return system.rhs().l2_norm();
-    }
-    double
-      force_scale() const override
-    {
-      return std::sqrt(system.force_scale());
-    }
-    bool
-      solve_and_correct(std::string &) override
+    NewtonCorrection
+      solve_and_correct() override
     {
       unsigned int fallbacks = 0;
       solver.solve(LinearSolveContext(),
@@ -169,22 +163,17 @@ namespace
                    fallbacks);
       system.correction(delta);
       u += delta;
-      return true;
+      NewtonCorrection c;
+      c.ok              = true;
+      c.correction_norm = delta.l2_norm();
+      c.iterate_norm    = u.l2_norm();
+      return c;
     }
-    double
-      correction_norm() const override
-    {
-      return delta.l2_norm();
-    }
-    double
-      iterate_norm() const override
-    {
-      return u.l2_norm();
-    }
-    void
+    NewtonCorrection
       halve_correction() override
     {
       ADD_FAILURE() << "no element can invert here";
+      return NewtonCorrection();
     }
 
     Vector<double> u, delta;

@@ -142,6 +142,13 @@ namespace pfem
     return Point<dim>(parse_vector<dim>(text, entry));
   }
 
+  /// The pieces of `text` between the delimiters, each with its white space
+  /// trimmed; every piece is kept, empty ones too ("a,,b," gives four), so
+  /// that a caller can refuse them (Utilities::split_string_list drops a
+  /// trailing empty piece).
+  std::vector<std::string>
+    split_trimmed(const std::string &text, char delimiter);
+
   /// The path of the subsections the handler is in, joined with "/", plus
   /// the entry name: used to build InputError paths.
   std::string

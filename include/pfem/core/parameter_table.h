@@ -51,8 +51,28 @@ namespace pfem
                                   });
     }
 
-    /// An entry read by a function of its own (a selection turned into a
-    /// switch, a unit converted).
+    /// A selection read into a switch: the member is true when the value
+    /// is `when_true` (Patterns::Selection of two names, say).
+    ParameterTable &&
+      add(const std::string           &name,
+          const std::string           &default_value,
+          const Patterns::PatternBase &pattern,
+          const std::string           &documentation,
+          bool Settings::   *member,
+          const std::string &when_true) &&
+    {
+      return std::move(*this).add(
+        name,
+        default_value,
+        pattern,
+        documentation,
+        [member, name, when_true](ParameterHandler &prm, Settings &s) {
+          s.*member = prm.get(name) == when_true;
+        });
+    }
+
+    /// An entry read by a function of its own (a selection turned into
+    /// an enumeration, a unit converted).
     ParameterTable &&
       add(const std::string                                  &name,
           const std::string                                  &default_value,

@@ -97,6 +97,27 @@ namespace pfem
       create;
   };
 
+  /// The LinearSolverInfo of a solver without entries of its own:
+  /// `make(comm)` makes one.
+  template <typename Make>
+  LinearSolverInfo
+    solver_without_entries(const std::string &name,
+                           const int          order,
+                           const bool         iterative,
+                           const std::string &description,
+                           const Make        &make)
+  {
+    LinearSolverInfo info;
+    info.name        = name;
+    info.order       = order;
+    info.iterative   = iterative;
+    info.description = description;
+    info.create      = [make](const MPI_Comm comm, const std::any &) {
+      return std::unique_ptr<LinearSolver>(make(comm));
+    };
+    return info;
+  }
+
   /// Adds a solver to the registry (the macro calls it); throws
   /// std::logic_error on a duplicate name. Returns true.
   bool

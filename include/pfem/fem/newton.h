@@ -14,48 +14,49 @@
 
 namespace pfem
 {
+  /// What the driver reads of an assembly (the same on every rank).
+  struct NewtonAssembly
+  {
+    /// False when the iterate cannot be evaluated (why says why).
+    bool        ok = false;
+    std::string why;
+    /// Not ok because an element is at det F <= 0 (the driver halves the
+    /// correction that took it there).
+    bool inverted = false;
+    /// |rhs| on the free DoFs.
+    double residual_norm = 0.;
+    /// |the element forces before they cancel| (all ranks): the round-off
+    /// floor of the residual is 1e3 eps of it.
+    double force_scale = 0.;
+    /// State changes of the contributions (the contact active set).
+    unsigned int state_changes = 0;
+  };
+
+  /// What the driver reads of a correction (the same on every rank).
+  struct NewtonCorrection
+  {
+    /// False when the linear solve failed (why says why).
+    bool        ok = false;
+    std::string why;
+    /// |the correction| and |the iterate| (the step's increment) after it.
+    double correction_norm = 0.;
+    double iterate_norm    = 0.;
+  };
+
   /// What the driver asks of the problem. Every call is collective.
   class NewtonProblem
   {
   public:
     virtual ~NewtonProblem() = default;
-    /// Residual and Jacobian at the iterate. False when the iterate
-    /// cannot be evaluated (why says why; inverted(): an element at det
-    /// F <= 0).
-    virtual bool
-      assemble(std::string &why) = 0;
-    /// The last failed assembly was an element at det F <= 0.
-    virtual bool
-      inverted() const
-    {
-      return false;
-    }
-    /// |rhs| on the free DoFs at the last assembly.
-    virtual double
-      residual_norm() const = 0;
-    /// |the element forces before they cancel| at the last assembly (all
-    /// ranks): the round-off floor of the residual is 1e3 eps of it.
-    virtual double
-      force_scale() const = 0;
-    /// State changes of the contributions (the contact active set) at the
-    /// last assembly.
-    virtual unsigned int
-      state_changes() const
-    {
-      return 0;
-    }
-    /// Solve with the Jacobian and apply the correction. False on failure
-    /// (why says why).
-    virtual bool
-      solve_and_correct(std::string &why) = 0;
-    /// |the last correction|, and |the iterate| (the step's increment).
-    virtual double
-      correction_norm() const = 0;
-    virtual double
-      iterate_norm() const = 0;
+    /// Residual and Jacobian at the iterate.
+    virtual NewtonAssembly
+      assemble() = 0;
+    /// Solve with the Jacobian and apply the correction.
+    virtual NewtonCorrection
+      solve_and_correct() = 0;
     /// Take back half of the last correction (its iterate inverted an
-    /// element).
-    virtual void
+    /// element); the correction as it is then.
+    virtual NewtonCorrection
       halve_correction() = 0;
     /// Stop the step at once (a signal); the same on every rank.
     virtual bool
