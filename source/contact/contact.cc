@@ -3,9 +3,12 @@
 // contact_parameters.cc. The formulation is summarised in
 // include/pfem/contact/contact.h.
 #include <pfem/contact/contact.h>
+#include <pfem/core/input.h>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <sstream>
 
 namespace pfem
 {
@@ -186,6 +189,66 @@ namespace pfem
     return r;
   }
 
+  template <int dim>
+  std::string
+    Contact<dim>::check_initial_gaps(
+      const std::vector<ContactElement<dim>> &elements,
+      const std::vector<std::string>         &names) const
+  {
+    // per body pair: the closest element and the force at rest
+    struct Closest
+    {
+      double gap = 0., prior_gap = 0., force = 0.;
+      bool   found = false;
+    };
+    std::map<std::pair<unsigned int, unsigned int>, Closest> pairs;
+    const std::array<Tensor<1, dim>, dim + 1>               at_rest{};
+    for (const auto &e : elements)
+      {
+        if (e.self || !(e.gap0 < (1. - initial_closure_tolerance) * e.prior_gap))
+          continue;
+        Closest &c = pairs[{std::min(e.body_a, e.body_b),
+                            std::max(e.body_a, e.body_b)}];
+        if (!c.found || e.gap0 < c.gap)
+          {
+            c.gap       = e.gap0;
+            c.prior_gap = e.prior_gap;
+          }
+        c.found = true;
+        c.force += e.area * evaluate(e, at_rest, false).pressure;
+      }
+    if (pairs.empty())
+      return "";
+    const auto &[bodies, c] = *pairs.begin();
+    const auto  name        = [&](const unsigned int b) {
+      return "'" + (b < names.size() ? names[b] : std::to_string(b + 1)) +
+             "' (body " + std::to_string(b + 1) + ")";
+    };
+    std::ostringstream why;
+    why << "bodies " << name(bodies.first) << " and " << name(bodies.second);
+    if (c.gap > 0.)
+      why << " are " << c.gap << " m apart at t = 0 where they are closest, "
+          << "closer than their contact's rest distance, the prior gap "
+          << c.prior_gap << " m (" << parameters.prior_gap
+          << " times the finer body's median particle size): the contact "
+             "would push them apart at once with "
+          << c.force << (dim == 2 ? " N/m" : " N")
+          << ". Place them at least " << c.prior_gap
+          << " m apart, or set Contact/Prior gap below "
+          << parameters.prior_gap * c.gap / c.prior_gap;
+    else
+      {
+        why << " overlap at t = 0 (a gap of " << c.gap
+            << " m where they are closest): move them apart, at least the "
+               "prior gap "
+            << c.prior_gap << " m";
+        throw InputError("Contact/Prior gap", why.str());
+      }
+    if (pairs.size() > 1)
+      why << " (and " << pairs.size() - 1 << " other pairs of bodies)";
+    return why.str();
+  }
+
   // ---------------------------------------------------------------------
   // results
 
@@ -204,6 +267,7 @@ namespace pfem
     std::vector<Tensor<1, dim>> traction(n), velocity(n);
     std::vector<std::uint8_t>   status(n, ContactStatus::open);
     ContactFields<dim>          fields(cloud);
+    std::vector<double> power(n, 0.);
     for (unsigned int p = 0; p < n; ++p)
       {
         fields.normal_force[p]     = Tensor<1, dim>();
@@ -219,6 +283,16 @@ namespace pfem
           continue;
         ++summary.active;
         (r.status == ContactStatus::stick ? summary.stick : summary.slip)++;
+        // The element's F_N v_t goes whole to each side (action and
+        // reaction), among its nodes by their gap shares; a share of the
+        // other sign (a projection beyond the facet at the edge of a
+        // contact zone) takes none, the others are scaled to sum to 1.
+        const double element_power =
+          dt > 0. ? e.area * r.pressure * r.slip.norm() / dt : 0.;
+        double side_sum[2] = {0., 0.};
+        for (unsigned int k = 0; k <= dim; ++k)
+          side_sum[e.on_side_b[k]] += std::max(
+            e.on_side_b[k] ? e.share[k] : -e.share[k], 0.);
         for (unsigned int k = 0; k <= dim; ++k)
           {
             const unsigned int p = e.nodes[k];
@@ -233,11 +307,17 @@ namespace pfem
             traction[p] += w * (e.on_side_b[k] ? -r.traction : r.traction);
             velocity[p] += w * (e.on_side_b[k] ? r.slip / dt : -r.slip / dt);
             status[p] = std::max(status[p], r.status);
+            const double power_share =
+              std::max(e.on_side_b[k] ? e.share[k] : -e.share[k], 0.);
+            if (power_share > 0.)
+              power[p] +=
+                power_share / side_sum[e.on_side_b[k]] * element_power;
           }
       }
     for (unsigned int p = 0; p < n; ++p)
       {
-        fields.status[p] = status[p];
+        fields.status[p]     = status[p];
+        fields.slip_power[p] = power[p];
         if (weight[p] > 0.)
           {
             fields.traction[p]         = traction[p] / weight[p];
@@ -289,6 +369,8 @@ namespace pfem
           contact_field(sliding_distance_name, OnInsertion::interpolate)))
       , status(cloud.template declare_field<std::uint8_t>(
           contact_field(status_name, OnInsertion::zero)))
+      , slip_power(cloud.template declare_field<double>(
+          contact_field(slip_power_name, OnInsertion::zero)))
   {
   }
 
@@ -306,6 +388,8 @@ namespace pfem
           ContactFields<dim>::sliding_distance_name))
       , status(cloud.fields.template get<std::uint8_t>(
           ContactFields<dim>::status_name))
+      , slip_power(cloud.fields.template get<double>(
+          ContactFields<dim>::slip_power_name))
   {
   }
 

@@ -173,14 +173,16 @@ namespace pfem
     for (unsigned int p = 0; p < n; ++p)
       {
         // F_N: the particle's assembled normal contact force, when it
-        // presses the particle into its body. At the edge of a contact
-        // zone a gap share of the other sign can pull a particle outwards
-        // (the projection of the opposite node falls beyond the facet,
-        // Eq. 12): that is no load on the surface and wears nothing.
+        // presses the particle into its body (for the tool's mean sliding
+        // speed). At the edge of a contact zone a gap share of the other
+        // sign can pull a particle outwards (the projection of the opposite
+        // node falls beyond the facet, Eq. 12): that is no load.
         const double F_N = (contact.normal_force[p] * cloud.normal[p] <= 0.) ?
                              contact.normal_force[p].norm() :
                              0.;
-        const double v_t = contact.sliding_velocity[p].norm();
+        // F_N v_t of Eq. (27), element by element: both sides of a
+        // contact receive the same (ContactFields::slip_power)
+        const double power = contact.slip_power[p];
         const unsigned int b    = cloud.body[p];
         const unsigned int tool = (*tool_field)[p];
         if (tool > 0)
@@ -188,11 +190,10 @@ namespace pfem
             Tool &t = tools[tool - 1];
             t.normal_force += contact.normal_force[p];
             t.tangential_force += contact.tangential_force[p];
-            speed_weighted[tool - 1] += F_N * v_t;
+            speed_weighted[tool - 1] += power;
             force_sum[tool - 1] += F_N;
           }
-        if (F_N == 0. || v_t == 0. ||
-            cloud.has_flag(p, ParticleFlags::prescribed))
+        if (power == 0. || cloud.has_flag(p, ParticleFlags::prescribed))
           continue;
         const unsigned int q = partner[p];
         const bool         by_tool =
@@ -211,28 +212,26 @@ namespace pfem
             const bool damage =
               ctx.model.materials[cloud.material[p]]->has_damage();
             const double dV =
-              law.volume_loss(F_N,
-                              v_t,
-                              dt,
-                              damage ?
-                                cloud.internal[p][InternalVariable::damage] :
-                                0.,
-                              bodies[b].damage_cap);
+              law.volume_loss_at_power(
+                power,
+                dt,
+                damage ? cloud.internal[p][InternalVariable::damage] : 0.,
+                bodies[b].damage_cap);
             (*excavated_field)[p] += dV;
-            excavation_force_path[b] += F_N * v_t * dt;
+            excavation_force_path[b] += power * dt;
             excavated_step[b] += dV;
             excavated_physical[b] += law.physical_volume_loss(dV);
             if (by_q_tool)
               {
                 tools[by - 1].excavated_volume += dV;
-                tools[by - 1].excavation_force_path += F_N * v_t * dt;
+                tools[by - 1].excavation_force_path += power * dt;
               }
           }
         else if (archard[cloud.material[p]])
           {
             // Eq. (22) with (27)
             const VolumeLossLaw &law = *archard[cloud.material[p]];
-            const double         dV  = law.volume_loss(F_N, v_t, dt);
+            const double         dV  = law.volume_loss_at_power(power, dt);
             (*wear_field)[p] += dV;
             wear_step[b] += dV;
             wear_physical[b] += law.physical_volume_loss(dV);

@@ -86,9 +86,21 @@ namespace pfem
                                const double damage,
                                const double damage_cap) const
   {
+    return volume_loss_at_power(std::abs(normal_force) *
+                                  std::abs(sliding_speed),
+                                dt,
+                                damage,
+                                damage_cap);
+  }
+
+  double
+    VolumeLossLaw::volume_loss_at_power(const double slip_power,
+                                        const double dt,
+                                        const double damage,
+                                        const double damage_cap) const
+  {
     // Eq. (27); Eqs. (28)-(29) for the excavation laws
-    double dV = acceleration_factor * K * std::abs(normal_force) *
-                std::abs(sliding_speed) * dt / S;
+    double dV = acceleration_factor * K * std::abs(slip_power) * dt / S;
     if (damage_coupling)
       dV *= damage_amplification(damage, damage_cap);
     return dV;

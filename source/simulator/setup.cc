@@ -362,15 +362,21 @@ namespace pfem
     MeshTopology<dim> topology = meshing->build(cloud);
     FESpace<dim>      space(comm);
     space.reinit(cloud, topology);
-    const auto      states = particles_to_integration_points(cloud, space);
-    StepResult<dim> initial;
+    const auto        states = particles_to_integration_points(cloud, space);
+    StepResult<dim>   initial;
+    ContactStatistics statistics;
+    const auto        contact_elements =
+      contact_parameters.enabled ? contact.detect(cloud, topology, statistics) :
+                                          std::vector<ContactElement<dim>>();
+    // bodies closer than their contact's rest distance (overlapping ones
+    // are refused); a quasi-static first step finds their equilibrium
+    std::vector<std::string> names;
+    for (const auto &body : bodies)
+      names.push_back(body.name);
+    const std::string closer =
+      contact.check_initial_gaps(contact_elements, names);
     if (!time_parameters.quasi_static)
       {
-        ContactStatistics statistics;
-        const auto        contact_elements =
-          contact_parameters.enabled ?
-                   contact.detect(cloud, topology, statistics) :
-                   std::vector<ContactElement<dim>>();
         StepContext<dim> c = context();
         c.step             = 0;
         c.topology         = &topology;
@@ -403,6 +409,8 @@ namespace pfem
         print_header(topology, space);
         for (auto &module : modules)
           module.second->write_header(c, out);
+        if (!closer.empty() && !time_parameters.quasi_static)
+          out << "warning: " << closer << "\n";
       }
     if (output.write_vtu)
       vtu->write(0.,

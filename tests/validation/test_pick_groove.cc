@@ -20,18 +20,16 @@
 // K_dp / H_dp times the rock's integral of |F_N| |v_t| dt
 // (excavation_force_path_1) to rounding, 1e-9; and K_dp / H_dp times the
 // pick's integral of the same (tool_1_force_path, the other side of the
-// same contact elements) within 15 %: measured -12 % (layer on) and -10 %
-// (layer off). The two sides split each contact element's force between
-// their particles differently (a facet's two nodes share the force by the
-// projection of the opposite node, Eq. 12), so the sums of the particles'
-// |F_N| |v_t| differ by that much on a round tool whose contact zone is two
-// or three elements wide. The tolerance states that discretisation, not a
-// physical effect.
+// same contact elements) to rounding too: measured 2e-10 and 3e-10 (layer
+// on, off), bound 1e-9. Each contact element's F_N v_t goes whole to both
+// of its sides (contact_slip_power). (Until 2026-12-24 each particle's own
+// |F_N| |v_t| was used, a product of sums that the two sides form from
+// different elements: -12 % and -10 % apart, bound 15 %.)
 //
 // (3) The 1/(1 - d) effect, Eq. (28): with the elastic contact layer off
 // (so that the surface particles the pick reaches carry damage), the run
-// with the coupling (Damage cap 0.99) excavates 1.13 times the volume of
-// the run without (cap 0), and its volume is 1.11 times K_dp / H_dp times
+// with the coupling (Damage cap 0.99) excavates 1.117 times the volume of
+// the run without (cap 0), and its volume is 1.105 times K_dp / H_dp times
 // its own force path: the mean 1 / (1 - d) over the load. Bound: 1.05.
 // (Until the contact measured the gap of a node beside a facet as its
 // distance from the surface, doc/theory.md, these were 1.43 and 1.42 with
@@ -132,7 +130,7 @@ TEST(PickGroove, ExcavatedVolumeIsEq23OfTheForceHistory)
       EXPECT_NEAR(V / (K_over_H * last(r.csv, "excavation_force_path_1")),
                   1.,
                   1e-9);
-      EXPECT_NEAR(V / (K_over_H * last(r.csv, "tool_1_force_path")), 1., 0.15)
+      EXPECT_NEAR(V / (K_over_H * last(r.csv, "tool_1_force_path")), 1., 1e-9)
         << "layer " << layer;
     }
 }

@@ -29,12 +29,14 @@
 //
 // (c) The same without shaping and with k = 1 (slider) and 0.5 (plate):
 // surface particles are released when their loss reaches their tributary
-// volume (22 of the slider, 13 of the plate in 0.3 s). The removed volume
+// volume (21 of the slider, 12 of the plate in 0.3 s; 22 and 13 before
+// the wear laws took F_N v_t element by element). The removed volume
 // is the drop of the mesh when they leave (their tributary share is about
 // 40 % of it: the alpha shape trims the elements around the gap they
 // leave). Plate: within 1.2e-5 of 0.03 m^2 (elastic compression where
 // the slider hits it), tolerance 1e-4. The slider loses its lower row
-// within a few steps and bounces on the plate: within 2.1e-3 of 0.005 m^2
+// within a few steps and bounces on the plate: within 1.3e-3 (2.1e-3
+// before F_N v_t element by element) of 0.005 m^2
 // (its elastic volume swings), tolerance 1e-2 (one forgotten particle,
 // with the elements trimmed around it, is 2 %).
 #include <pfem/core/input.h>
@@ -164,6 +166,90 @@ TEST(WearSlider, ReleaseConservesVolume)
   EXPECT_GT(last(r.csv, "removed_mass_2"), 0.);
   EXPECT_LT(volume_error(r.csv, 2, 0.03), 1e-4);
   EXPECT_LT(volume_error(r.csv, 1, 0.005), 1e-2);
+}
+
+// (d) Action and reaction: both bodies worn by Archard, the slider with
+// k/H = 0.01/1e5 and the plate with 0.04/2e5 (twice the slider's rate).
+// Each contact element's F_N v_t goes whole to each of its two sides
+// (ContactFields::slip_power), so the worn volumes are in the ratio of k/H
+// to round-off: plate / slider measured 2 to the CSV's 10 digits
+// (quasi-static) and to 3e-10 (dynamic, dt halved); tolerance 1e-6
+// relative, the CSV's digits with a margin (the issue
+// asked 1 %; before, with each particle's |F_N| |v_t|, 1.1 % apart at
+// dt = 0.005 s and 2.2 % apart in the dynamic run with dt = 0.005 s: the
+// particles at the edge of the zone split an element differently).
+// Convergence of the worn volume: quasi-static, dt halved -4e-7 and the
+// penalty x4 / /4 +2e-6 and -8e-6 (the load and the drive set F_N and
+// v_t); tolerances 1e-4. Dynamic, dt halved: 0.12 % (bound 2 %, the
+// issue's; the worn volume of the run, not its steady rate). Dynamic,
+// penalty x4 and /4: the slider starts at the rest gap
+// of penalty 0.01, so with another penalty it first falls or is pushed
+// off, and the wear of the first 0.1 s differs by -5.6 % and +1.3 %; the
+// steady wear rate from 0.15 s to 0.3 s differs by +0.03 % and -0.19 %
+// (bound 5 %, the issue's).
+namespace
+{
+  auto
+    both_worn(std::map<std::string, std::string> o)
+  {
+    o["Body 2/Material/Wear coefficient"] = "0.04";
+    o["Body 2/Material/Hardness"]         = "2e5";
+    return o;
+  }
+
+  /// The worn volume's rate of body b from t0 to the end.
+  double
+    wear_rate(const Csv &csv, const unsigned int b, const double t0)
+  {
+    const std::size_t time = csv.column("time");
+    const std::size_t wear = csv.column("wear_volume_" + std::to_string(b));
+    for (const auto &row : csv.rows)
+      if (row[time] >= t0 - 1e-9)
+        return (csv.rows.back()[wear] - row[wear]) /
+               (csv.rows.back()[time] - row[time]);
+    return 0.;
+  }
+} // namespace
+
+TEST(WearSlider, BothSidesWearInTheRatioOfKOverH)
+{
+  for (const bool dynamic_run : {false, true})
+    {
+      SCOPED_TRACE(dynamic_run ? "dynamic" : "quasi-static");
+      auto o =
+        both_worn(dynamic_run ? dynamic : std::map<std::string, std::string>());
+      const std::string name   = dynamic_run ? "d_dyn" : "d_qs";
+      const SliderRun   r      = run(name, o);
+      const double      slider = last(r.csv, "wear_volume_1");
+      const double      plate  = last(r.csv, "wear_volume_2");
+      EXPECT_GT(slider, 1e-5);
+      EXPECT_NEAR(plate / slider, 2., 2e-6);
+
+      auto half              = o;
+      half["Time/Time step"] = "0.005";
+      const SliderRun h      = run(name + "_half", half);
+      EXPECT_NEAR(last(h.csv, "wear_volume_2") / last(h.csv, "wear_volume_1"),
+                  2.,
+                  2e-6);
+      EXPECT_NEAR(last(h.csv, "wear_volume_1") / slider,
+                  1.,
+                  dynamic_run ? 2e-2 : 1e-4);
+
+      const double penalty = dynamic_run ? 0.01 : 1.;
+      for (const double factor : {4., 0.25})
+        {
+          auto stiff                      = o;
+          stiff["Contact/Penalty factor"] = std::to_string(penalty * factor);
+          const SliderRun k =
+            run(name + "_penalty_" + std::to_string(factor), stiff);
+          if (dynamic_run)
+            EXPECT_NEAR(wear_rate(k.csv, 1, 0.15) / wear_rate(r.csv, 1, 0.15),
+                        1.,
+                        5e-2);
+          else
+            EXPECT_NEAR(last(k.csv, "wear_volume_1") / slider, 1., 1e-4);
+        }
+    }
 }
 
 // Tools by Gmsh physical group: the slider read from a mesh of two

@@ -68,6 +68,13 @@ namespace pfem
     std::vector<double> &sliding_distance;
     /// ContactStatus of the last step: 0 open, 1 stick, 2 slip.
     std::vector<std::uint8_t> &status;
+    /// Normal contact force times sliding speed, taken element by element
+    /// (each contact element's a p |slip| / dt, shared among the nodes of
+    /// each side by their gap shares of that side's sign), W (W/m in 2D):
+    /// the F_N v_t of the wear and excavation laws (Eq. 27). Each side of
+    /// an element receives all of its power, so that the worn volumes of
+    /// two bodies in contact are in the ratio of their k / H.
+    std::vector<double> &slip_power;
 
     // the field names (VTU arrays, checkpoint datasets)
     static constexpr const char *normal_force_name = "contact_normal_force";
@@ -77,6 +84,7 @@ namespace pfem
     static constexpr const char *traction_name         = "contact_traction";
     static constexpr const char *sliding_distance_name = "sliding_distance";
     static constexpr const char *status_name           = "contact_status";
+    static constexpr const char *slip_power_name = "contact_slip_power";
   };
 
   /// Read-only view of the ContactFields of a cloud (throws
@@ -90,6 +98,7 @@ namespace pfem
       &sliding_velocity, &traction;
     const std::vector<double>       &sliding_distance;
     const std::vector<std::uint8_t> &status;
+    const std::vector<double>       &slip_power;
   };
 
   /// The view of a cloud's contact fields (deduces dim).
@@ -249,6 +258,23 @@ namespace pfem
                const std::array<Tensor<1, dim>, dim + 1> &du,
                const bool                                 with_tangent,
                const double                               dt = 0.);
+
+    /// At t = 0, the contact elements of the first mesh: when two bodies
+    /// are closer than their prior gap g^ (the contact's rest distance) by
+    /// more than initial_closure_tolerance of it, the warning of a dynamic
+    /// run (the contact pushes them apart at once): both bodies, their
+    /// distance, the force and the two fixes; else "". Bodies that
+    /// overlap (a negative gap) throw InputError (entry Contact/Prior
+    /// gap). `names`: the bodies' names.
+    std::string
+      check_initial_gaps(const std::vector<ContactElement<dim>> &elements,
+                         const std::vector<std::string>         &names) const;
+
+    /// How much closer than g^ two bodies may start (the slider of
+    /// prm/slider_wear_2d.prm starts at the closure of its load, 1e-5 g^;
+    /// at 1e-3 g^ the contact pushes with 1e-3 K, above the strength of
+    /// any rock).
+    static constexpr double initial_closure_tolerance = 1e-3;
 
     /// After a converged step (du per particle, replicated): the contact
     /// forces, sliding velocity, status and stick memory of every particle,

@@ -3,8 +3,9 @@
 //
 //   dV = f K |F_N| |v_t| dt / S,
 //
-// with F_N the normal contact force on a surface particle, v_t its sliding
-// velocity relative to the surface it touches, K a dimensionless
+// with F_N v_t the contact's slip power on a surface particle (each contact
+// element's normal force times its slip speed, shared by the particles of
+// each side: ContactFields::slip_power), K a dimensionless
 // coefficient, S a strength (Pa) and f the acceleration factor (1: the
 // physical rate). They differ in what K and S are:
 //   Archard abrasive wear, Eq. (22):  K = k_abr, S = H    (the worn body's)
@@ -62,6 +63,14 @@ namespace pfem
                   const double dt,
                   const double damage     = 0.,
                   const double damage_cap = 0.99) const;
+
+    /// Eq. (27) with F_N v_t given as one number, the contact's slip
+    /// power on the particle (ContactFields::slip_power, W; W/m in 2D).
+    double
+      volume_loss_at_power(const double slip_power,
+                           const double dt,
+                           const double damage     = 0.,
+                           const double damage_cap = 0.99) const;
 
     /// The loss the same contact causes at the physical rate (factor 1).
     double
