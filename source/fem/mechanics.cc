@@ -51,7 +51,32 @@ namespace pfem
   StepResult<dim>
     MechanicsSolver<dim>::solve_step(const StepInput<dim> &input) const
   {
-    return do_solve(input, false);
+    StepResult<dim> r = do_solve(input, false);
+    // A damage law's consistent tangent is indefinite where it softens,
+    // and its Newton corrections can invert elements far from the
+    // softening zone: before the loop cuts dt, the same dt again with
+    // the secant tangent (1 - d) C, symmetric positive definite
+    // (prm/pick_groove_2d.prm: 37 cuts in 118 steps with the consistent
+    // tangent alone; with this fallback 84 steps, 9 of them retried, 5
+    // saved by the secant and 4 cut; the secant alone: 5 cuts in 86).
+    const bool consistent_damage =
+      std::any_of(materials.begin(), materials.end(), [](const auto &m) {
+        return m->has_damage() && m->properties().consistent_tangent;
+      });
+    if (r.converged || r.abandoned || r.cut_cannot_help || !consistent_damage ||
+        input.cuts > 0)
+      return r;
+    StepResult<dim> secant = do_solve(input, false, true);
+    secant.timings.build += r.timings.build;
+    secant.timings.solve += r.timings.solve;
+    secant.newton_log.insert(secant.newton_log.begin(),
+                             r.newton_log.begin(),
+                             r.newton_log.end());
+    secant.newton_log.push_back(
+      ": " + r.failure +
+      "; retried at the same dt with the secant damage tangent (" +
+      (secant.converged ? "converged" : "failed too") + ")");
+    return secant;
   }
 
   template <int dim>
@@ -457,7 +482,8 @@ namespace pfem
             }
           AssertThrow(best < run.materials.size(),
                       ExcMessage("particle material index out of range"));
-          cell_material[c] = best;
+          cell_material[c]                = best;
+          old_with_size[c].secant_tangent = kind.secant_tangent;
           // crack band of the element's reference volume: the current one
           // grows as a crack opens (less dissipation, measured)
           if (owned[c])
@@ -838,12 +864,14 @@ namespace pfem
   template <int dim>
   StepResult<dim>
     MechanicsSolver<dim>::do_solve(const StepInput<dim> &input,
-                                   const bool            initial) const
+                                   const bool            initial,
+                                   const bool            secant) const
   {
     linear_solver->new_step();
     StepKind kind;
-    kind.initial      = initial;
-    kind.quasi_static = time_parameters.quasi_static && !initial;
+    kind.initial        = initial;
+    kind.secant_tangent = secant;
+    kind.quasi_static   = time_parameters.quasi_static && !initial;
     kind.newmark =
       Newmark{time_parameters.beta, time_parameters.gamma, input.dt};
     kind.bossak_alpha = time_parameters.bossak_alpha;

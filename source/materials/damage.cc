@@ -117,7 +117,8 @@ namespace pfem
     const SymmetricTensor<4, dim> C =
       lambda * outer_product(I, I) + 2. * mu * identity_tensor<dim>();
     SymmetricTensor<4, dim> D = (1. - d_s) * C;
-    if (this->props.consistent_tangent && d_prime > 0.)
+    if (this->props.consistent_tangent && !old_state.secant_tangent &&
+        d_prime > 0.)
       D -= d_prime * outer_product(S_bar, d_eps);
 
     const SymmetricTensor<2, dim> S = (1. - d_s) * S_bar;

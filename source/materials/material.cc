@@ -158,7 +158,9 @@ namespace pfem
          "convergence, non-symmetric for 'tension only' and Drucker-Prager, "
          "indefinite in softening: use the direct solver); 'secant': (1 - d) C "
          "only (symmetric positive definite, linear convergence while damage "
-         "grows).",
+         "grows). With 'consistent', a step whose Newton fails is solved "
+         "again at the same time step with 'secant' before the time step is "
+         "cut (once per step; the run's log says so).",
          nullptr},
         {"Residual stiffness",
          "1e-6",

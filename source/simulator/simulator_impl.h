@@ -198,6 +198,7 @@ namespace pfem
       input.time                  = stepper.time();
       input.dt                    = step.dt;
       input.active_set_iterations = contact_parameters.active_set_iterations;
+      input.cuts                  = step.cuts;
       call([&](StepModule<dim> &module, StepContext<dim> &c) {
         module.add_contributions(c, input.contributions);
       });

@@ -41,7 +41,9 @@ TEST(WearLaws, ConstantContactIsLinearInTimeAndIndependentOfDt)
         }
       EXPECT_NEAR(V / exact, 1., 1e3 * closed_form) << n << " steps";
       if (n % 2 == 0)
-        EXPECT_NEAR(V_half / exact, 0.5, 1e3 * closed_form);
+        {
+          EXPECT_NEAR(V_half / exact, 0.5, 1e3 * closed_form);
+        }
     }
   // the signs of F_N and v_t do not matter (|F_N| |v_t|)
   EXPECT_DOUBLE_EQ(law->volume_loss(-F, -v, T), law->volume_loss(F, v, T));

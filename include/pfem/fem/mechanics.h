@@ -72,8 +72,12 @@ namespace pfem
     }
 
   private:
+    /// A step (or the initial state) solved once; `secant`: the damage
+    /// laws' secant tangent.
     StepResult<dim>
-      do_solve(const StepInput<dim> &input, const bool initial) const;
+      do_solve(const StepInput<dim> &input,
+               const bool            initial,
+               const bool            secant = false) const;
 
     MPI_Comm                                           comm;
     const std::vector<std::unique_ptr<Material<dim>>> &materials;

@@ -112,6 +112,11 @@ namespace pfem
     /// keeps its damage of t (no growth). Set by the mechanics before each
     /// evaluation; not stored on particles.
     bool freeze_damage = false;
+    /// The solve asks the damage laws for their secant tangent (1 - d) C
+    /// whatever their Damage tangent says: the solver's fallback when a
+    /// step failed with the consistent tangent. Set by the mechanics before
+    /// each evaluation; not stored on particles.
+    bool secant_tangent = false;
     /// grad_{x_t}(Delta u) of the step (f = I + it), when the mechanics has
     /// set it before the evaluation (has_step_gradient; not stored on
     /// particles). The incremental law forms the step's strain

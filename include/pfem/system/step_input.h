@@ -37,5 +37,10 @@ namespace pfem
     /// active set) may still change before a step is accepted on its
     /// residual alone (Contact/Active set iterations).
     unsigned int active_set_iterations = 8;
+    /// How many times this step was cut already (0: its first try). The
+    /// solver falls back to the damage laws' secant tangent on a first try
+    /// only, so that a step that fails with both costs one more solve, not
+    /// one more at every cut.
+    unsigned int cuts = 0;
   };
 } // namespace pfem

@@ -50,5 +50,10 @@ namespace pfem
     Newmark newmark{0.25, 0.5, 1.};
     /// Bossak's alpha.
     double bossak_alpha = 0.;
+    /// The damage laws use their secant tangent (1 - d) C in this solve:
+    /// the retry of a step whose Newton failed with the consistent one
+    /// (indefinite in softening, its corrections can overshoot far from
+    /// the softening zone).
+    bool secant_tangent = false;
   };
 } // namespace pfem
