@@ -202,13 +202,14 @@ namespace pfem
       bool   found = false;
     };
     std::map<std::pair<unsigned int, unsigned int>, Closest> pairs;
-    const std::array<Tensor<1, dim>, dim + 1>               at_rest{};
+    const std::array<Tensor<1, dim>, dim + 1>                at_rest{};
     for (const auto &e : elements)
       {
-        if (e.self || !(e.gap0 < (1. - initial_closure_tolerance) * e.prior_gap))
+        if (e.self ||
+            !(e.gap0 < (1. - initial_closure_tolerance) * e.prior_gap))
           continue;
-        Closest &c = pairs[{std::min(e.body_a, e.body_b),
-                            std::max(e.body_a, e.body_b)}];
+        Closest &c =
+          pairs[{std::min(e.body_a, e.body_b), std::max(e.body_a, e.body_b)}];
         if (!c.found || e.gap0 < c.gap)
           {
             c.gap       = e.gap0;
@@ -220,7 +221,7 @@ namespace pfem
     if (pairs.empty())
       return "";
     const auto &[bodies, c] = *pairs.begin();
-    const auto  name        = [&](const unsigned int b) {
+    const auto name         = [&](const unsigned int b) {
       return "'" + (b < names.size() ? names[b] : std::to_string(b + 1)) +
              "' (body " + std::to_string(b + 1) + ")";
     };
@@ -232,9 +233,8 @@ namespace pfem
           << c.prior_gap << " m (" << parameters.prior_gap
           << " times the finer body's median particle size): the contact "
              "would push them apart at once with "
-          << c.force << (dim == 2 ? " N/m" : " N")
-          << ". Place them at least " << c.prior_gap
-          << " m apart, or set Contact/Prior gap below "
+          << c.force << (dim == 2 ? " N/m" : " N") << ". Place them at least "
+          << c.prior_gap << " m apart, or set Contact/Prior gap below "
           << parameters.prior_gap * c.gap / c.prior_gap;
     else
       {
@@ -267,7 +267,7 @@ namespace pfem
     std::vector<Tensor<1, dim>> traction(n), velocity(n);
     std::vector<std::uint8_t>   status(n, ContactStatus::open);
     ContactFields<dim>          fields(cloud);
-    std::vector<double> power(n, 0.);
+    std::vector<double>         power(n, 0.);
     for (unsigned int p = 0; p < n; ++p)
       {
         fields.normal_force[p]     = Tensor<1, dim>();
@@ -291,8 +291,8 @@ namespace pfem
           dt > 0. ? e.area * r.pressure * r.slip.norm() / dt : 0.;
         double side_sum[2] = {0., 0.};
         for (unsigned int k = 0; k <= dim; ++k)
-          side_sum[e.on_side_b[k]] += std::max(
-            e.on_side_b[k] ? e.share[k] : -e.share[k], 0.);
+          side_sum[e.on_side_b[k]] +=
+            std::max(e.on_side_b[k] ? e.share[k] : -e.share[k], 0.);
         for (unsigned int k = 0; k <= dim; ++k)
           {
             const unsigned int p = e.nodes[k];

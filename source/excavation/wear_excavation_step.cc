@@ -182,9 +182,9 @@ namespace pfem
                              0.;
         // F_N v_t of Eq. (27), element by element: both sides of a
         // contact receive the same (ContactFields::slip_power)
-        const double power = contact.slip_power[p];
-        const unsigned int b    = cloud.body[p];
-        const unsigned int tool = (*tool_field)[p];
+        const double       power = contact.slip_power[p];
+        const unsigned int b     = cloud.body[p];
+        const unsigned int tool  = (*tool_field)[p];
         if (tool > 0)
           {
             Tool &t = tools[tool - 1];
@@ -211,12 +211,11 @@ namespace pfem
                 *bodies[q].law;
             const bool damage =
               ctx.model.materials[cloud.material[p]]->has_damage();
-            const double dV =
-              law.volume_loss_at_power(
-                power,
-                dt,
-                damage ? cloud.internal[p][InternalVariable::damage] : 0.,
-                bodies[b].damage_cap);
+            const double dV = law.volume_loss_at_power(
+              power,
+              dt,
+              damage ? cloud.internal[p][InternalVariable::damage] : 0.,
+              bodies[b].damage_cap);
             (*excavated_field)[p] += dV;
             excavation_force_path[b] += power * dt;
             excavated_step[b] += dV;

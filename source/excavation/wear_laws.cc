@@ -86,11 +86,8 @@ namespace pfem
                                const double damage,
                                const double damage_cap) const
   {
-    return volume_loss_at_power(std::abs(normal_force) *
-                                  std::abs(sliding_speed),
-                                dt,
-                                damage,
-                                damage_cap);
+    return volume_loss_at_power(
+      std::abs(normal_force) * std::abs(sliding_speed), dt, damage, damage_cap);
   }
 
   double

@@ -84,7 +84,7 @@ namespace pfem
     static constexpr const char *traction_name         = "contact_traction";
     static constexpr const char *sliding_distance_name = "sliding_distance";
     static constexpr const char *status_name           = "contact_status";
-    static constexpr const char *slip_power_name = "contact_slip_power";
+    static constexpr const char *slip_power_name       = "contact_slip_power";
   };
 
   /// Read-only view of the ContactFields of a cloud (throws
