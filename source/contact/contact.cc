@@ -220,7 +220,15 @@ namespace pfem
       }
     if (pairs.empty())
       return "";
-    const auto &[bodies, c] = *pairs.begin();
+    // an overlapping pair first (refused), else the first pair
+    auto closest = pairs.begin();
+    for (auto it = pairs.begin(); it != pairs.end(); ++it)
+      if (it->second.gap <= 0.)
+        {
+          closest = it;
+          break;
+        }
+    const auto &[bodies, c] = *closest;
     const auto name         = [&](const unsigned int b) {
       return "'" + (b < names.size() ? names[b] : std::to_string(b + 1)) +
              "' (body " + std::to_string(b + 1) + ")";
