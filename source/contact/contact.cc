@@ -297,10 +297,14 @@ namespace pfem
         // contact zone) takes none, the others are scaled to sum to 1.
         const double element_power =
           dt > 0. ? e.area * r.pressure * r.slip.norm() / dt : 0.;
-        double side_sum[2] = {0., 0.};
+        std::array<double, dim + 1> power_share;
+        double                      side_sum[2] = {0., 0.};
         for (unsigned int k = 0; k <= dim; ++k)
-          side_sum[e.on_side_b[k]] +=
-            std::max(e.on_side_b[k] ? e.share[k] : -e.share[k], 0.);
+          {
+            power_share[k] =
+              std::max(e.on_side_b[k] ? e.share[k] : -e.share[k], 0.);
+            side_sum[e.on_side_b[k]] += power_share[k];
+          }
         for (unsigned int k = 0; k <= dim; ++k)
           {
             const unsigned int p = e.nodes[k];
@@ -315,11 +319,9 @@ namespace pfem
             traction[p] += w * (e.on_side_b[k] ? -r.traction : r.traction);
             velocity[p] += w * (e.on_side_b[k] ? r.slip / dt : -r.slip / dt);
             status[p] = std::max(status[p], r.status);
-            const double power_share =
-              std::max(e.on_side_b[k] ? e.share[k] : -e.share[k], 0.);
-            if (power_share > 0.)
+            if (power_share[k] > 0.)
               power[p] +=
-                power_share / side_sum[e.on_side_b[k]] * element_power;
+                power_share[k] / side_sum[e.on_side_b[k]] * element_power;
           }
       }
     for (unsigned int p = 0; p < n; ++p)
