@@ -38,11 +38,16 @@ if(CCACHE_PROGRAM)
   message(STATUS "Using ccache: ${CCACHE_PROGRAM}")
 endif()
 
-find_package(GTest REQUIRED)
-find_program(NUMDIFF_EXECUTABLE numdiff)
-if(NOT NUMDIFF_EXECUTABLE)
-  message(FATAL_ERROR "\nnumdiff is required by the test harness "
-    "(apt-get install numdiff).\n")
+# The tests (tests/, the tutorials' ctest entries) need GoogleTest and
+# numdiff; a cluster build of the binary alone does not (doc/building.md).
+option(PFEM_BUILD_TESTS "Build the tests (needs GoogleTest and numdiff)" ON)
+if(PFEM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  find_program(NUMDIFF_EXECUTABLE numdiff)
+  if(NOT NUMDIFF_EXECUTABLE)
+    message(FATAL_ERROR "\nnumdiff is required by the test harness "
+      "(apt-get install numdiff, or configure with -DPFEM_BUILD_TESTS=OFF).\n")
+  endif()
 endif()
 
 # ---- the library: one shared library per room of source/ ----
@@ -142,8 +147,11 @@ if(TARGET pfem_simulator)
   target_precompile_headers(pfem REUSE_FROM pfem_core)
 endif()
 
-enable_testing()
-add_subdirectory(tests)
+# the tutorials are built either way (their ctest entries need no tool)
+if(PFEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
 add_subdirectory(examples)
 if(TARGET pfem)
   add_subdirectory(bench)

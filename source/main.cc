@@ -1,4 +1,4 @@
-// pfem: ./pfem input.prm [--resume] [--set "Path/Entry=value"]...
+// pfem: ./pfem input.prm [--resume | --check] [--set "Path/Entry=value"]...
 //
 // Reads Dimension (and the lengths of the lists of bodies and boundary
 // conditions) in a first pass, declares every entry, parses the file
@@ -31,7 +31,7 @@
 namespace
 {
   const char *usage =
-    "usage: pfem [options] input.prm [--resume] [--set "
+    "usage: pfem [options] input.prm [--resume | --check] [--set "
     "\"Path/Entry=value\"]...\n"
     "\n"
     "Particle finite element method for tunnelling: elastic bodies whose\n"
@@ -47,6 +47,11 @@ namespace
     "  --print-parameters [N B C] every input entry with its documentation\n"
     "                             and default, for dimension N (2) with B\n"
     "                             bodies (1) and C boundary conditions (1)\n"
+    "  --check                    set the model up and check it without\n"
+    "                             running a step: the set-up errors and\n"
+    "                             warnings, and the numbers they come from\n"
+    "                             (spacings, rest distances, crack band,\n"
+    "                             wave speed, suggested time step)\n"
     "  --set \"Path/Entry=value\"  set an entry over the file's value\n"
     "                             (repeatable; e.g. --set \"Time/End "
     "time=0.4\"\n"
@@ -104,6 +109,21 @@ namespace
     // requeue the run with --resume)
     return summary.interrupted ? 3 : 0;
   }
+  /// --check: the model set up and checked, no step run, no file written.
+  template <int dim>
+  int
+    check(const MPI_Comm            comm,
+          dealii::ParameterHandler &prm,
+          const pfem::InputLayout  &layout,
+          const std::string        &filename)
+  {
+    const std::string directory =
+      std::filesystem::absolute(filename).parent_path().string();
+    pfem::Simulator<dim> simulator(comm, prm, layout, directory, std::cout);
+    simulator.check();
+    return 0;
+  }
+
   /// --help: the usage and the registered step modules.
   int
     print_help(const bool root)
@@ -280,6 +300,73 @@ namespace
              ": " + message.substr(reason + 3) + "\n";
     return "pfem: error in " + filename + ": " + message + "\n";
   }
+  /// What the command line asks for after the first-argument options.
+  struct Arguments
+  {
+    bool                             resume = false;
+    bool                             check  = false;
+    std::vector<pfem::InputOverride> overrides;
+    std::string                      filename;
+  };
+
+  /// --resume, --check and --set anywhere, one input file. Returns -1 when
+  /// the run goes on, else the exit status (the message printed).
+  int
+    parse_arguments(std::vector<std::string> args,
+                    const bool               root,
+                    Arguments               &arguments)
+  {
+    for (auto a = args.begin(); a != args.end();)
+      if (*a == "--resume" || *a == "--check")
+        {
+          (*a == "--resume" ? arguments.resume : arguments.check) = true;
+          a = args.erase(a);
+        }
+      else if (*a == "--set" || a->rfind("--set=", 0) == 0)
+        {
+          std::string text = a->substr(std::min<std::size_t>(a->size(), 6));
+          if (*a == "--set")
+            {
+              a = args.erase(a);
+              if (a == args.end())
+                {
+                  if (root)
+                    std::cerr << "pfem: --set needs an argument "
+                                 "\"Subsection/Entry=value\"\n";
+                  return 2;
+                }
+              text = *a;
+            }
+          a = args.erase(a);
+          try
+            {
+              arguments.overrides.push_back(pfem::parse_override(text));
+            }
+          catch (const pfem::OverrideError &e)
+            {
+              if (root)
+                std::cerr << "pfem: error in " << e.what() << "\n";
+              return 2;
+            }
+        }
+      else
+        ++a;
+    if (args.empty() || args[0][0] == '-' || args.size() > 1)
+      {
+        if (root)
+          std::cerr << "pfem: unknown option or extra argument\n" << usage;
+        return 2;
+      }
+    if (arguments.resume && arguments.check)
+      {
+        if (root)
+          std::cerr << "pfem: --check runs no step; it does not take "
+                       "--resume\n";
+        return 2;
+      }
+    arguments.filename = args[0];
+    return -1;
+  }
 } // namespace
 
 int
@@ -307,51 +394,12 @@ int
         std::cout << pfem::version_line() << "\n" << pfem::library_versions();
       return 0;
     }
-  bool                             resume = false;
-  std::vector<pfem::InputOverride> overrides;
-  for (auto a = args.begin(); a != args.end();)
-    if (*a == "--resume")
-      {
-        resume = true;
-        a      = args.erase(a);
-      }
-    else if (*a == "--set" || a->rfind("--set=", 0) == 0)
-      {
-        std::string text = a->substr(std::min<std::size_t>(a->size(), 6));
-        if (*a == "--set")
-          {
-            a = args.erase(a);
-            if (a == args.end())
-              {
-                if (root)
-                  std::cerr << "pfem: --set needs an argument "
-                               "\"Subsection/Entry=value\"\n";
-                return 2;
-              }
-            text = *a;
-          }
-        a = args.erase(a);
-        try
-          {
-            overrides.push_back(pfem::parse_override(text));
-          }
-        catch (const pfem::OverrideError &e)
-          {
-            if (root)
-              std::cerr << "pfem: error in " << e.what() << "\n";
-            return 2;
-          }
-      }
-    else
-      ++a;
-  if (args.empty() || args[0][0] == '-' || args.size() > 1)
-    {
-      if (root)
-        std::cerr << "pfem: unknown option or extra argument\n" << usage;
-      return 2;
-    }
-
-  const std::string filename = args[0];
+  Arguments arguments;
+  if (const int status = parse_arguments(args, root, arguments); status >= 0)
+    return status;
+  const bool         resume    = arguments.resume;
+  const auto        &overrides = arguments.overrides;
+  const std::string &filename  = arguments.filename;
   // Read the file and what it includes: a directory, a binary file, JSON,
   // an include cycle stop here with the file and line.
   std::unique_ptr<pfem::InputFile> input;
@@ -417,6 +465,9 @@ int
 
   try
     {
+      if (arguments.check)
+        return layout.dimension == 2 ? check<2>(comm, prm, layout, filename) :
+                                       check<3>(comm, prm, layout, filename);
       return layout.dimension == 2 ?
                run<2>(comm, prm, layout, filename, resume) :
                run<3>(comm, prm, layout, filename, resume);

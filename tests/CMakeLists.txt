@@ -59,6 +59,18 @@ if(PFEM_DEBIAN_PYTHON3)
   endforeach()
 endif()
 
+# A build without the tests (doc/building.md) configures where no
+# GoogleTest and no numdiff can be found: the configure step of such a tree
+# with find_package(GTest) disabled and no numdiff must succeed.
+add_test(NAME scripts/configure_without_tests
+  COMMAND ${CMAKE_COMMAND} -S ${CMAKE_SOURCE_DIR}
+    -B ${CMAKE_CURRENT_BINARY_DIR}/configure-without-tests
+    -DPFEM_BUILD_TESTS=OFF -DCMAKE_DISABLE_FIND_PACKAGE_GTest=ON
+    -DNUMDIFF_EXECUTABLE=NUMDIFF_EXECUTABLE-NOTFOUND
+    -DCCACHE_PROGRAM=CCACHE_PROGRAM-NOTFOUND)
+set_tests_properties(scripts/configure_without_tests PROPERTIES
+  LABELS scripts TIMEOUT 120)
+
 # The copy of a run's complete input that the run writes beside its results
 # (<base>.input.prm) runs it again: the same fingerprint and report
 # (tests/run_input_copy_test.cmake). Two bodies from relative .msh files,

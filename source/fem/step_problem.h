@@ -385,29 +385,14 @@ namespace pfem
     {
       for (const auto &material : run.materials)
         elasticity.push_back(material->elasticity_tensor());
-      // The law of each cell: the material most of its particles carry (a
-      // body can hold two, by region); a tie takes the lower index, the
-      // body's main Material.
-      constexpr unsigned int n_nodes    = dim + 1;
-      const auto            &old_states = *input.old_states;
+      // The law of each cell (cell_material, particle_cloud.h).
+      const auto &old_states = *input.old_states;
       cell_material.resize(n_cells);
       old_with_size = old_states;
       for (unsigned int c = 0; c < n_cells; ++c)
         {
-          std::array<unsigned int, n_nodes> ids;
-          for (unsigned int k = 0; k < n_nodes; ++k)
-            ids[k] = cloud.material[space.cell_particles[c][k]];
-          std::sort(ids.begin(), ids.end());
-          unsigned int best = ids[0], best_count = 0;
-          for (unsigned int k = 0; k < n_nodes;)
-            {
-              unsigned int n = 1;
-              while (k + n < n_nodes && ids[k + n] == ids[k])
-                ++n;
-              if (n > best_count)
-                best = ids[k], best_count = n;
-              k += n;
-            }
+          const unsigned int best =
+            pfem::cell_material(cloud, space.cell_particles[c]);
           AssertThrow(best < run.materials.size(),
                       ExcMessage("particle material index out of range"));
           cell_material[c]                = best;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <ostream>
+#include <sstream>
 
 namespace pfem
 {
@@ -71,6 +72,22 @@ namespace pfem
             if (cloud.initial_position[p].distance_square(x) <
                 cloud.initial_position[best].distance_square(x))
               best = p;
+          // a point off the bodies would follow whichever particle is
+          // nearest, silently
+          const double distance = cloud.initial_position[best].distance(x);
+          if (distance > 2. * cloud.alpha_size[best])
+            {
+              std::ostringstream why;
+              why << "point " << ids.size() + 1 << " "
+                  << format_vector<dim>(Tensor<1, dim>(x)) << " is " << distance
+                  << " m from the nearest particle, at "
+                  << format_vector<dim>(
+                       Tensor<1, dim>(cloud.initial_position[best]))
+                  << ", more than two of its spacings (2 h = "
+                  << 2. * cloud.alpha_size[best]
+                  << " m): place the point on a body";
+              throw InputError("Monitor/Points", why.str());
+            }
           ids.push_back(cloud.id[best]);
         }
       peak_velocity.assign(ids.size(), 0.);

@@ -357,10 +357,27 @@ namespace pfem
 
   template <int dim>
   void
+    Simulator<dim>::Impl::make_meshing()
+  {
+    bool track_damage = false;
+    for (const auto &law : materials)
+      track_damage = track_damage || law->has_damage();
+    meshing = create_meshing_strategy<dim>(model.remesh,
+                                           meshing_settings.mesher,
+                                           meshing_settings.refinement,
+                                           meshing_settings.transfer,
+                                           track_damage,
+                                           initial_cells,
+                                           initial_topology);
+  }
+
+  template <int dim>
+  void
     Simulator<dim>::Impl::start_at_zero()
   {
     MeshTopology<dim> topology = meshing->build(cloud);
-    FESpace<dim>      space(comm);
+    check_crack_band(topology);
+    FESpace<dim> space(comm);
     space.reinit(cloud, topology);
     const auto        states = particles_to_integration_points(cloud, space);
     StepResult<dim>   initial;
@@ -411,6 +428,8 @@ namespace pfem
           module.second->write_header(c, out);
         if (!closer.empty() && !time_parameters.quasi_static)
           out << "warning: " << closer << "\n";
+        for (const auto &line : model_warnings())
+          out << "warning: " << line << "\n";
       }
     if (output.write_vtu)
       vtu->write(0.,
@@ -559,6 +578,7 @@ namespace pfem
 
     check_bodies_apart(cloud, m.bodies, m.initial_cells);
     check_condition_regions(cloud, m.conditions, m.initial_topology);
+    m.setup_warnings = m.check_model_at_setup();
 
     // Quasi-static: a body that nothing holds makes the system singular
     // (Newton would fail and the step be cut to the minimum time step). A
@@ -620,6 +640,7 @@ namespace pfem
                                    std::ostream &);                         \
   template void Simulator<d>::setup();                                      \
   template void Simulator<d>::Impl::start_at_zero();                        \
+  template void Simulator<d>::Impl::make_meshing();                         \
   template void Simulator<d>::Impl::resume_from_checkpoint();               \
   template void Simulator<d>::Impl::setup_contact();                        \
   template void Simulator<d>::Impl::print_header(const MeshTopology<d> &,   \

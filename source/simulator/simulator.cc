@@ -99,19 +99,10 @@ namespace pfem
         m.snapshot_cloud = std::make_unique<ParticleCloud<dim>>();
         m.solver->set_stop_check([&m]() { return m.stop_requested() != 0; });
       }
-    m.vtu             = std::make_unique<VtuWriter<dim>>(m.comm,
+    m.vtu = std::make_unique<VtuWriter<dim>>(m.comm,
                                              m.output.directory,
                                              m.output.base_name);
-    bool track_damage = false;
-    for (const auto &law : m.materials)
-      track_damage = track_damage || law->has_damage();
-    m.meshing = create_meshing_strategy<dim>(m.model.remesh,
-                                             m.meshing_settings.mesher,
-                                             m.meshing_settings.refinement,
-                                             m.meshing_settings.transfer,
-                                             track_damage,
-                                             m.initial_cells,
-                                             m.initial_topology);
+    m.make_meshing();
 
     // the modules see the particles as made (they declare their fields
     // before a checkpoint is read into them)

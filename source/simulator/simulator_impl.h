@@ -281,6 +281,35 @@ namespace pfem
     /// The step modules the input enables, in their order.
     void
       create_modules(ParameterHandler &prm);
+    /// The run's meshing strategy (start_run, check).
+    void
+      make_meshing();
+
+    // ---- the set-up checks (model_checks.cc) ----
+    /// At the end of setup(): the warnings (setup_warnings) of a Young's
+    /// modulus below any solid's (a unit slip, or a gel) and of loads (own
+    /// weight, pressure, traction) of more than half the modulus.
+    std::vector<std::string>
+                             check_model_at_setup() const;
+    std::vector<std::string> setup_warnings;
+    /// On the first mesh (start_at_zero, check): an element at or above a
+    /// damage law's crack-band limit 2 E G_f / f_t^2 throws InputError
+    /// (entry Fracture energy) with the spacing and the G_f to use.
+    void
+      check_crack_band(const MeshTopology<dim> &topology) const;
+    /// After setup_contact: setup_warnings and a prescribed motion that
+    /// moves a body by more than another body's particle spacing within
+    /// one time step (the lines a run prints as "warning:").
+    std::vector<std::string>
+      model_warnings() const;
+    /// The body other than `body` with the finest median spacing: (h, b).
+    std::pair<double, unsigned int>
+      finest_other_body(const unsigned int body) const;
+    /// --check: the numbers the checks are derived from, one line each.
+    void
+      write_derived_numbers(
+        std::ostream                           &os,
+        const std::vector<ContactElement<dim>> &contact_elements) const;
   };
 
 } // namespace pfem

@@ -10,6 +10,7 @@
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -184,4 +185,28 @@ namespace pfem
     std::uint64_t next_id = 0;
   };
 
+  /// The material of an element: the one most of its nodes carry (a body
+  /// can hold two, by region); a tie takes the lower index, the body's
+  /// main Material.
+  template <int dim>
+  unsigned int
+    cell_material(const ParticleCloud<dim>                &cloud,
+                  const std::array<unsigned int, dim + 1> &nodes)
+  {
+    std::array<unsigned int, dim + 1> ids;
+    for (unsigned int k = 0; k <= dim; ++k)
+      ids[k] = cloud.material[nodes[k]];
+    std::sort(ids.begin(), ids.end());
+    unsigned int best = ids[0], best_count = 0;
+    for (unsigned int k = 0; k <= dim;)
+      {
+        unsigned int n = 1;
+        while (k + n <= dim && ids[k + n] == ids[k])
+          ++n;
+        if (n > best_count)
+          best = ids[k], best_count = n;
+        k += n;
+      }
+    return best;
+  }
 } // namespace pfem

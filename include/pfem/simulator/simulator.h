@@ -53,6 +53,16 @@ namespace pfem
     void
       resume_from_newest_checkpoint();
 
+    /// `pfem --check`: sets up the model (setup() if not yet done), builds
+    /// the first mesh and its contact elements, and runs the set-up checks
+    /// of a run's start without stepping or writing a file: an error
+    /// throws (InputError naming the entry), the numbers the checks derive
+    /// (spacings, wave speeds, crack-band limits, rest distances, the
+    /// motion per step) and the warnings a run would print go to the
+    /// output stream (rank 0). Returns the number of warnings.
+    unsigned int
+      check();
+
     /// Run to the end time. Throws std::runtime_error when a step fails at
     /// the minimum time step.
     RunSummary<dim>
