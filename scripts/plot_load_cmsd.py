@@ -39,6 +39,10 @@ and non-finite values are skipped with a warning. Exits with status 1 and a
 message if a file cannot be read or a column is missing.
 """
 
+import pfem_python  # noqa: E402  (first: the interpreter)
+
+pfem_python.require('numpy', 'matplotlib')
+
 import argparse
 import csv
 import os

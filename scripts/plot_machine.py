@@ -21,6 +21,10 @@ Options:
     -o PREFIX       the PNGs' prefix (default machine)
 Needs python3-matplotlib (Debian).
 """
+import pfem_python  # noqa: E402  (first: the interpreter)
+
+pfem_python.require('matplotlib')
+
 import argparse
 import csv
 import math

@@ -53,6 +53,10 @@ Exits with status 1 and a message if a file cannot be read or lacks the
 field.
 """
 
+import pfem_python  # noqa: E402  (first: the interpreter)
+
+pfem_python.require('numpy', 'matplotlib')
+
 import argparse
 import os
 import sys

@@ -32,6 +32,10 @@ Prints, per VTU, the number of section points and the field's range on
 the section. Reads the files with VTK's own reader (python3-vtk9); needs
 python3-matplotlib.
 """
+import pfem_python  # noqa: E402  (first: the interpreter)
+
+pfem_python.require('matplotlib', 'vtk')
+
 import argparse
 import math
 import os

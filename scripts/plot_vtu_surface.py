@@ -31,6 +31,10 @@ Options:
 Reads the file with VTK's own reader (python3-vtk9) as ParaView does; needs
 python3-matplotlib.
 """
+import pfem_python  # noqa: E402  (first: the interpreter)
+
+pfem_python.require('matplotlib', 'vtk')
+
 import argparse
 import sys
 

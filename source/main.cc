@@ -1,4 +1,5 @@
-// pfem: ./pfem input.prm [--resume | --check] [--set "Path/Entry=value"]...
+// pfem: ./pfem input.prm [--resume | --restart | --check]
+//                         [--set "Path/Entry=value"]...
 //
 // Reads Dimension (and the lengths of the lists of bodies and boundary
 // conditions) in a first pass, declares every entry, parses the file
@@ -31,7 +32,7 @@
 namespace
 {
   const char *usage =
-    "usage: pfem [options] input.prm [--resume | --check] [--set "
+    "usage: pfem [options] input.prm [--resume | --restart | --check] [--set "
     "\"Path/Entry=value\"]...\n"
     "\n"
     "Particle finite element method for tunnelling: elastic bodies whose\n"
@@ -44,6 +45,10 @@ namespace
     "                             versions of the libraries it uses\n"
     "  --resume                   continue from the newest checkpoint in the\n"
     "                             output directory (subsection Checkpoint)\n"
+    "  --restart                  start anew although the output directory\n"
+    "                             holds the checkpoint of an unfinished run\n"
+    "                             (moved aside with its files); without it\n"
+    "                             such a run is refused\n"
     "  --print-parameters [N B C] every input entry with its documentation\n"
     "                             and default, for dimension N (2) with B\n"
     "                             bodies (1) and C boundary conditions (1)\n"
@@ -94,7 +99,8 @@ namespace
         dealii::ParameterHandler &prm,
         const pfem::InputLayout  &layout,
         const std::string        &filename,
-        const bool                resume)
+        const bool                resume,
+        const bool                restart)
   {
     const std::string directory =
       std::filesystem::absolute(filename).parent_path().string();
@@ -102,6 +108,8 @@ namespace
     simulator.setup();
     if (resume)
       simulator.resume_from_newest_checkpoint();
+    if (restart)
+      simulator.restart_over_unfinished_run();
     // a signal is only noted here; the time loop checkpoints and stops
     pfem::install_stop_signal_handlers();
     const auto summary = simulator.run();
@@ -303,8 +311,9 @@ namespace
   /// What the command line asks for after the first-argument options.
   struct Arguments
   {
-    bool                             resume = false;
-    bool                             check  = false;
+    bool                             resume  = false;
+    bool                             restart = false;
+    bool                             check   = false;
     std::vector<pfem::InputOverride> overrides;
     std::string                      filename;
   };
@@ -317,10 +326,12 @@ namespace
                     Arguments               &arguments)
   {
     for (auto a = args.begin(); a != args.end();)
-      if (*a == "--resume" || *a == "--check")
+      if (*a == "--resume" || *a == "--restart" || *a == "--check")
         {
-          (*a == "--resume" ? arguments.resume : arguments.check) = true;
-          a = args.erase(a);
+          (*a == "--resume"  ? arguments.resume :
+           *a == "--restart" ? arguments.restart :
+                               arguments.check) = true;
+          a                                     = args.erase(a);
         }
       else if (*a == "--set" || a->rfind("--set=", 0) == 0)
         {
@@ -357,11 +368,12 @@ namespace
           std::cerr << "pfem: unknown option or extra argument\n" << usage;
         return 2;
       }
-    if (arguments.resume && arguments.check)
+    if (int(arguments.resume) + int(arguments.restart) + int(arguments.check) >
+        1)
       {
         if (root)
-          std::cerr << "pfem: --check runs no step; it does not take "
-                       "--resume\n";
+          std::cerr << "pfem: --resume, --restart and --check exclude each "
+                       "other (--check runs no step)\n";
         return 2;
       }
     arguments.filename = args[0];
@@ -469,8 +481,8 @@ int
         return layout.dimension == 2 ? check<2>(comm, prm, layout, filename) :
                                        check<3>(comm, prm, layout, filename);
       return layout.dimension == 2 ?
-               run<2>(comm, prm, layout, filename, resume) :
-               run<3>(comm, prm, layout, filename, resume);
+               run<2>(comm, prm, layout, filename, resume, arguments.restart) :
+               run<3>(comm, prm, layout, filename, resume, arguments.restart);
     }
   catch (const pfem::InputError &e)
     {

@@ -57,6 +57,17 @@ if(PFEM_DEBIAN_PYTHON3)
     set_tests_properties(scripts/${_script} PROPERTIES
       LABELS scripts TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAILED")
   endforeach()
+  # A python3 without matplotlib (Debian's own with its site-packages off,
+  # -S): the script says which module and package are missing instead of
+  # an ImportError traceback (scripts/pfem_python.py; under another python3
+  # it would run itself again with /usr/bin/python3).
+  add_test(NAME scripts/plot_without_matplotlib
+    COMMAND ${PFEM_DEBIAN_PYTHON3} -S ${CMAKE_SOURCE_DIR}/scripts/plot_machine.py
+      --help)
+  set_tests_properties(scripts/plot_without_matplotlib PROPERTIES
+    LABELS scripts TIMEOUT 60
+    PASS_REGULAR_EXPRESSION
+    "plot_machine.py: needs the Python module\\(s\\) matplotlib.*apt-get install python3-matplotlib")
 endif()
 
 # A build without the tests (doc/building.md) configures where no

@@ -127,6 +127,62 @@ namespace pfem
   {
     std::vector<std::string> stack;
     read(name, InputOrigin{name, 0}, stack);
+    apply_overrides();
+  }
+
+  void
+    InputFile::apply_overrides()
+  {
+    // `override Entry = value`: the one way a later line may change an
+    // entry an earlier one (of this file or of a file it includes) sets;
+    // that earlier `set` is dropped, the override becomes a `set`.
+    std::map<std::string, std::size_t> last_set;
+    std::vector<std::string>           current;
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      {
+        std::string &line = lines[i];
+        if (line.rfind("subsection ", 0) == 0)
+          current.push_back(trim(line.substr(11)));
+        else if (line == "end" && !current.empty())
+          current.pop_back();
+        const bool is_override = line.rfind("override ", 0) == 0;
+        if (!is_override && line.rfind("set ", 0) != 0)
+          continue;
+        const std::size_t keyword = is_override ? 9 : 4;
+        const auto        eq      = line.find('=');
+        if (eq == std::string::npos)
+          {
+            if (is_override)
+              throw InputFileError(origins[i],
+                                   "'override' needs 'override Entry = "
+                                   "value'");
+            continue;
+          }
+        std::string path;
+        for (const auto &s : current)
+          path += s + "/";
+        const std::string name = trim(line.substr(keyword, eq - keyword));
+        path += name;
+        if (is_override)
+          {
+            const auto earlier = last_set.find(path);
+            if (earlier == last_set.end())
+              throw InputFileError(
+                origins[i],
+                "'override " + name +
+                  "' changes an entry that no earlier line sets (in this "
+                  "file or a file it includes); write 'set " +
+                  name + " = ...'");
+            // the earlier line is left empty (the line count, and so every
+            // line's origin, stays)
+            lines[earlier->second].clear();
+            raw[earlier->second].clear();
+            line          = "set " + line.substr(keyword);
+            const auto at = raw[i].find("override");
+            raw[i].replace(at, 8, "set");
+          }
+        last_set[path] = i;
+      }
   }
 
   void

@@ -1,4 +1,5 @@
 #include <pfem/core/version.h>
+#include <pfem/io/checkpoint.h>
 #include <pfem/io/collective.h>
 #include <pfem/io/run_files.h>
 
@@ -123,8 +124,9 @@ namespace pfem
       // they are read; they are nobody's result
       const bool temporary =
         name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0;
-      if (name == base + ".previous" || name == ".pfem.lock" || temporary ||
-          name == "checkpoint.tmp.h5")
+      // the earlier runs kept aside (.previous, .previous-2, ...)
+      if (name.rfind(base + ".previous", 0) == 0 || name == ".pfem.lock" ||
+          temporary || name == "checkpoint.tmp.h5")
         return false;
       if (name.rfind(base, 0) == 0 && name.size() > base.size() &&
           (name[base.size()] == '.' || name[base.size()] == '_'))
@@ -346,6 +348,37 @@ namespace pfem
             text << in.rdbuf();
             theirs = text.str();
           }
+          // the checkpoint of a run that did not finish is never removed:
+          // the .previous that holds one is kept under the first free
+          // .previous-N (a finished run's are rotated out, or every run of
+          // a study would keep a copy)
+          bool has_checkpoint = false;
+          if (fs::is_directory(previous, error) &&
+              !fs::exists(finished_marker(previous.string(), base), error))
+            for (const auto &entry :
+                 fs::recursive_directory_iterator(previous, error))
+              has_checkpoint =
+                has_checkpoint ||
+                entry.path().filename().string().rfind("checkpoint-", 0) == 0;
+          if (has_checkpoint)
+            {
+              fs::path kept;
+              for (unsigned int n = 2;; ++n)
+                {
+                  kept = fs::path(directory) /
+                         (base + ".previous-" + std::to_string(n));
+                  if (!fs::exists(kept, error))
+                    break;
+                }
+              fs::rename(previous, kept, error);
+              if (error)
+                throw std::runtime_error("cannot move '" + previous.string() +
+                                         "' to '" + kept.string() +
+                                         "': " + error.message());
+              said = "kept the files of an even earlier run, which did not "
+                     "finish and hold its checkpoint, in " +
+                     kept.string() + "/";
+            }
           fs::remove_all(previous, error);
           fs::create_directory(previous, error);
           if (error)
@@ -365,13 +398,34 @@ namespace pfem
               std::string("not recorded") :
               fingerprint_difference(theirs, fingerprint, defaults);
           if (!difference.empty())
-            said = "moved the " + std::to_string(earlier.size()) +
+            said = (said.empty() ? "" : said + "; ") + "moved the " +
+                   std::to_string(earlier.size()) +
                    " files of an earlier run with another input (" +
                    difference + ") to " + previous.string() + "/";
         }
       // this run's inputs, beside its outputs
       write_text_file(directory + "/" + base + ".run", fingerprint);
       return said;
+    });
+  }
+
+  std::string
+    finished_marker(const std::string &directory, const std::string &base)
+  {
+    return directory + "/" + base + ".finished";
+  }
+
+  std::string
+    unfinished_checkpoint(const MPI_Comm     comm,
+                          const std::string &directory,
+                          const std::string &base)
+  {
+    return on_root_collectively(comm, [&]() -> std::string {
+      std::error_code error;
+      if (fs::exists(finished_marker(directory, base), error))
+        return "";
+      const std::string newest = newest_checkpoint(directory);
+      return newest.empty() ? newest : fs::path(newest).filename().string();
     });
   }
 

@@ -4,6 +4,7 @@
 #include "simulator_impl.h"
 
 #include <pfem/bodies/overlap.h>
+#include <pfem/core/version.h>
 #include <pfem/materials/neo_hookean.h>
 
 #include <deal.II/base/multithread_info.h>
@@ -24,6 +25,21 @@ namespace pfem
       return "pfem: " + std::to_string(dim) + "D, " + std::to_string(n_bodies) +
              (n_bodies == 1 ? " body, " : " bodies, ") +
              std::to_string(n_particles) + " particles";
+    }
+
+    /// The run header's first line: what ran, and on what libraries (the
+    /// test harness's numdiff leaves it out of the comparisons,
+    /// tests/numdiff.in).
+    std::string
+      build_line()
+    {
+      std::string libraries = library_versions();
+      while (!libraries.empty() && libraries.back() == '\n')
+        libraries.pop_back();
+      for (auto at = libraries.find('\n'); at != std::string::npos;
+           at      = libraries.find('\n', at))
+        libraries.replace(at, 1, ", ");
+      return version_line() + ": " + libraries;
     }
 
     /// The start of the messages about a body nothing holds.
@@ -498,7 +514,8 @@ namespace pfem
     newton_iterations  = state.total_newton_iterations;
     csv_continue_after = state.step;
     if (root)
-      out << header_start(dim, bodies.size(), cloud.size()) << ", "
+      out << build_line() << "\n"
+          << header_start(dim, bodies.size(), cloud.size()) << ", "
           << rank_count(comm) << ", resumed from " << file << " at step "
           << state.step << ", t = " << state.time << " s\n";
     if (root && !changed.empty())
@@ -522,7 +539,8 @@ namespace pfem
     Simulator<dim>::Impl::print_header(const MeshTopology<dim> &topology,
                                        const FESpace<dim>      &space) const
   {
-    out << header_start(dim, bodies.size(), cloud.size()) << ", "
+    out << build_line() << "\n"
+        << header_start(dim, bodies.size(), cloud.size()) << ", "
         << topology.cells.size() << " elements, " << space.n_dofs() << " DoFs, "
         << rank_count(comm) << "\n";
     if (dim == 2 && (model.plane_stress || model.thickness != 1.))

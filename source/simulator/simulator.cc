@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -16,6 +17,13 @@ namespace pfem
     Simulator<dim>::resume_from_newest_checkpoint()
   {
     impl->resume = true;
+  }
+
+  template <int dim>
+  void
+    Simulator<dim>::restart_over_unfinished_run()
+  {
+    impl->restart = true;
   }
 
   template <int dim>
@@ -68,6 +76,22 @@ namespace pfem
       m.out << "pfem: " << m.lock->notice << "\n";
     if (!m.resume)
       {
+        const std::string unfinished =
+          m.restart ? std::string() :
+                      unfinished_checkpoint(m.comm,
+                                            m.output.directory,
+                                            m.output.base_name);
+        if (!unfinished.empty())
+          throw InputError(
+            "Output/Directory",
+            "'" + m.output.directory + "' holds " + unfinished +
+              ", the checkpoint of a run that did not finish (stopped by a "
+              "signal, failed or killed; it wrote no " +
+              m.output.base_name +
+              ".finished). Continue it with --resume, or start anew with "
+              "--restart (its files are then moved to " +
+              m.output.directory + "/" + m.output.base_name +
+              ".previous/), or write into another Output/Directory");
         const std::string moved =
           move_earlier_run_aside(m.comm,
                                  m.output.directory,
@@ -111,7 +135,15 @@ namespace pfem
     for (auto &module : m.modules)
       module.second->lend(m.model.parts);
     if (m.resume)
-      m.resume_from_checkpoint();
+      {
+        m.resume_from_checkpoint();
+        // the run goes on: until it reaches its end it is unfinished
+        std::error_code error;
+        if (m.root)
+          std::filesystem::remove(finished_marker(m.output.directory,
+                                                  m.output.base_name),
+                                  error);
+      }
     else
       m.start_at_zero();
     // from the time the run starts at: a resumed run's ETA is from its own
@@ -432,6 +464,12 @@ namespace pfem
         module.second->fill_summary(c, summary);
     if (!m.root)
       return summary;
+    // a fresh run into this directory may now start over it (a run that
+    // cannot write the mark is refused there, as if unfinished)
+    if (!interrupted)
+      std::ofstream(finished_marker(m.output.directory, m.output.base_name))
+        << "finished at step " << summary.steps
+        << ", t = " << summary.final_time << " s\n";
     if (interrupted)
       {
         m.out << "pfem: stopped by signal " << interrupted << " after step "

@@ -75,7 +75,8 @@ namespace pfem
     // ---- output and checkpoints ----
     OutputSettings     output;
     CheckpointSettings checkpoints;
-    bool               resume = false;
+    bool               resume  = false;
+    bool               restart = false;
     /// The state the step in progress started from (stop_at_once): what
     /// a signal during the step checkpoints.
     std::unique_ptr<ParticleCloud<dim>> snapshot_cloud;

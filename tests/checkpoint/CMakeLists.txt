@@ -3,7 +3,7 @@
 # checkpoints are refused. Each case runs pfem 2-3 times on a 231-particle
 # block (about 1 s a run); see run_checkpoint_test.cmake for the cases.
 set(_cases exact_1 exact_2 exact_carry ranks_2_1 ranks_1_2 truncated corrupt incompatible
-  no_checkpoint leftover_tmp mid_run_cuts mid_run_plain_fem
+  no_checkpoint leftover_tmp unfinished mid_run_cuts mid_run_plain_fem
   wall_time signal excavation_1 excavation_2 another_run staged end_before
   smaller_step signal_mpi signal_mpi_term signal_mid_step signal_after_step)
 foreach(_case ${_cases})

@@ -57,6 +57,12 @@ namespace pfem
    * file relative to the directory of the file that includes it (or an
    * absolute path); includes nest at most 16 deep and may not form a cycle.
    * Every file must be UTF-8 text and open and close its own subsections.
+   *
+   * An entry is set once; a file that includes a base and changes one of
+   * its entries says so with `override Entry = value` (in the entry's
+   * subsection, after the include): the earlier `set` is dropped and the
+   * override takes its place. An override of an entry no earlier line sets
+   * is refused (a misspelt name would otherwise add a second entry).
    */
   class InputFile
   {
@@ -118,6 +124,11 @@ namespace pfem
     static constexpr unsigned int max_include_depth = 16;
 
   private:
+    /// Turns each `override` into the `set` it stands for, dropping the
+    /// earlier `set` of the entry; throws InputFileError.
+    void
+      apply_overrides();
+
     void
       read(const std::string        &file,
            const InputOrigin        &included_from,

@@ -73,9 +73,13 @@ namespace pfem
    * `directory` (<base>.pvd, <base>.csv, <base>.run, <base>_*, checkpoint-*.h5)
    * into <directory>/<base>.previous/, replacing what an even earlier run
    * left there, so that the directory never mixes two runs; then writes
-   * <base>.run with this run's fingerprint. Returns a line for the run's
-   * header when the files moved were written by another input (a
-   * fingerprint_difference with `defaults`), empty otherwise.
+   * <base>.run with this run's fingerprint. The checkpoint of a run that
+   * did not finish is never removed: a <base>.previous/ that holds one and
+   * no finished_marker is renamed <base>.previous-N/ (the first free N
+   * from 2) instead. Returns a line for the run's header when
+   * the files moved were written by another input (a
+   * fingerprint_difference with `defaults`) or a .previous was kept, empty
+   * otherwise.
    */
   std::string
     move_earlier_run_aside(const MPI_Comm     comm,
@@ -83,6 +87,20 @@ namespace pfem
                            const std::string &base,
                            const std::string &fingerprint,
                            const std::string &defaults = "");
+
+  /// The file a run writes into its directory when it reaches its end time
+  /// (not when a signal stops it or a step fails): <base>.finished.
+  std::string
+    finished_marker(const std::string &directory, const std::string &base);
+
+  /// For a fresh run (collective): the name of the newest checkpoint in
+  /// `directory` when the run that wrote it did not finish (no
+  /// finished_marker beside it: stopped by a signal, failed, killed), else
+  /// "".
+  std::string
+    unfinished_checkpoint(const MPI_Comm     comm,
+                          const std::string &directory,
+                          const std::string &base);
 
   /// The complete input of a run as a parameter file that runs it again:
   /// every entry of prm (the file's, its includes', the command line's and

@@ -53,6 +53,14 @@ namespace pfem
     void
       resume_from_newest_checkpoint();
 
+    /// `pfem --restart`: a fresh run even where the output directory holds
+    /// the checkpoint of a run that did not finish (its files are moved
+    /// aside as an earlier run's always are). Without it such a run is
+    /// refused (InputError on Output/Directory), since a forgotten
+    /// --resume would otherwise set that checkpoint aside.
+    void
+      restart_over_unfinished_run();
+
     /// `pfem --check`: sets up the model (setup() if not yet done), builds
     /// the first mesh and its contact elements, and runs the set-up checks
     /// of a run's start without stepping or writing a file: an error
