@@ -444,6 +444,13 @@ int
     {
       layout = pfem::read_input_layout(*input);
       pfem::declare_all_parameters(prm, layout);
+      if (const std::string undeclared = pfem::undeclared_name(*input, prm);
+          !undeclared.empty())
+        {
+          if (root)
+            std::cerr << undeclared;
+          return 2;
+        }
       std::istringstream text(input->text());
       prm.parse_input(text, filename);
       const std::string missing =

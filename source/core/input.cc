@@ -208,6 +208,24 @@ namespace pfem
 
     const std::string extension = fs::path(file).extension().string();
     const auto        first     = content.find_first_not_of(" \t\r\n");
+    // what else a user may hand pfem: a body's mesh, or pfem's own output
+    for (const auto &[ext, what] :
+         std::vector<std::pair<std::string, std::string>>{
+           {".geo", "a Gmsh geometry"},
+           {".msh", "a Gmsh mesh"},
+           {".vtu", "a VTU file (pfem output)"},
+           {".pvtu", "a PVTU file (pfem output)"},
+           {".pvd", "a ParaView collection (pfem output)"},
+           {".csv", "a CSV time series (pfem output)"},
+           {".h5", "an HDF5 file (a pfem checkpoint is read by --resume)"}})
+      if (extension == ext)
+        throw InputFileError(
+          included_from,
+          "'" + file + "' is " + what + ", not a parameter file" +
+            (ext == ".geo" || ext == ".msh" ?
+               std::string(": a body reads it through its Mesh file entry "
+                           "(subsection Body N, e.g. cases/tbm_3d.prm)") :
+               std::string()));
     if (extension == ".json" || extension == ".xml" ||
         (first != std::string::npos &&
          (content[first] == '{' || content[first] == '<')))
@@ -244,6 +262,8 @@ namespace pfem
     std::string        line;
     unsigned int       number = 0;
     int                depth  = 0;
+    // the subsections this file has open: name and line
+    std::vector<std::pair<std::string, unsigned int>> open;
     while (std::getline(lines_in, line))
       {
         ++number;
@@ -263,14 +283,20 @@ namespace pfem
             continue;
           }
         if (s.rfind("subsection ", 0) == 0)
-          ++depth;
+          {
+            ++depth;
+            open.emplace_back(trim(s.substr(11)), number);
+          }
         else if (s == "end")
           {
-            if (depth == 0 && !top)
+            if (depth == 0)
               throw InputFileError(InputOrigin{file, number},
-                                   "'end' closes a subsection that this "
-                                   "included file did not open");
+                                   top ? "'end' closes no subsection (one "
+                                         "'end' too many)" :
+                                         "'end' closes a subsection that "
+                                         "this included file did not open");
             --depth;
+            open.pop_back();
           }
         raw.push_back(line);
         lines.push_back(s);
@@ -280,6 +306,10 @@ namespace pfem
       throw InputFileError(InputOrigin{file, number},
                            "the included file leaves " + std::to_string(depth) +
                              " subsection(s) open at its end");
+    if (top && depth > 0)
+      throw InputFileError(InputOrigin{file, open.back().second},
+                           "subsection '" + open.back().first +
+                             "' has no 'end' (the file ends inside it)");
     stack.pop_back();
   }
 

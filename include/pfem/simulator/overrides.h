@@ -6,6 +6,8 @@
 // the --set argument.
 #pragma once
 
+#include <pfem/core/input.h>
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <stdexcept>
@@ -58,4 +60,21 @@ namespace pfem
   const InputOverride *
     find_override(const std::vector<InputOverride> &overrides,
                   const std::string                &path);
+
+  /// Of `candidates`, the one closest to a misspelt `name` (edit distance,
+  /// case ignored, at most a third of the name's length and at least 2),
+  /// or "" when none is that close: the "did you mean" of the messages.
+  std::string
+    closest_name(const std::string              &name,
+                 const std::vector<std::string> &candidates);
+
+  /// The input's first `subsection` or `set` line that prm does not
+  /// declare, as the line of a message ("error in <file>, line N: there is
+  /// no entry 'End tme' in subsection 'Time'; did you mean 'End time'?"),
+  /// or "" when every name is declared. Read before ParameterHandler
+  /// parses the text, whose own message names neither the subsection path
+  /// nor a likely intended name.
+  std::string
+    undeclared_name(const InputFile                &input,
+                    const dealii::ParameterHandler &prm);
 } // namespace pfem
