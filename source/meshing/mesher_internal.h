@@ -25,10 +25,7 @@ namespace pfem
       vertices_of(const std::array<unsigned int, dim + 1> &cell,
                   const ParticleCloud<dim>                &cloud)
     {
-      std::array<Point<dim>, dim + 1> x;
-      for (unsigned int k = 0; k <= dim; ++k)
-        x[k] = cloud.position[cell[k]];
-      return x;
+      return cell_vertices(cloud, cell);
     }
 
     /// Swaps two nodes of an element of negative volume.

@@ -38,17 +38,6 @@ namespace pfem
              (region ? "/Region material/" : "/Material/") + entry;
     }
 
-    template <int dim>
-    std::array<Point<dim>, dim + 1>
-      cell_points(const ParticleCloud<dim>                &cloud,
-                  const std::array<unsigned int, dim + 1> &cell)
-    {
-      std::array<Point<dim>, dim + 1> x;
-      for (unsigned int k = 0; k <= dim; ++k)
-        x[k] = cloud.position[cell[k]];
-      return x;
-    }
-
     /// The median alpha size (Eq. 1) of a body's particles, m.
     template <int dim>
     double
@@ -205,7 +194,8 @@ namespace pfem
     for (const auto &cell : topology.cells)
       {
         const double l = characteristic_length(
-          dim, std::abs(simplex::signed_volume<dim>(cell_points(cloud, cell))));
+          dim,
+          std::abs(simplex::signed_volume<dim>(cell_vertices(cloud, cell))));
         const unsigned int best = cell_material(cloud, cell);
         largest[best]           = std::max(largest[best], l);
       }

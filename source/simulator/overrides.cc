@@ -168,31 +168,36 @@ namespace pfem
           return "pfem: error in " + InputFile::describe(input.origin(number)) +
                  ": " + why + "\n";
         };
+        // "" when `name` is one of the declared names of its kind here
+        const auto unknown =
+          [&](const char                                            *kind,
+              const std::map<std::string, std::vector<std::string>> &names,
+              const std::string                                     &name) {
+            const auto  it = names.find(here);
+            const auto &known =
+              it != names.end() ? it->second : std::vector<std::string>();
+            return std::find(known.begin(), known.end(), name) != known.end() ?
+                     std::string() :
+                     fail(std::string("there is no ") + kind + " '" +
+                          shown(name) + "' " + where_in(here) +
+                          did_you_mean(name, known));
+          };
+        std::string why;
         if (line.rfind("subsection ", 0) == 0)
           {
-            const std::string name  = Utilities::trim(line.substr(11));
-            const auto       &known = d.subsections.count(here) ?
-                                        d.subsections.at(here) :
-                                        std::vector<std::string>();
-            if (std::find(known.begin(), known.end(), name) == known.end())
-              return fail("there is no subsection '" + shown(name) + "' " +
-                          where_in(here) + did_you_mean(name, known));
+            const std::string name = Utilities::trim(line.substr(11));
+            why                    = unknown("subsection", d.subsections, name);
             path.push_back(name);
           }
         else if (line == "end" && !path.empty())
           path.pop_back();
         else if (line.rfind("set ", 0) == 0 &&
                  line.find('=') != std::string::npos)
-          {
-            const std::string name =
-              Utilities::trim(line.substr(4, line.find('=') - 4));
-            const auto &known = d.entries.count(here) ?
-                                  d.entries.at(here) :
-                                  std::vector<std::string>();
-            if (std::find(known.begin(), known.end(), name) == known.end())
-              return fail("there is no entry '" + shown(name) + "' " +
-                          where_in(here) + did_you_mean(name, known));
-          }
+          why = unknown("entry",
+                        d.entries,
+                        Utilities::trim(line.substr(4, line.find('=') - 4)));
+        if (!why.empty())
+          return why;
       }
     return "";
   }

@@ -104,10 +104,7 @@ namespace pfem
       vertices(const ParticleCloud<dim>                &cloud,
                const std::array<unsigned int, dim + 1> &c)
     {
-      std::array<Point<dim>, dim + 1> x;
-      for (unsigned int k = 0; k <= dim; ++k)
-        x[k] = cloud.position[c[k]];
-      return x;
+      return cell_vertices(cloud, c);
     }
 
     template <int dim>

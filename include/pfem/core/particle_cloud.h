@@ -185,6 +185,18 @@ namespace pfem
     std::uint64_t next_id = 0;
   };
 
+  /// The positions of the nodes of an element.
+  template <int dim>
+  std::array<Point<dim>, dim + 1>
+    cell_vertices(const ParticleCloud<dim>                &cloud,
+                  const std::array<unsigned int, dim + 1> &cell)
+  {
+    std::array<Point<dim>, dim + 1> x;
+    for (unsigned int k = 0; k <= dim; ++k)
+      x[k] = cloud.position[cell[k]];
+    return x;
+  }
+
   /// The material of an element: the one most of its nodes carry (a body
   /// can hold two, by region); a tie takes the lower index, the body's
   /// main Material.
