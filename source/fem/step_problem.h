@@ -731,13 +731,18 @@ namespace pfem
       // each constrained DoF counted once, for the condition that owns it:
       // the total force the constraints exert (contact included)
       double power = 0., work_done = 0.;
+      result.particle_reaction.assign(cloud.size(), Tensor<1, dim>());
       for (unsigned int p = 0; p < cloud.size(); ++p)
         if (in_mesh(p))
           for (unsigned int d = 0; d < dim; ++d)
             {
               const auto dof = space.particle_dofs[p][d];
               if (reaction_owner[dof] >= 0)
-                result.reactions[reaction_owner[dof]][d] += full_residual[dof];
+                {
+                  result.reactions[reaction_owner[dof]][d] +=
+                    full_residual[dof];
+                  result.particle_reaction[p][d] = full_residual[dof];
+                }
             }
       for (unsigned int p = 0; p < cloud.size(); ++p)
         if (in_mesh(p))

@@ -1,11 +1,16 @@
 // Energy balance of the run: kinetic, strain, contact and gravity energy,
-// the work of the loads, and their total, which a conservative dynamic run
-// keeps at its initial value.
+// the work of the loads and of the prescribed motions (the reactions of
+// displacement, velocity and rigid-motion conditions: what drives put in),
+// and their total, which a conservative run keeps at its initial value (a
+// drop is what friction, damage and removed particles dissipated).
 #include <pfem/core/step_module.h>
 #include <pfem/postprocess/summaries.h>
 #include <pfem/system/step_result.h>
 
+#include <cstdint>
 #include <ostream>
+#include <unordered_map>
+#include <vector>
 
 namespace pfem
 {
@@ -43,11 +48,39 @@ namespace pfem
       else
         external_work += 0.5 * ctx.dt * (last_power + r.external_power);
       last_power = r.external_power;
-      kinetic    = r.kinetic_energy;
-      strain     = r.strain_energy;
-      contact    = r.contact_energy;
-      gravity    = r.gravity_energy;
-      mass       = r.mass;
+      // the work of the prescribed motions, (R(t) + R(t + dt)) / 2 . du at
+      // every constrained particle (R(t) of the particle's id from the
+      // last step): exact for reactions linear over the step, as the
+      // loads' work is, on any sequence of steps
+      {
+        std::unordered_map<std::uint64_t, unsigned int> last;
+        for (unsigned int k = 0; k < reaction_ids.size(); ++k)
+          last.emplace(reaction_ids[k], k);
+        std::vector<std::uint64_t>  ids;
+        std::vector<Tensor<1, dim>> reactions;
+        const ParticleCloud<dim>   &cloud = ctx.cloud;
+        for (unsigned int p = 0; p < r.particle_reaction.size(); ++p)
+          {
+            const auto     it = last.find(cloud.id[p]);
+            Tensor<1, dim> R0;
+            if (it != last.end())
+              R0 = last_reactions[it->second];
+            const Tensor<1, dim> &R = r.particle_reaction[p];
+            prescribed_work += 0.5 * (R0 + R) * r.delta_u[p];
+            if (R.norm_square() > 0.)
+              {
+                ids.push_back(cloud.id[p]);
+                reactions.push_back(R);
+              }
+          }
+        reaction_ids   = std::move(ids);
+        last_reactions = std::move(reactions);
+      }
+      kinetic = r.kinetic_energy;
+      strain  = r.strain_energy;
+      contact = r.contact_energy;
+      gravity = r.gravity_energy;
+      mass    = r.mass;
     }
 
     void
@@ -57,6 +90,7 @@ namespace pfem
       row.add("strain_energy", strain);
       row.add("gravity_energy", gravity);
       row.add("external_work", external_work);
+      row.add("prescribed_work", prescribed_work);
       row.add("total_energy", total());
       row.add("mass", mass);
     }
@@ -68,7 +102,11 @@ namespace pfem
       if (contact != 0.)
         out << "contact " << contact << " J, ";
       out << "gravity potential " << gravity << " J, work of loads "
-          << external_work << " J, total " << total() << " J\n";
+          << external_work << " J, ";
+      // fixed supports do no work: the term is there where something moves
+      if (prescribed_work != 0.)
+        out << "work of prescribed motions " << prescribed_work << " J, ";
+      out << "total " << total() << " J\n";
       if (!quasi_static)
         out << "energy balance: total at t = 0 " << initial_total
             << " J, at the end " << total() << " J, change "
@@ -78,8 +116,13 @@ namespace pfem
     void
       fill_summary(const StepContext<dim> &, RunSummary<dim> &s) const override
     {
-      s.parts.put(EnergySummary{
-        kinetic, strain, gravity, contact, external_work, initial_total});
+      s.parts.put(EnergySummary{kinetic,
+                                strain,
+                                gravity,
+                                contact,
+                                external_work,
+                                initial_total,
+                                prescribed_work});
     }
 
     void
@@ -87,6 +130,9 @@ namespace pfem
     {
       items.add("external_work", external_work);
       items.add("last_power", last_power);
+      items.add("prescribed_work", prescribed_work);
+      items.add("reaction_ids", reaction_ids);
+      items.add("last_reactions", last_reactions);
       items.add("initial_total_energy", initial_total);
       items.add("kinetic_energy", kinetic);
       items.add("strain_energy", strain);
@@ -99,11 +145,16 @@ namespace pfem
     double
       total() const
     {
-      return kinetic + strain + contact + gravity - external_work;
+      return kinetic + strain + contact + gravity - external_work -
+             prescribed_work;
     }
 
     bool   quasi_static  = false;
     double external_work = 0., last_power = 0., initial_total = 0.;
+    double prescribed_work = 0.;
+    /// The reactions of the last step at the particles that had one.
+    std::vector<std::uint64_t>  reaction_ids;
+    std::vector<Tensor<1, dim>> last_reactions;
     double kinetic = 0., strain = 0., contact = 0., gravity = 0., mass = 0.;
   };
 

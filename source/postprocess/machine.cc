@@ -44,6 +44,7 @@
 #include <cmath>
 #include <deque>
 #include <ostream>
+#include <sstream>
 
 namespace pfem
 {
@@ -211,18 +212,25 @@ namespace pfem
           const double T   = d.elapsed;
           const auto  &bc  = ctx.model.conditions[d.condition];
           const auto   avg = average(d);
+          // a run shorter than the window averages over all of it
+          std::ostringstream last;
+          last << "last " << std::min(window, T) << " s";
           out << "machine (body " << d.body + 1 << ", driven by boundary "
               << "condition " << d.condition + 1 << "): thrust mean "
-              << d.thrust_impulse / T << " / peak " << d.peak_thrust
-              << " / last " << window << " s " << avg[0]
-              << " N, drive torque mean " << d.torque_impulse / T << " / peak "
-              << d.peak_torque << " / last " << window << " s " << avg[1]
-              << " N m\n  drive power mean " << d.energy / T << " / peak "
-              << d.peak_power << " / last " << window << " s " << avg[2]
-              << " W, cutting energy " << d.energy << " J, advance "
-              << d.advance << " m (mean rate " << d.advance / T << " m/s), "
+              << d.thrust_impulse / T << " / peak " << d.peak_thrust << " / "
+              << last.str() << " " << avg[0] << " N, drive torque mean "
+              << d.torque_impulse / T << " / peak " << d.peak_torque << " / "
+              << last.str() << " " << avg[1] << " N m\n  drive power mean "
+              << d.energy / T << " / peak " << d.peak_power << " / "
+              << last.str() << " " << avg[2] << " W, cutting energy "
+              << d.energy << " J, advance " << d.advance << " m (mean rate "
+              << d.advance / T << " m/s), "
               << std::abs(bc.rigid_motion_angle(ctx.time)) / (2. * M_PI)
               << " revolutions\n";
+          if (T < window)
+            out << "  (the run, " << T
+                << " s, is shorter than Machine/Averaging window " << window
+                << " s: its 'last' averages are over all of it)\n";
         }
       if (has_specific_energy && !(removed_volume > 0.))
         out << "specific energy: none yet (no rock has left the excavated "

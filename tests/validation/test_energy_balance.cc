@@ -40,6 +40,8 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace pfem;
 using namespace pfem_test;
@@ -47,7 +49,9 @@ using namespace pfem_test;
 namespace
 {
   RunSummary<2>
-    run(const std::string &name, const std::string &time_step = "")
+    run(const std::string                                      &name,
+        const std::string                                      &time_step = "",
+        const std::vector<std::pair<std::string, std::string>> &entries   = {})
   {
     const std::string input  = std::string(PFEM_SOURCE_DIR) + "/prm/" + name;
     const InputLayout layout = read_input_layout(input);
@@ -60,6 +64,8 @@ namespace
     set_entry(prm, "Output/Directory", "energy_balance_results");
     set_entry(prm, "Output/Write VTU", "false");
     set_entry(prm, "Output/Progress", "false");
+    for (const auto &[entry, value] : entries)
+      set_entry(prm, entry, value);
     std::ostringstream log;
     Simulator<2>       simulator(
       MPI_COMM_WORLD, prm, layout, std::string(PFEM_SOURCE_DIR) + "/prm", log);
@@ -72,7 +78,7 @@ namespace
   {
     const EnergySummary &s = summary_energy(summary);
     return s.kinetic_energy + s.strain_energy + s.contact_energy +
-           s.gravity_energy - s.external_work;
+           s.gravity_energy - s.external_work - s.prescribed_work;
   }
 
   double
@@ -104,6 +110,40 @@ TEST(EnergyBalance, CantileverUnevenSteps)
   EXPECT_LT(std::abs(total(even)), 3e-6 * W);
   EXPECT_LT(std::abs(total(uneven)), 3e-6 * W);
   EXPECT_LT(std::abs(total(even) - total(uneven)), 1e-6 * W);
+}
+
+// The cantilever's tip moved down 4 mm by a displacement condition (ramped
+// over 1 s, as its load was): no load works, the support that moves does.
+// Its work, the reaction times the velocity of the prescribed DoFs summed
+// by the trapezoidal rule, is exact for a linear response at a constant
+// rate, so it must equal the strain energy as the load's work did above
+// on even steps and on the uneven 0.3, 0.3, 0.3, 0.1 s. Measured: strain
+// 2.09681 J, work of prescribed motions 2.09681 J, total 1.6e-6 J (7.6e-7
+// of the work) at dt = 0.1 s and -1.17e-5 J (5.6e-6) at dt = 0.3 s, the
+// geometric nonlinearity of the 4 mm tip as in the load's run. Tolerance
+// 1e-5 of the work (1.8 times the uneven run's).
+TEST(EnergyBalance, WorkOfAPrescribedDisplacement)
+{
+  for (const char *dt : {"0.1", "0.3"})
+    {
+      const RunSummary<2> s =
+        run("cantilever_2d.prm",
+            dt,
+            {{"Boundary condition 2/Type", "displacement"},
+             {"Boundary condition 2/Components", "y"},
+             {"Boundary condition 2/Value", "0, -0.004"}});
+      const EnergySummary &e = summary_energy(s);
+      std::cout << "prescribed tip, dt = " << dt << " s: strain "
+                << e.strain_energy << " J, work of prescribed motions "
+                << e.prescribed_work << " J, work of loads " << e.external_work
+                << " J, total " << total(s) << " J\n";
+      EXPECT_EQ(s.steps, std::string(dt) == "0.1" ? 10u : 4u);
+      EXPECT_EQ(e.external_work, 0.);
+      // about P d / 2 = 1 kN x 4 mm / 2 (the load's run: 1.9 J at 4.1 mm)
+      EXPECT_GT(e.prescribed_work, 1.5);
+      EXPECT_LT(e.prescribed_work, 2.5);
+      EXPECT_LT(std::abs(total(s)), 1e-5 * e.prescribed_work);
+    }
 }
 
 int

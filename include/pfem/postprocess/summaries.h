@@ -21,6 +21,8 @@ namespace pfem
   {
     double kinetic_energy = 0., strain_energy = 0., gravity_energy = 0.,
            contact_energy = 0., external_work = 0., initial_total_energy = 0.;
+    /// The work of the prescribed motions (reaction times velocity), J.
+    double prescribed_work = 0.;
   };
 
   /// The reaction force on the particles of each boundary condition at the

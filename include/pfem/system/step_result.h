@@ -57,6 +57,11 @@ namespace pfem
     /// exact for loads linear in time on a linear response (the
     /// quasi-static energy balance).
     double external_work_increment = 0.;
+    /// Per particle at t + dt, the reaction at its constrained DoFs (the
+    /// force its fixed, displacement, velocity or rigid-motion condition
+    /// exerts on it; zero elsewhere), N: with delta_u, the work of the
+    /// prescribed motions.
+    std::vector<Tensor<1, dim>> particle_reaction;
     /// Gravity potential -int rho g.x dV at t + dt, J.
     double gravity_energy = 0.;
     /// Energy stored in the normal contact law (Eq. 11) at t + dt, J.
