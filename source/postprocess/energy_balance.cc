@@ -131,8 +131,8 @@ namespace pfem
       items.add("external_work", external_work);
       items.add("last_power", last_power);
       items.add("prescribed_work", prescribed_work);
-      items.add("reaction_ids", reaction_ids);
-      items.add("last_reactions", last_reactions);
+      items.add_resizable("reaction_ids", reaction_ids);
+      items.add_resizable("last_reactions", last_reactions);
       items.add("initial_total_energy", initial_total);
       items.add("kinetic_energy", kinetic);
       items.add("strain_energy", strain);

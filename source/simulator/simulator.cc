@@ -364,6 +364,13 @@ namespace pfem
                                               m.output.base_name + ".csv",
                                             m.csv_columns,
                                             m.csv_continue_after);
+        // the unit and meaning of every column, beside it
+        write_columns_file(m.comm,
+                           m.output.directory,
+                           m.output.base_name,
+                           m.csv_columns,
+                           dim,
+                           m.model.thickness);
       }
     if (!row.has_columns(m.csv_columns))
       throw std::logic_error("the statistics columns changed during the run");

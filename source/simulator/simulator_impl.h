@@ -9,6 +9,7 @@
 #include <pfem/core/step_module.h>
 #include <pfem/fem/mechanics.h>
 #include <pfem/io/checkpoint.h>
+#include <pfem/io/columns.h>
 #include <pfem/io/output.h>
 #include <pfem/io/run_files.h>
 #include <pfem/postprocess/plane_strain_stress.h>

@@ -18,6 +18,7 @@
 // Run serially by ctest (unit_simulator_toy_module) and on 2 ranks
 // (unit_simulator_toy_module_mpi2), where the VTU is a PVTU with pieces.
 #include <pfem/core/step_module.h>
+#include <pfem/io/columns.h>
 #include <pfem/simulator/simulator.h>
 
 #include <deal.II/base/mpi.h>
@@ -61,6 +62,12 @@ namespace pfem
       prm.enter_subsection("Toy");
       on = prm.get_bool("Enabled");
       prm.leave_subsection();
+      // the CSV's <base>.columns.json describes every column
+      describe_columns("toy_total_age",
+                       "s",
+                       "s",
+                       "sum of the particles' ages at the end of the step");
+      describe_columns("toy_steps", "1", "1", "steps the toy module has seen");
     }
     bool
       enabled() const override
