@@ -5,7 +5,4 @@ target_link_libraries(step-1 pfem_simulator)
 target_precompile_headers(step-1 REUSE_FROM pfem_core)
 # The program compares its tip deflection with Euler-Bernoulli and returns
 # 1 when it is off by more than its stated tolerance.
-add_test(NAME examples/step-1 COMMAND step-1)
-set_tests_properties(examples/step-1 PROPERTIES
-  LABELS examples TIMEOUT 300
-  FAIL_REGULAR_EXPRESSION "FAILED")
+pfem_tutorial_test(step-1)

@@ -7,7 +7,4 @@ target_precompile_headers(step-2 REUSE_FROM pfem_core)
 target_compile_definitions(step-2 PRIVATE PFEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # 0.4 s of cutting (80 steps); the program checks Archard's law per pick
 # and the rock's volume and returns 1 when either fails.
-add_test(NAME examples/step-2 COMMAND step-2)
-set_tests_properties(examples/step-2 PROPERTIES
-  LABELS examples TIMEOUT 300
-  FAIL_REGULAR_EXPRESSION "FAILED")
+pfem_tutorial_test(step-2)

@@ -30,6 +30,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -137,7 +138,9 @@ int
     }
   auto row = last_row("step-2-output/roadheader_2d.csv");
 
-  std::cout << "\nstep-2 after " << row["time"] << " s:\n"
+  // 8 digits, as the run's report (its stream is its own)
+  std::cout << std::setprecision(8) << "\nstep-2 after " << row["time"]
+            << " s:\n"
             << "  thrust " << row["thrust_2"] << " N (moving average "
             << row["thrust_avg_2"] << " N), drive torque "
             << row["drive_torque_2"] << " N m (average "

@@ -8,7 +8,4 @@ target_compile_definitions(step-3 PRIVATE PFEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # 0.06 s (24 steps, the discs entering the rock); the program checks
 # Archard's law per disc, the disc law's bounds on the rock and the specific
 # energy, and returns 1 when one fails.
-add_test(NAME examples/step-3 COMMAND step-3)
-set_tests_properties(examples/step-3 PROPERTIES
-  LABELS examples TIMEOUT 300
-  FAIL_REGULAR_EXPRESSION "FAILED")
+pfem_tutorial_test(step-3)

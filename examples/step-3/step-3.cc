@@ -34,6 +34,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <string>
@@ -195,8 +196,9 @@ int
 
   // the forces per disc, over the second half of the run (the discs are in
   // the rock then; the first contact is with the block's end face)
-  std::cout << "\nstep-3 after " << row["time"] << " s, the discs "
-            << row["advance_2"] << " m along:\n";
+  // 8 digits, as the run's report (its stream is its own)
+  std::cout << std::setprecision(8) << "\nstep-3 after " << row["time"]
+            << " s, the discs " << row["advance_2"] << " m along:\n";
   for (unsigned int k = 1; k <= 2; ++k)
     {
       const DiscForces f = disc_forces(table, k, 0.5 * row["time"]);
