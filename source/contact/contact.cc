@@ -241,8 +241,8 @@ namespace pfem
           << c.prior_gap << " m (" << parameters.prior_gap
           << " times the finer body's median particle size): the contact "
              "would push them apart at once with "
-          << c.force << (dim == 2 ? " N/m" : " N") << ". Place them at least "
-          << c.prior_gap << " m apart, or set Contact/Prior gap below "
+          << c.force << " N. Place them at least " << c.prior_gap
+          << " m apart, or set Contact/Prior gap below "
           << parameters.prior_gap * c.gap / c.prior_gap;
     else
       {

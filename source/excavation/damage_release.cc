@@ -197,9 +197,12 @@ namespace pfem
                   d_max          = std::max(d_max, d);
                   n += (d > 0.);
                 }
+            // in 2D the volume of the slab of Thickness, as the report's
+            // forces and energies are
             out << "damage in body " << b + 1 << ": largest " << d_max << ", "
                 << n << " damaged particles, released volume "
-                << released_volume[b] << " m^" << dim << "\n";
+                << released_volume[b] * (dim == 2 ? ctx.model.thickness : 1.)
+                << " m^3\n";
           }
     }
 

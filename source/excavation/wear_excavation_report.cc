@@ -63,7 +63,11 @@ namespace pfem
     WearExcavation<dim>::write_summary(const StepContext<dim> &ctx,
                                        std::ostream           &out) const
   {
-    const std::string unit = " m^" + std::to_string(dim);
+    // In 2D the books are per metre of thickness and the laws need
+    // Thickness = 1 (setup refuses another): their numbers are those of
+    // the 1 m slab, the slab the report's forces, energies and masses are
+    // of, so they are written in the slab's units (m^3, kg, N) as in 3D.
+    const std::string unit = " m^3";
     for (unsigned int b = 0; b < bodies.size(); ++b)
       if (followed[b])
         {
@@ -71,8 +75,7 @@ namespace pfem
               << wear_total[b] << unit << ", excavated " << excavated_total[b]
               << unit << ", removed " << removed_volume[b] << unit << " ("
               << removed_particles[b] << " particles of tributary volume "
-              << removed_share[b] << unit << ", " << removed_mass[b]
-              << (dim == 2 ? " kg/m" : " kg") << ")";
+              << removed_share[b] << unit << ", " << removed_mass[b] << " kg)";
           if (shaped_total[b] > 0.)
             out << ", shaped " << shaped_total[b] << unit;
           out << "\n  volume " << body_volume[b] << unit << " of "
@@ -95,7 +98,7 @@ namespace pfem
       return tools[a].wear_volume > tools[c].wear_volume;
     });
     const double      T     = elapsed > 0. ? elapsed : 1.;
-    const std::string force = dim == 2 ? " N/m" : " N";
+    const std::string force = " N";
     out << "tools, most worn first (forces: mean over the run and peak" << force
         << "; worn volume" << unit << "):\n";
     for (const unsigned int k : order)

@@ -1,5 +1,6 @@
 #include <pfem/io/collective.h>
 #include <pfem/io/columns.h>
+#include <pfem/io/run_files.h>
 
 #include <cerrno>
 #include <cstring>
@@ -145,16 +146,7 @@ namespace pfem
     run_on_root(comm, [&]() {
       const std::string file = directory + "/" + base + ".columns.json";
       const std::string tmp  = file + ".tmp";
-      errno                  = 0;
-      {
-        std::ofstream out(tmp);
-        out << text;
-        out.close();
-        if (!out)
-          throw std::runtime_error(
-            "cannot write '" + file +
-            "': " + (errno != 0 ? std::strerror(errno) : "write error"));
-      }
+      write_text_file(tmp, text);
       std::error_code error;
       std::filesystem::rename(tmp, file, error);
       if (error)

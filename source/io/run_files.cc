@@ -26,21 +26,6 @@ namespace pfem
   {
     namespace fs = std::filesystem;
 
-    /// Writes `text` as the whole of `file`; throws naming the file and
-    /// the system's reason when it cannot.
-    void
-      write_text_file(const std::string &file, const std::string &text)
-    {
-      errno = 0;
-      std::ofstream out(file);
-      out << text;
-      out.close();
-      if (!out)
-        throw std::runtime_error(
-          "cannot write '" + file +
-          "': " + (errno != 0 ? std::strerror(errno) : "write error"));
-    }
-
     /// FNV-1a, 64 bits, of a file's bytes, in hex; "unreadable" if it
     /// cannot be read.
     std::string
@@ -407,6 +392,19 @@ namespace pfem
       write_text_file(directory + "/" + base + ".run", fingerprint);
       return said;
     });
+  }
+
+  void
+    write_text_file(const std::string &file, const std::string &text)
+  {
+    errno = 0;
+    std::ofstream out(file);
+    out << text;
+    out.close();
+    if (!out)
+      throw std::runtime_error(
+        "cannot write '" + file +
+        "': " + (errno != 0 ? std::strerror(errno) : "write error"));
   }
 
   std::string

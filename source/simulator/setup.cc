@@ -543,9 +543,11 @@ namespace pfem
         << header_start(dim, bodies.size(), cloud.size()) << ", "
         << topology.cells.size() << " elements, " << space.n_dofs() << " DoFs, "
         << rank_count(comm) << "\n";
-    if (dim == 2 && (model.plane_stress || model.thickness != 1.))
+    if (dim == 2)
       out << "  " << (model.plane_stress ? "plane stress" : "plane strain")
-          << ", thickness " << model.thickness << " m\n";
+          << ", a slab of thickness " << model.thickness
+          << " m: the forces, energies, masses and volumes reported are the "
+             "slab's\n";
     for (unsigned int b = 0; b < bodies.size(); ++b)
       out << "  body " << b + 1 << " '" << bodies[b].name
           << "': " << materials[2 * b]->name()
@@ -553,7 +555,11 @@ namespace pfem
                 ", " + materials[2 * b + 1]->name() + " in " +
                   bodies[b].material_region.description() :
                 std::string())
-          << ", volume " << topology.volume(cloud, b) << " m^" << dim << "\n";
+          // in 2D the slab's (area times Thickness): every number of the
+          // report is the slab's
+          << ", volume "
+          << topology.volume(cloud, b) * (dim == 2 ? model.thickness : 1.)
+          << " m^3\n";
   }
 
   template <int dim>

@@ -88,6 +88,11 @@ namespace pfem
                            const std::string &fingerprint,
                            const std::string &defaults = "");
 
+  /// Writes `text` as the whole of `file`; throws naming the file and the
+  /// system's reason when it cannot.
+  void
+    write_text_file(const std::string &file, const std::string &text);
+
   /// The file a run writes into its directory when it reaches its end time
   /// (not when a signal stops it or a step fails): <base>.finished.
   std::string
