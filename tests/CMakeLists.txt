@@ -82,6 +82,20 @@ add_test(NAME scripts/configure_without_tests
 set_tests_properties(scripts/configure_without_tests PROPERTIES
   LABELS scripts TIMEOUT 120)
 
+# Nothing a run writes can be committed by accident: every file of a run
+# (a rerun included) is ignored by git, also inside prm/ (.gitignore).
+find_program(PFEM_GIT git)
+if(PFEM_GIT)
+  add_test(NAME scripts/run_files_ignored
+    COMMAND ${CMAKE_COMMAND} -DPFEM=$<TARGET_FILE:pfem>
+      -DINPUT=${CMAKE_SOURCE_DIR}/prm/cantilever_2d.prm
+      -DSOURCE=${CMAKE_SOURCE_DIR}
+      -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/run-files-ignored
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_files_ignored_test.cmake)
+  set_tests_properties(scripts/run_files_ignored PROPERTIES
+    LABELS scripts TIMEOUT 120)
+endif()
+
 # The copy of a run's complete input that the run writes beside its results
 # (<base>.input.prm) runs it again: the same fingerprint and report
 # (tests/run_input_copy_test.cmake). Two bodies from relative .msh files,
