@@ -418,12 +418,25 @@ namespace pfem
                           const std::string &directory,
                           const std::string &base)
   {
+    (void)base;
     return on_root_collectively(comm, [&]() -> std::string {
-      std::error_code error;
-      if (fs::exists(finished_marker(directory, base), error))
-        return "";
       const std::string newest = newest_checkpoint(directory);
-      return newest.empty() ? newest : fs::path(newest).filename().string();
+      if (newest.empty())
+        return "";
+      // checkpoints are not named by run: the newest one is a finished
+      // run's when some run's mark (<any base>.finished) is at least as
+      // new (a resumed run removes its mark, then checkpoints again)
+      std::error_code error;
+      const auto      written = fs::last_write_time(newest, error);
+      for (const auto &entry : fs::directory_iterator(directory, error))
+        {
+          const std::string name = entry.path().filename().string();
+          if (name.size() > 9 &&
+              name.compare(name.size() - 9, 9, ".finished") == 0 &&
+              fs::last_write_time(entry.path(), error) >= written)
+            return "";
+        }
+      return fs::path(newest).filename().string();
     });
   }
 

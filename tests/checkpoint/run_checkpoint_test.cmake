@@ -398,6 +398,10 @@ elseif(CASE STREQUAL "unfinished")
   if(EXISTS ${WORKDIR}/part/results/solution.previous-3)
     message(FATAL_ERROR "a finished run's files were kept as .previous-3")
   endif()
+  # a run of another base name into the directory of a finished run (whose
+  # checkpoints carry no base name) is not refused
+  run_pfem(part 0 full --set "Output/Base name=other")
+  expect_rc(part 0)
   message(STATUS "${part_out}")
 elseif(CASE STREQUAL "leftover_tmp")
   make_input(full ${END})

@@ -100,8 +100,9 @@ namespace pfem
 
   /// For a fresh run (collective): the name of the newest checkpoint in
   /// `directory` when the run that wrote it did not finish (no
-  /// finished_marker beside it: stopped by a signal, failed, killed), else
-  /// "".
+  /// finished_marker of any base in the directory as new as it: stopped by
+  /// a signal, failed, killed), else "". Checkpoints carry no base name,
+  /// so a finished run of another base in the same directory counts.
   std::string
     unfinished_checkpoint(const MPI_Comm     comm,
                           const std::string &directory,
