@@ -1,3 +1,4 @@
+#include <pfem/core/input.h>
 #include <pfem/core/version.h>
 #include <pfem/io/checkpoint.h>
 #include <pfem/io/collective.h>
@@ -413,31 +414,65 @@ namespace pfem
     return directory + "/" + base + ".finished";
   }
 
-  std::string
-    unfinished_checkpoint(const MPI_Comm     comm,
-                          const std::string &directory,
-                          const std::string &base)
+  void
+    refuse_over_unfinished_run(const MPI_Comm     comm,
+                               const std::string &directory,
+                               const std::string &base)
   {
-    (void)base;
-    return on_root_collectively(comm, [&]() -> std::string {
-      const std::string newest = newest_checkpoint(directory);
-      if (newest.empty())
-        return "";
-      // checkpoints are not named by run: the newest one is a finished
-      // run's when some run's mark (<any base>.finished) is at least as
-      // new (a resumed run removes its mark, then checkpoints again)
-      std::error_code error;
-      const auto      written = fs::last_write_time(newest, error);
-      for (const auto &entry : fs::directory_iterator(directory, error))
-        {
-          const std::string name = entry.path().filename().string();
-          if (name.size() > 9 &&
-              name.compare(name.size() - 9, 9, ".finished") == 0 &&
-              fs::last_write_time(entry.path(), error) >= written)
-            return "";
-        }
-      return fs::path(newest).filename().string();
-    });
+    const std::string unfinished =
+      on_root_collectively(comm, [&]() -> std::string {
+        const std::string newest = newest_checkpoint(directory);
+        if (newest.empty())
+          return "";
+        // checkpoints are not named by run: the newest one is a finished
+        // run's when some run's mark (<any base>.finished) is at least as
+        // new (a resumed run removes its mark, then checkpoints again)
+        std::error_code error;
+        const auto      written = fs::last_write_time(newest, error);
+        for (const auto &entry : fs::directory_iterator(directory, error))
+          {
+            const std::string name = entry.path().filename().string();
+            if (name.size() > 9 &&
+                name.compare(name.size() - 9, 9, ".finished") == 0 &&
+                fs::last_write_time(entry.path(), error) >= written)
+              return "";
+          }
+        return fs::path(newest).filename().string();
+      });
+    if (!unfinished.empty())
+      throw InputError("Output/Directory",
+                       "'" + directory + "' holds " + unfinished +
+                         ", the checkpoint of a run that did not finish "
+                         "(stopped by a signal, failed or killed; it wrote "
+                         "no " +
+                         base +
+                         ".finished). Continue it with --resume, or start "
+                         "anew with --restart (its files are then moved to " +
+                         directory + "/" + base +
+                         ".previous/), or write into another "
+                         "Output/Directory");
+  }
+
+  void
+    mark_run_finished(const std::string &directory,
+                      const std::string &base,
+                      const bool         finished,
+                      const std::string &how)
+  {
+    std::error_code error;
+    if (!finished)
+      {
+        fs::remove(finished_marker(directory, base), error);
+        return;
+      }
+    try
+      {
+        write_text_file(finished_marker(directory, base), how);
+      }
+    catch (const std::runtime_error &)
+      {
+        // unmarked: the next fresh run asks for --restart
+      }
   }
 
   std::string

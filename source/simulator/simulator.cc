@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -76,22 +75,10 @@ namespace pfem
       m.out << "pfem: " << m.lock->notice << "\n";
     if (!m.resume)
       {
-        const std::string unfinished =
-          m.restart ? std::string() :
-                      unfinished_checkpoint(m.comm,
-                                            m.output.directory,
-                                            m.output.base_name);
-        if (!unfinished.empty())
-          throw InputError(
-            "Output/Directory",
-            "'" + m.output.directory + "' holds " + unfinished +
-              ", the checkpoint of a run that did not finish (stopped by a "
-              "signal, failed or killed; it wrote no " +
-              m.output.base_name +
-              ".finished). Continue it with --resume, or start anew with "
-              "--restart (its files are then moved to " +
-              m.output.directory + "/" + m.output.base_name +
-              ".previous/), or write into another Output/Directory");
+        if (!m.restart)
+          refuse_over_unfinished_run(m.comm,
+                                     m.output.directory,
+                                     m.output.base_name);
         const std::string moved =
           move_earlier_run_aside(m.comm,
                                  m.output.directory,
@@ -137,12 +124,8 @@ namespace pfem
     if (m.resume)
       {
         m.resume_from_checkpoint();
-        // the run goes on: until it reaches its end it is unfinished
-        std::error_code error;
         if (m.root)
-          std::filesystem::remove(finished_marker(m.output.directory,
-                                                  m.output.base_name),
-                                  error);
+          mark_run_finished(m.output.directory, m.output.base_name, false);
       }
     else
       m.start_at_zero();
@@ -471,12 +454,13 @@ namespace pfem
         module.second->fill_summary(c, summary);
     if (!m.root)
       return summary;
-    // a fresh run into this directory may now start over it (a run that
-    // cannot write the mark is refused there, as if unfinished)
     if (!interrupted)
-      std::ofstream(finished_marker(m.output.directory, m.output.base_name))
-        << "finished at step " << summary.steps
-        << ", t = " << summary.final_time << " s\n";
+      mark_run_finished(m.output.directory,
+                        m.output.base_name,
+                        true,
+                        "finished at step " + std::to_string(summary.steps) +
+                          ", t = " + std::to_string(summary.final_time) +
+                          " s\n");
     if (interrupted)
       {
         m.out << "pfem: stopped by signal " << interrupted << " after step "

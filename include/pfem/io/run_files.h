@@ -98,15 +98,26 @@ namespace pfem
   std::string
     finished_marker(const std::string &directory, const std::string &base);
 
-  /// For a fresh run (collective): the name of the newest checkpoint in
-  /// `directory` when the run that wrote it did not finish (no
+  /// For a fresh run (collective): throws InputError (entry
+  /// Output/Directory) naming the checkpoint and the ways on when the
+  /// newest checkpoint in `directory` is of a run that did not finish (no
   /// finished_marker of any base in the directory as new as it: stopped by
-  /// a signal, failed, killed), else "". Checkpoints carry no base name,
-  /// so a finished run of another base in the same directory counts.
-  std::string
-    unfinished_checkpoint(const MPI_Comm     comm,
-                          const std::string &directory,
-                          const std::string &base);
+  /// a signal, failed, killed). Checkpoints carry no base name, so a
+  /// finished run of another base in the same directory counts.
+  void
+    refuse_over_unfinished_run(const MPI_Comm     comm,
+                               const std::string &directory,
+                               const std::string &base);
+
+  /// Rank 0: writes the finished_marker of a run that reached its end
+  /// (finished), or removes it from a resumed run's directory (the run
+  /// goes on, unfinished until it ends). A mark that cannot be written is
+  /// not: the directory then counts as unfinished.
+  void
+    mark_run_finished(const std::string &directory,
+                      const std::string &base,
+                      const bool         finished,
+                      const std::string &how = "");
 
   /// The complete input of a run as a parameter file that runs it again:
   /// every entry of prm (the file's, its includes', the command line's and
