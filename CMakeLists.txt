@@ -122,6 +122,10 @@ if(TARGET pfem_fem)
 endif()
 pfem_add_room(transfer core system)
 pfem_add_room(io core meshing system)
+# the VTU writer compresses its binary arrays with zlib (zlib1g-dev, which
+# libdeal.ii-dev depends on)
+find_package(ZLIB REQUIRED)
+target_link_libraries(pfem_io ZLIB::ZLIB)
 pfem_add_room(excavation core meshing materials bodies contact system)
 # postprocess also reads excavation's typed parts (excavation_summary.h),
 # which are header-only: it does not link the excavation room (a link would

@@ -10,7 +10,7 @@ Three panels over time (or over the advance of the tool, --speed):
   3. the tool's worn volume (Archard, Eq. 22) and its physical estimate.
 
     /usr/bin/python3 scripts/plot_excavation.py \\
-        pick_groove_2d/pick_groove_2d.csv --ground 1 --tool 1 \\
+        results/pick_groove_2d/pick_groove_2d.csv --ground 1 --tool 1 \\
         --speed 1 -o doc/figures/pick_groove_excavation.png
 
 Options:

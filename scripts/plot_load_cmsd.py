@@ -2,13 +2,13 @@
 """Load against crack-mouth sliding displacement (CMSD) of the notched shear beam.
 
 Reads one or more pfem CSV time series (header row of column names, one row
-per step; e.g. results/notched_beam_pfem.csv from prm/notched_beam_pfem.prm)
+per step; e.g. results/notched_beam_pfem/notched_beam_pfem.csv from prm/notched_beam_pfem.prm)
 and writes a PNG with one load-CMSD curve per file, each curve's peak marked
 with a dot and its peak values (kN at mm) in the legend. Prints one line per
 curve to stdout: peak load, CMSD at peak, number of rows.
 
-    /usr/bin/python3 scripts/plot_load_cmsd.py results/notched_beam_pfem.csv \\
-        results/notched_beam_fem.csv --experiment 130,145 -o load_cmsd.png
+    /usr/bin/python3 scripts/plot_load_cmsd.py results/notched_beam_pfem/notched_beam_pfem.csv \\
+        results/notched_beam_fem/notched_beam_fem.csv --experiment 130,145 -o load_cmsd.png
 
 Definitions (defaults; see prm/notched_beam_pfem.prm):
     P    [kN] = thickness * (reaction_1_y + reaction_2_y) / 1000

@@ -12,7 +12,7 @@
     vibration monitor (monitor_<k>_v*, monitor_<k>_ppv; Monitor/Vibration).
 
     /usr/bin/python3 scripts/plot_machine.py \\
-        roadheader_2d/roadheader_2d.csv --body 2 --ground 1 \\
+        results/roadheader_2d/roadheader_2d.csv --body 2 --ground 1 \\
         -o doc/figures/roadheader_2d
 
 Options:

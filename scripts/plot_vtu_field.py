@@ -1,16 +1,16 @@
 #!/usr/bin/env python3
 """Draw one scalar field of 2D pfem VTU files on their triangles, to a PNG.
 
-Reads ASCII VTU files (UnstructuredGrid: <Points>, <Cells> with
+Reads VTU files, ascii or zlib-compressed binary (UnstructuredGrid: <Points>, <Cells> with
 connectivity/offsets/types, PointData and CellData arrays) as pfem writes
 them, and writes one PNG: one subplot per file, side by side, with a shared
 colour scale and one colour bar labelled with the field name.
 
     /usr/bin/python3 scripts/plot_vtu_field.py \\
-        results/notched_beam_pfem_00010.vtu --field damage --range 0,1 \\
+        results/notched_beam_pfem/notched_beam_pfem_00010.vtu --field damage --range 0,1 \\
         --warp 200 -o crack.png
-    /usr/bin/python3 scripts/plot_vtu_field.py results/notched_beam_fem_00010.vtu \\
-        results/notched_beam_pfem_00010.vtu --titles FEM,PFEM --field damage \\
+    /usr/bin/python3 scripts/plot_vtu_field.py results/notched_beam_fem/notched_beam_fem_00010.vtu \\
+        results/notched_beam_pfem/notched_beam_pfem_00010.vtu --titles FEM,PFEM --field damage \\
         --range 0,1 --xlim 0.55,0.8 --ylim 0,0.31 -o crack_fem_pfem.png
 
 Cells: triangles (VTK type 5) are drawn; quads (9), pixels (8) and polygons
@@ -48,7 +48,8 @@ Options:
     --title TEXT          figure title
     --dpi N               PNG resolution (default 150)
 
-Pure numpy + matplotlib; the XML is parsed with xml.etree.ElementTree.
+Pure numpy + matplotlib; the XML is parsed with xml.etree.ElementTree,
+binary arrays decoded with base64 and zlib.
 Exits with status 1 and a message if a file cannot be read or lacks the
 field.
 """
@@ -79,20 +80,66 @@ NUMPY_TYPE = {"Float32": float, "Float64": float, "Int8": np.int64,
               "UInt64": np.int64}
 
 
-def read_array(da, path):
+VTK_DTYPE = {"Float32": "<f4", "Float64": "<f8", "Int8": "<i1",
+             "Int16": "<i2", "Int32": "<i4", "Int64": "<i8", "UInt8": "<u1",
+             "UInt16": "<u2", "UInt32": "<u4", "UInt64": "<u8"}
+
+
+def decode_binary(da, path, file_attributes):
+    """The values of a format="binary" DataArray as pfem writes them (and
+    VTK with a zlib compressor): base64 of a header (blocks, block size,
+    last block size, the compressed size of each block) followed by base64
+    of the zlib-compressed blocks."""
+    import base64
+    import zlib
+    name = da.get("Name", "Points")
+    if file_attributes.get("compressor") != "vtkZLibDataCompressor":
+        fail("'%s': DataArray '%s' is binary without zlib compression; only "
+             "pfem's (zlib-compressed) binary and ascii are read"
+             % (path, name))
+    order = "<" if file_attributes.get("byte_order",
+                                       "LittleEndian") == "LittleEndian" else ">"
+    word = 8 if file_attributes.get("header_type") == "UInt64" else 4
+    header_format = order + ("Q" if word == 8 else "I")
+    text = "".join((da.text or "").split())
+    try:
+        # the header is encoded on its own: its length in base64 is known
+        # once the number of blocks (its first word) is
+        first = base64.b64decode(text[:4 * ((3 * word + 2) // 3)])
+        n_blocks = np.frombuffer(first[:word], dtype=header_format)[0]
+        header_bytes = (3 + int(n_blocks)) * word
+        header_chars = 4 * ((header_bytes + 2) // 3)
+        header = np.frombuffer(base64.b64decode(text[:header_chars])[:header_bytes],
+                               dtype=header_format)
+        data = base64.b64decode(text[header_chars:])
+        sizes = header[3:]
+        raw, at = [], 0
+        for size in sizes:
+            raw.append(zlib.decompress(data[at:at + int(size)]))
+            at += int(size)
+    except (ValueError, zlib.error) as e:
+        fail("'%s': DataArray '%s' cannot be decoded: %s" % (path, name, e))
+    dtype = np.dtype(VTK_DTYPE.get(da.get("type", "Float64"), "<f8"))
+    return np.frombuffer(b"".join(raw), dtype=dtype.newbyteorder(order))
+
+
+def read_array(da, path, file_attributes=None):
     """DataArray element -> 2D numpy array (n, components)."""
     fmt = da.get("format", "ascii")
     name = da.get("Name", "Points")
-    if fmt != "ascii":
-        fail("'%s': DataArray '%s' is %s, only ascii is supported"
-             % (path, name, fmt))
     ncomp = int(da.get("NumberOfComponents", "1"))
     dtype = NUMPY_TYPE.get(da.get("type", "Float64"), float)
-    text = da.text or ""
-    try:
-        values = np.array(text.split(), dtype=float)
-    except ValueError as e:
-        fail("'%s': DataArray '%s' is not numeric: %s" % (path, name, e))
+    if fmt == "binary":
+        values = decode_binary(da, path, file_attributes or {}).astype(float)
+    elif fmt != "ascii":
+        fail("'%s': DataArray '%s' is %s; ascii and binary are read, not "
+             "appended data" % (path, name, fmt))
+    else:
+        text = da.text or ""
+        try:
+            values = np.array(text.split(), dtype=float)
+        except ValueError as e:
+            fail("'%s': DataArray '%s' is not numeric: %s" % (path, name, e))
     if values.size % ncomp:
         fail("'%s': DataArray '%s' has %d values, not a multiple of %d"
              % (path, name, values.size, ncomp))
@@ -121,12 +168,12 @@ def read_vtu(path):
     pts = piece.find("Points/DataArray")
     if pts is None:
         fail("'%s' has no <Points>" % path)
-    points = read_array(pts, path)
+    points = read_array(pts, path, root.attrib)
     if points.shape[1] < 3:
         points = np.hstack([points, np.zeros((len(points), 3 - points.shape[1]))])
     cells = {}
     for da in piece.findall("Cells/DataArray"):
-        cells[da.get("Name")] = read_array(da, path).ravel().astype(np.int64)
+        cells[da.get("Name")] = read_array(da, path, root.attrib).ravel().astype(np.int64)
     for key in ("connectivity", "offsets", "types"):
         if key not in cells:
             fail("'%s': <Cells> has no '%s' array" % (path, key))
@@ -134,7 +181,7 @@ def read_vtu(path):
     for section, store in (("PointData", point_data), ("CellData", cell_data)):
         for da in piece.findall(section + "/DataArray"):
             store[da.get("Name")] = da          # parsed on demand
-    return {"path": path, "points": points, "conn": cells["connectivity"],
+    return {"path": path, "attributes": root.attrib, "points": points, "conn": cells["connectivity"],
             "offsets": cells["offsets"], "types": cells["types"],
             "point_data": point_data, "cell_data": cell_data}
 
@@ -195,7 +242,7 @@ def field_values(vtu, spec):
         if name in store:
             arr = store[name]
             if isinstance(arr, ET.Element):
-                arr = store[name] = read_array(arr, vtu["path"])
+                arr = store[name] = read_array(arr, vtu["path"], vtu["attributes"])
             arr = arr.astype(float)
             break
     else:

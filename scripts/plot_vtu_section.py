@@ -9,8 +9,8 @@ the field is drawn as filled contours with contour lines. Several VTUs
 (stages of a run) are drawn side by side on one colour scale.
 
     /usr/bin/python3 scripts/plot_vtu_section.py \\
-        roadheader_3d/roadheader_3d_00005.vtu \\
-        roadheader_3d/roadheader_3d_00018.vtu --body 1 \\
+        results/roadheader_3d/roadheader_3d_00005.vtu \\
+        results/roadheader_3d/roadheader_3d_00018.vtu --body 1 \\
         --field acceleration:mag --plane x=0 --titles "t = 5 s,t = 18 s" \\
         -o accelerations.png
 

@@ -7,7 +7,7 @@ the particles nearest the viewer are drawn last, so the visible side
 covers the far one. The wear map of a cutting head (wear_volume), the
 damage or excavation of the rock face (damage, excavated_volume).
 
-    /usr/bin/python3 scripts/plot_vtu_surface.py tbm_3d/tbm_3d_00017.vtu \\
+    /usr/bin/python3 scripts/plot_vtu_surface.py results/tbm_3d/tbm_3d_00017.vtu \\
         --body 2 --field wear_volume --view=-x -o tbm_wear.png
 
 Options:

@@ -474,6 +474,9 @@ int
   try
     {
       pfem::apply_overrides(prm, overrides);
+      // results/<input> by default: every input its own directory
+      pfem::name_output_after(prm,
+                              std::filesystem::path(filename).stem().string());
     }
   catch (const pfem::OverrideError &e)
     {

@@ -57,6 +57,15 @@ if(PFEM_DEBIAN_PYTHON3)
     set_tests_properties(scripts/${_script} PROPERTIES
       LABELS scripts TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAILED")
   endforeach()
+  # Output/VTU format: binary and ascii files of the same runs (serial and
+  # 2 ranks) read back by VTK's readers and by plot_vtu_field.py
+  add_test(NAME scripts/vtu_format
+    COMMAND ${PFEM_DEBIAN_PYTHON3}
+      ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_vtu_format.py
+      ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scripts-vtu-format
+      $<TARGET_FILE:pfem> ${DEAL_II_MPIEXEC})
+  set_tests_properties(scripts/vtu_format PROPERTIES
+    LABELS scripts TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAILED")
   # A python3 without matplotlib (Debian's own with its site-packages off,
   # -S): the script says which module and package are missing instead of
   # an ImportError traceback (scripts/pfem_python.py; under another python3

@@ -86,7 +86,7 @@ namespace step2
     prm.set("End time", end_time);
     prm.leave_subsection();
     prm.enter_subsection("Output");
-    prm.set("Directory", "step-2-output");
+    prm.set("Directory", "results/step-2");
     prm.set("Write VTU", end_time > 1. ? "true" : "false");
     prm.set("Progress", "false");
     prm.set("Print timings", "false");
@@ -136,7 +136,7 @@ int
       std::cerr << "FAILED: the run stopped: " << e.what() << "\n";
       return 1;
     }
-  auto row = last_row("step-2-output/roadheader_2d.csv");
+  auto row = last_row("results/step-2/roadheader_2d.csv");
 
   // 8 digits, as the run's report (its stream is its own)
   std::cout << std::setprecision(8) << "\nstep-2 after " << row["time"]

@@ -91,7 +91,7 @@ namespace step3
     prm.set("End time", end_time);
     prm.leave_subsection();
     prm.enter_subsection("Output");
-    prm.set("Directory", "step-3-output");
+    prm.set("Directory", "results/step-3");
     prm.set("Write VTU", end_time > 0.1 ? "true" : "false");
     prm.set("Progress", "false");
     prm.set("Print timings", "false");
@@ -186,7 +186,7 @@ int
       std::cerr << "FAILED: the run stopped: " << e.what() << "\n";
       return 1;
     }
-  const CsvTable table = read_csv("step-3-output/disc_cutter.csv");
+  const CsvTable table = read_csv("results/step-3/disc_cutter.csv");
   if (table.empty())
     {
       std::cout << "FAILED: the run wrote no statistics\n";

@@ -1,5 +1,6 @@
 #include <pfem/io/collective.h>
 #include <pfem/io/output.h>
+#include <pfem/io/vtk_xml.h>
 #include <pfem/materials/material.h>
 
 #include <deal.II/base/utilities.h>
@@ -38,12 +39,14 @@ namespace pfem
   }
 
   template <int dim>
-  VtuWriter<dim>::VtuWriter(const MPI_Comm     comm,
-                            const std::string &directory,
-                            const std::string &base)
+  VtuWriter<dim>::VtuWriter(const MPI_Comm          comm,
+                            const std::string      &directory,
+                            const std::string      &base,
+                            const vtk_xml::Encoding encoding)
       : comm(comm)
       , directory(directory)
       , base(base)
+      , encoding(encoding)
   {
   }
 
@@ -57,28 +60,21 @@ namespace pfem
       return base + buffer;
     }
 
-    template <int dim>
-    void
-      write_vector(std::ostream &out, const Tensor<1, dim> &v)
-    {
-      for (unsigned int d = 0; d < 3; ++d)
-        out << (d < dim ? v[d] : 0.) << (d < 2 ? ' ' : '\n');
-    }
-
     /// One point-data array of the output: its name, VTK type, number of
-    /// components, and how to write one particle's value (one line).
+    /// components, and one particle's values (n_components of them).
     struct PointArray
     {
-      std::string                                       name, type;
-      unsigned int                                      n_components;
-      std::function<void(std::ostream &, unsigned int)> write;
+      std::string                                 name;
+      vtk_xml::Type                               type;
+      unsigned int                                n_components;
+      std::function<void(unsigned int, double *)> values;
 
-      /// The opening tag's start, "<element type=.. Name=..[ Number..]",
-      /// for the pieces (DataArray) and the PVTU (PDataArray) alike.
+      /// The attributes "type=.. Name=..[ NumberOfComponents=..]", for the
+      /// pieces (DataArray) and the PVTU (PDataArray) alike.
       std::string
-        tag(const char *element) const
+        attributes() const
       {
-        std::string t = std::string("<") + element + " type=\"" + type +
+        std::string t = std::string("type=\"") + vtk_xml::type_name(type) +
                         "\" Name=\"" + name + "\"";
         if (n_components > 1)
           t += " NumberOfComponents=\"" + std::to_string(n_components) + "\"";
@@ -94,18 +90,21 @@ namespace pfem
       point_arrays(const ParticleCloud<dim>  &cloud,
                    const std::vector<double> *szz)
     {
+      using vtk_xml::Type;
       std::vector<PointArray> arrays;
-      auto                    vector = [&](const char                        *name,
+      // vectors have three components, as VTK expects
+      auto vector = [&](const char                        *name,
                         const std::vector<Tensor<1, dim>> &v) {
         arrays.push_back(
-          {name, "Float64", 3, [&v](std::ostream &out, const unsigned int p) {
-             write_vector<dim>(out, v[p]);
+          {name, Type::Float64, 3, [&v](const unsigned int p, double *out) {
+             for (unsigned int d = 0; d < 3; ++d)
+               out[d] = d < dim ? v[p][d] : 0.;
            }});
       };
-      auto scalar = [&](const char *name, const char *type, auto value) {
+      auto scalar = [&](const char *name, const Type type, auto value) {
         arrays.push_back(
-          {name, type, 1, [value](std::ostream &out, const unsigned int p) {
-             out << value(p) << '\n';
+          {name, type, 1, [value](const unsigned int p, double *out) {
+             out[0] = value(p);
            }});
       };
       vector("displacement", cloud.displacement);
@@ -119,81 +118,70 @@ namespace pfem
         return szz != nullptr ? (*szz)[p] : 0.;
       };
       arrays.push_back({"stress",
-                        "Float64",
+                        Type::Float64,
                         9,
-                        [&cloud, zz](std::ostream &out, const unsigned int p) {
+                        [&cloud, zz](const unsigned int p, double *out) {
                           for (unsigned int i = 0; i < 3; ++i)
                             for (unsigned int j = 0; j < 3; ++j)
-                              out << ((i < dim && j < dim) ?
-                                        cloud.stress[p][i][j] :
-                                      (i == 2 && j == 2) ? zz(p) :
-                                                           0.)
-                                  << ' ';
-                          out << '\n';
+                              out[3 * i + j] = (i < dim && j < dim) ?
+                                                 cloud.stress[p][i][j] :
+                                               (i == 2 && j == 2) ? zz(p) :
+                                                                    0.;
                         }});
-      scalar("von_mises", "Float64", [&cloud, zz](unsigned int p) {
+      scalar("von_mises", Type::Float64, [&cloud, zz](unsigned int p) {
         return von_mises(cloud.stress[p], zz(p));
       });
-      scalar("pressure", "Float64", [&cloud, zz](unsigned int p) {
+      scalar("pressure", Type::Float64, [&cloud, zz](unsigned int p) {
         return -(trace(cloud.stress[p]) + zz(p)) / 3.;
       });
-      scalar("body", "Int32", [&cloud](unsigned int p) {
+      scalar("body", Type::Int32, [&cloud](unsigned int p) {
         return cloud.body[p];
       });
-      scalar("material", "Int32", [&cloud](unsigned int p) {
+      scalar("material", Type::Int32, [&cloud](unsigned int p) {
         return cloud.material[p];
       });
-      scalar("free_surface", "Int32", [&cloud](unsigned int p) {
+      scalar("free_surface", Type::Int32, [&cloud](unsigned int p) {
         return cloud.has_flag(p, ParticleFlags::free_surface) ? 1 : 0;
       });
-      scalar("free_flying", "Int32", [&cloud](unsigned int p) {
+      scalar("free_flying", Type::Int32, [&cloud](unsigned int p) {
         return cloud.has_flag(p, ParticleFlags::free_flying) ? 1 : 0;
       });
       // damage laws (§2.4): zero for the elastic ones
-      scalar("damage", "Float64", [&cloud](unsigned int p) {
+      scalar("damage", Type::Float64, [&cloud](unsigned int p) {
         return cloud.internal[p][InternalVariable::damage];
       });
-      scalar("equivalent_strain", "Float64", [&cloud](unsigned int p) {
+      scalar("equivalent_strain", Type::Float64, [&cloud](unsigned int p) {
         return cloud.internal[p][InternalVariable::equivalent_strain];
       });
-      scalar("damage_history", "Float64", [&cloud](unsigned int p) {
+      scalar("damage_history", Type::Float64, [&cloud](unsigned int p) {
         return cloud.internal[p][InternalVariable::damage_history];
       });
-      scalar("alpha_size", "Float64", [&cloud](unsigned int p) {
+      scalar("alpha_size", Type::Float64, [&cloud](unsigned int p) {
         return cloud.alpha_size[p];
       });
-      scalar("id", "Int64", [&cloud](unsigned int p) { return cloud.id[p]; });
+      scalar("id", Type::Int64, [&cloud](unsigned int p) {
+        return static_cast<double>(cloud.id[p]);
+      });
       for (unsigned int i = 0; i < cloud.fields.size(); ++i)
         {
           const ParticleFieldBase &f = cloud.fields[i];
           if (!f.description.output)
             continue;
           const unsigned int n = f.n_components();
-          // vectors are written with three components, as VTK expects
-          arrays.push_back(
-            {f.description.name,
-             f.integer() ? "Int32" : "Float64",
-             n == 1 ? 1u : 3u,
-             [&f, n](std::ostream &out, const unsigned int p) {
-               if (n == 1)
-                 {
-                   // an int, or the stream writes a character
-                   if (f.integer())
-                     out << static_cast<long long>(f.component(p, 0)) << '\n';
-                   else
-                     out << f.component(p, 0) << '\n';
-                   return;
-                 }
-               for (unsigned int c = 0; c < 3; ++c)
-                 out << (c < n ? f.component(p, c) : 0.)
-                     << (c < 2 ? ' ' : '\n');
-             }});
+          arrays.push_back({f.description.name,
+                            f.integer() ? Type::Int32 : Type::Float64,
+                            n == 1 ? 1u : 3u,
+                            [&f, n](const unsigned int p, double *out) {
+                              for (unsigned int c = 0; c < (n == 1 ? 1u : 3u);
+                                   ++c)
+                                out[c] = c < n ? f.component(p, c) : 0.;
+                            }});
           if (f.description.output_magnitude)
             arrays.push_back({f.description.name + "_magnitude",
-                              "Float64",
+                              Type::Float64,
                               1,
-                              [&f](std::ostream &out, const unsigned int p) {
-                                out << f.magnitude(p) << '\n';
+                              [&f](const unsigned int p, double *out) {
+                                out[0] = f.magnitude(p);
                               }});
         }
       return arrays;
@@ -241,52 +229,67 @@ namespace pfem
                   const std::vector<std::vector<unsigned int>> &cells,
                   const std::vector<unsigned int>              &bodies,
                   const std::vector<std::uint8_t>              &types,
-                  const std::vector<double>                    *stress_zz)
+                  const std::vector<double>                    *stress_zz,
+                  const vtk_xml::Encoding                       encoding)
     {
+      using vtk_xml::Type;
+      const auto array = [&](const std::string         &attributes,
+                             const Type                 type,
+                             const std::vector<double> &values,
+                             const unsigned int         n_components) {
+        vtk_xml::write_data_array(
+          out, attributes, type, values, n_components, encoding);
+      };
       out << std::setprecision(9);
       std::vector<unsigned int> local(cloud.size(),
                                       numbers::invalid_unsigned_int);
       for (unsigned int i = 0; i < points.size(); ++i)
         local[points[i]] = i;
       out << "<?xml version=\"1.0\"?>\n"
-          << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
-             "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"
+          << "<VTKFile type=\"UnstructuredGrid\" "
+          << vtk_xml::vtk_file_attributes(encoding) << ">\n<UnstructuredGrid>\n"
           << "<Piece NumberOfPoints=\"" << points.size()
-          << "\" NumberOfCells=\"" << cells.size() << "\">\n";
-      out << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
-             "format=\"ascii\">\n";
+          << "\" NumberOfCells=\"" << cells.size() << "\">\n<Points>\n";
+      std::vector<double> values;
+      values.reserve(3 * points.size());
       for (const unsigned int p : points)
-        write_vector<dim>(out, Tensor<1, dim>(cloud.position[p]));
-      out << "</DataArray>\n</Points>\n<Cells>\n"
-          << "<DataArray type=\"Int64\" Name=\"connectivity\" "
-             "format=\"ascii\">\n";
+        for (unsigned int d = 0; d < 3; ++d)
+          values.push_back(d < dim ? cloud.position[p][d] : 0.);
+      array("type=\"Float64\" NumberOfComponents=\"3\"",
+            Type::Float64,
+            values,
+            3);
+      out << "</Points>\n<Cells>\n";
+      // connectivity: a cell a line in ascii
+      values.clear();
+      std::vector<double> offsets;
       for (const auto &c : cells)
         {
           for (const unsigned int p : c)
-            out << local[p] << ' ';
-          out << '\n';
+            values.push_back(local[p]);
+          offsets.push_back(values.size());
         }
-      out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
-             "format=\"ascii\">\n";
-      std::size_t offset = 0;
-      for (const auto &c : cells)
-        out << (offset += c.size()) << '\n';
-      out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
-             "format=\"ascii\">\n";
-      for (const auto t : types)
-        out << static_cast<unsigned int>(t) << '\n';
-      out << "</DataArray>\n</Cells>\n<CellData Scalars=\"body\">\n"
-          << "<DataArray type=\"Int32\" Name=\"body\" format=\"ascii\">\n";
-      for (const auto b : bodies)
-        out << b << '\n';
-      out
-        << "</DataArray>\n</CellData>\n<PointData Vectors=\"displacement\">\n";
-      for (const auto &array : point_arrays(cloud, stress_zz))
+      array("type=\"Int64\" Name=\"connectivity\"",
+            Type::Int64,
+            values,
+            cells.empty() ? 1 : cells[0].size());
+      array("type=\"Int64\" Name=\"offsets\"", Type::Int64, offsets, 1);
+      array("type=\"UInt8\" Name=\"types\"",
+            Type::UInt8,
+            std::vector<double>(types.begin(), types.end()),
+            1);
+      out << "</Cells>\n<CellData Scalars=\"body\">\n";
+      array("type=\"Int32\" Name=\"body\"",
+            Type::Int32,
+            std::vector<double>(bodies.begin(), bodies.end()),
+            1);
+      out << "</CellData>\n<PointData Vectors=\"displacement\">\n";
+      for (const auto &a : point_arrays(cloud, stress_zz))
         {
-          out << array.tag("DataArray") << " format=\"ascii\">\n";
-          for (const unsigned int p : points)
-            array.write(out, p);
-          out << "</DataArray>\n";
+          values.resize(a.n_components * points.size());
+          for (unsigned int i = 0; i < points.size(); ++i)
+            a.values(points[i], values.data() + a.n_components * i);
+          array(a.attributes(), a.type, values, a.n_components);
         }
       out << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
     }
@@ -358,7 +361,8 @@ namespace pfem
         }
     };
     const auto piece = [&](std::ostream &out) {
-      write_piece(out, cloud, points, my_cells, my_bodies, my_types, stress_zz);
+      write_piece(
+        out, cloud, points, my_cells, my_bodies, my_types, stress_zz, encoding);
     };
     const std::string opened = name + (n_ranks == 1 ? ".vtu" : ".pvtu");
     attempt([&]() {
@@ -381,14 +385,14 @@ namespace pfem
         write_atomically(directory + "/" + opened, [&](std::ostream &out) {
           out << "<?xml version=\"1.0\"?>\n<VTKFile "
                  "type=\"PUnstructuredGrid\" "
-                 "version=\"0.1\" byte_order=\"LittleEndian\">\n"
+              << vtk_xml::vtk_file_attributes(encoding) << ">\n"
               << "<PUnstructuredGrid GhostLevel=\"0\">\n"
               << "<PPoints><PDataArray type=\"Float64\" "
                  "NumberOfComponents=\"3\"/></PPoints>\n"
               << "<PCellData Scalars=\"body\"><PDataArray type=\"Int32\" "
                  "Name=\"body\"/></PCellData>\n<PPointData>\n";
           for (const auto &array : point_arrays(cloud, stress_zz))
-            out << array.tag("PDataArray") << "/>\n";
+            out << "<PDataArray " << array.attributes() << "/>\n";
           out << "</PPointData>\n";
           for (unsigned int r = 0; r < n_ranks; ++r)
             out << "<Piece Source=\"" << name << "."

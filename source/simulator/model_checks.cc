@@ -286,8 +286,12 @@ namespace pfem
         os << "  body " << b + 1 << " '" << bodies[b].name
            << "': " << law.name() << ", E " << props.youngs_modulus
            << " Pa, median spacing " << h << " m, P-wave speed " << c << " m/s";
+        // implicit Newmark is stable at any c dt / h; waves (the vibrations
+        // sent into the ground) are resolved only below 1
         if (!time_parameters.quasi_static && h > 0.)
-          os << ", c dt / h = " << c * dt / h;
+          os << ", c dt / h = " << c * dt / h
+             << " (waves resolved for Time/Time step <= h / c = " << h / c
+             << " s)";
         os << "\n";
         for (const bool region : {false, true})
           if (const auto *damage = dynamic_cast<const IsotropicDamage<dim> *>(

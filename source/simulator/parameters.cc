@@ -145,29 +145,63 @@ namespace pfem
   template struct MeshingSettings<2>;
   template struct MeshingSettings<3>;
 
+  void
+    name_output_after(ParameterHandler &prm, const std::string &input_name)
+  {
+    prm.enter_subsection("Output");
+    for (const char *entry : {"Directory", "Base name"})
+      {
+        std::string       value = prm.get(entry);
+        const std::string key   = input_placeholder;
+        for (std::size_t at = value.find(key); at != std::string::npos;
+             at             = value.find(key, at + input_name.size()))
+          value.replace(at, key.size(), input_name);
+        prm.set(entry, value);
+      }
+    prm.leave_subsection();
+  }
+
   const ParameterTable<OutputSettings> &
     OutputSettings::table()
   {
     static const auto rows =
       ParameterTable<OutputSettings>()
         .add("Directory",
-             "results",
+             "results/<input>",
              Patterns::Anything(),
-             "Where the VTU/PVD files and the CSV time series "
-             "go (created if needed), relative to the working "
-             "directory.",
+             "Where the VTU/PVD files, the CSV time series, the "
+             "log, the input copy and the checkpoints go "
+             "(created if needed), relative to the working "
+             "directory. <input> stands for the input file's "
+             "name without its directory and .prm: 'pfem "
+             "prm/cantilever_2d.prm' writes into "
+             "results/cantilever_2d/. Every example keeps this "
+             "default; a study sets its own, e.g. --set "
+             "\"Output/Directory=results/<input>-E2e9\".",
              &OutputSettings::directory)
         .add("Base name",
-             "solution",
+             "<input>",
              Patterns::Anything(),
              "Prefix of the output files: <base>.pvd, "
-             "<base>_NNNNN.vtu, <base>.csv.",
+             "<base>_NNNNN.vtu, <base>.csv; <input> as in "
+             "Directory.",
              &OutputSettings::base_name)
         .add("Write VTU",
              "true",
              Patterns::Bool(),
              "Write the mesh and particle fields for ParaView.",
              &OutputSettings::write_vtu)
+        .add("VTU format",
+             "binary",
+             Patterns::Selection("binary|ascii"),
+             "How the VTU/PVTU data arrays are stored. binary: "
+             "zlib-compressed and base64-encoded inside the XML "
+             "(VTK's vtkZLibDataCompressor, what ParaView and "
+             "VTK's readers read), about a third of the ascii "
+             "size and faster to write and to open; ascii: text, "
+             "a tuple a line, to read or diff by eye "
+             "(doc/usage.md, \"Output\").",
+             &OutputSettings::vtu_format)
         .add("Interval",
              "1",
              Patterns::Integer(1),

@@ -33,8 +33,9 @@ namespace pfem
   {
     std::string  directory, base_name;
     bool         write_vtu     = true;
-    unsigned int interval      = 1;  ///< steps between VTU files
-    double       time_interval = 0.; ///< s; 0: every `interval` steps
+    std::string  vtu_format    = "binary"; ///< "binary" | "ascii"
+    unsigned int interval      = 1;        ///< steps between VTU files
+    double       time_interval = 0.;       ///< s; 0: every `interval` steps
     bool         print_timings = true, progress = true;
 
     static const ParameterTable<OutputSettings> &

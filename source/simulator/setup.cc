@@ -271,6 +271,8 @@ namespace pfem
   void
     Simulator<dim>::Impl::parse_output_and_checkpoint(ParameterHandler &prm)
   {
+    // a program that runs the Simulator without naming its output
+    name_output_after(prm, "solution");
     OutputSettings::table().parse(prm, "Output", output);
     stepper.set_output_schedule(output.interval, output.time_interval);
     if (output.directory.empty())

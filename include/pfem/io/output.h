@@ -3,6 +3,7 @@
 #pragma once
 
 #include <pfem/core/particle_cloud.h>
+#include <pfem/io/vtk_xml.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -23,9 +24,10 @@ namespace pfem
   class VtuWriter
   {
   public:
-    VtuWriter(const MPI_Comm     comm,
-              const std::string &directory,
-              const std::string &base);
+    VtuWriter(const MPI_Comm          comm,
+              const std::string      &directory,
+              const std::string      &base,
+              const vtk_xml::Encoding encoding = vtk_xml::Encoding::binary);
 
     /// cells: the body elements (particle indices); cell_owner: the MPI
     /// rank that writes each (all 0 in serial); cell_body: their body.
@@ -68,6 +70,7 @@ namespace pfem
   private:
     MPI_Comm                                    comm;
     std::string                                 directory, base;
+    vtk_xml::Encoding                           encoding;
     unsigned int                                counter = 0;
     std::vector<std::pair<double, std::string>> records;
   };

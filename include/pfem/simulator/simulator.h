@@ -21,6 +21,18 @@ namespace pfem
   void
     declare_all_parameters(ParameterHandler &prm, const InputLayout &layout);
 
+  /// The placeholder "<input>" of Output/Directory and Output/Base name
+  /// (their defaults: results/<input> and <input>), the input file's name
+  /// without its directory and extension.
+  inline constexpr const char *input_placeholder = "<input>";
+
+  /// Replaces input_placeholder in Output/Directory and Output/Base name by
+  /// `input_name` (what `pfem input.prm` does with "input"; a program that
+  /// runs a Simulator itself passes its own name, or the Simulator uses
+  /// "solution": results/solution/solution.csv).
+  void
+    name_output_after(ParameterHandler &prm, const std::string &input_name);
+
   /// First pass over an input file: Dimension and the list lengths.
   InputLayout
     read_input_layout(const std::string &filename);
