@@ -40,6 +40,20 @@ foreach(_prm ${_examples})
   add_test(NAME prm/${_name} COMMAND pfem ${_prm} WORKING_DIRECTORY ${_dir})
   set_tests_properties(prm/${_name} PROPERTIES LABELS example TIMEOUT 600)
 endforeach()
+# The cutting model of doc/howto-cutting.md runs without a retried step
+# (issue 32: "runs without a retried step on its first try"), on 1 rank and
+# on 2 (the same step sequence).
+set_tests_properties(prm/howto_cut_2d PROPERTIES
+  PASS_REGULAR_EXPRESSION "done: 200 steps to t = 0.2 s, [0-9]+ Newton iterations, 0 time-step cuts")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/prm-examples/howto_cut_2d_mpi2)
+add_test(NAME prm/howto_cut_2d_mpi2
+  COMMAND ${DEAL_II_MPIEXEC} -np 2 $<TARGET_FILE:pfem>
+    ${CMAKE_SOURCE_DIR}/prm/howto_cut_2d.prm --set "Output/Progress=false"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/prm-examples/howto_cut_2d_mpi2)
+set_tests_properties(prm/howto_cut_2d_mpi2 PROPERTIES LABELS example
+  TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "done: 200 steps to t = 0.2 s, [0-9]+ Newton iterations, 0 time-step cuts"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
 # The plot scripts, one test each: tests/scripts/test_<script>.py runs
 # scripts/<script>.py and says what it checks (plot_machine on a committed
