@@ -7,7 +7,9 @@
 # (relative 1e-6: the page's digits are the run's, not a retyped
 # approximation; the ctest runs are deterministic).
 #   cmake -DPROGRAM=<exe> -DPAGE=<results.md> -DNUMDIFF=<numdiff>
-#         -DWORKDIR=<dir> -P run_tutorial_test.cmake
+#         -DWORKDIR=<dir> [-DARGS=<arg>|<arg>|...] -P run_tutorial_test.cmake
+# (ARGS: the program's arguments, separated by '|': a page about an input
+# runs pfem on it, doc/howto-cutting.md.)
 cmake_minimum_required(VERSION 3.16)
 foreach(_v PROGRAM PAGE NUMDIFF WORKDIR)
   if(NOT DEFINED ${_v})
@@ -15,7 +17,11 @@ foreach(_v PROGRAM PAGE NUMDIFF WORKDIR)
   endif()
 endforeach()
 file(MAKE_DIRECTORY ${WORKDIR})
-execute_process(COMMAND ${PROGRAM}
+set(_args "")
+if(DEFINED ARGS)
+  string(REPLACE "|" ";" _args "${ARGS}")
+endif()
+execute_process(COMMAND ${PROGRAM} ${_args}
   WORKING_DIRECTORY ${WORKDIR}
   OUTPUT_VARIABLE _out ERROR_VARIABLE _err RESULT_VARIABLE _rc)
 message("${_out}")

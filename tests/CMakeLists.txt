@@ -41,10 +41,24 @@ foreach(_prm ${_examples})
   set_tests_properties(prm/${_name} PROPERTIES LABELS example TIMEOUT 600)
 endforeach()
 # The cutting model of doc/howto-cutting.md runs without a retried step
-# (issue 32: "runs without a retried step on its first try"), on 1 rank and
-# on 2 (the same step sequence).
+# (issue 32: "runs without a retried step on its first try"): no time-step
+# cut and no retry at the same time step, on 1 rank and on 2 (the same step
+# sequence).
 set_tests_properties(prm/howto_cut_2d PROPERTIES
-  PASS_REGULAR_EXPRESSION "done: 200 steps to t = 0.2 s, [0-9]+ Newton iterations, 0 time-step cuts")
+  PASS_REGULAR_EXPRESSION "done: 400 steps to t = 0.2 s, [0-9]+ Newton iterations, 0 time-step cuts"
+  FAIL_REGULAR_EXPRESSION "retried|retrying")
+# doc/howto-cutting.md shows the run's report: its block after
+# '<!-- ctest output -->' is checked against the run, as the tutorials'
+# results pages are (examples/run_tutorial_test.cmake).
+if(PFEM_NUMDIFF_REAL)
+  add_test(NAME doc/howto_cutting
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:pfem>
+      "-DARGS=${CMAKE_SOURCE_DIR}/prm/howto_cut_2d.prm|--set|Output/Progress=false|--set|Output/Print timings=false"
+      -DPAGE=${CMAKE_SOURCE_DIR}/doc/howto-cutting.md -DNUMDIFF=${PFEM_NUMDIFF_REAL}
+      -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/doc-howto-cutting
+      -P ${CMAKE_SOURCE_DIR}/examples/run_tutorial_test.cmake)
+  set_tests_properties(doc/howto_cutting PROPERTIES LABELS example TIMEOUT 300)
+endif()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/prm-examples/howto_cut_2d_mpi2)
 add_test(NAME prm/howto_cut_2d_mpi2
   COMMAND ${DEAL_II_MPIEXEC} -np 2 $<TARGET_FILE:pfem>
@@ -52,7 +66,8 @@ add_test(NAME prm/howto_cut_2d_mpi2
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/prm-examples/howto_cut_2d_mpi2)
 set_tests_properties(prm/howto_cut_2d_mpi2 PROPERTIES LABELS example
   TIMEOUT 600
-  PASS_REGULAR_EXPRESSION "done: 200 steps to t = 0.2 s, [0-9]+ Newton iterations, 0 time-step cuts"
+  PASS_REGULAR_EXPRESSION "done: 400 steps to t = 0.2 s, [0-9]+ Newton iterations, 0 time-step cuts"
+  FAIL_REGULAR_EXPRESSION "retried|retrying"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
 # The plot scripts, one test each: tests/scripts/test_<script>.py runs
