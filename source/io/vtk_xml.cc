@@ -81,8 +81,7 @@ namespace pfem
     std::string
       vtk_file_attributes(const Encoding encoding)
     {
-      const std::string order =
-        little_endian() ? "LittleEndian" : "BigEndian";
+      const std::string order = little_endian() ? "LittleEndian" : "BigEndian";
       if (encoding == Encoding::ascii)
         return "version=\"0.1\" byte_order=\"" + order + "\"";
       return "version=\"1.0\" byte_order=\"" + order +
@@ -126,11 +125,10 @@ namespace pfem
                     Z_BEST_SPEED) != Z_OK)
         throw std::runtime_error("zlib could not compress a VTU data array");
       std::vector<unsigned char> header;
-      for (const std::uint64_t word :
-           {std::uint64_t(1),
-            std::uint64_t(bytes.size()),
-            std::uint64_t(bytes.size()),
-            std::uint64_t(size)})
+      for (const std::uint64_t word : {std::uint64_t(1),
+                                       std::uint64_t(bytes.size()),
+                                       std::uint64_t(bytes.size()),
+                                       std::uint64_t(size)})
         append(header, word);
       return base64(header.data(), header.size()) +
              base64(compressed.data(), size);

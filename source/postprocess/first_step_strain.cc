@@ -36,13 +36,13 @@ namespace pfem
         {
           const unsigned int a = cell[k + 1], o = cell[0];
           dx[d][k] = cloud.position[a][d] - cloud.position[o][d];
-          dX[d][k] = dx[d][k] - (cloud.displacement[a][d] -
-                                 cloud.displacement[o][d]);
+          dX[d][k] =
+            dx[d][k] - (cloud.displacement[a][d] - cloud.displacement[o][d]);
         }
     if (!(std::abs(determinant(dX)) > 0.))
       return 0.;
-    const Tensor<2, dim>          F = dx * invert(dX);
-    const SymmetricTensor<2, dim> C = symmetrize(transpose(F) * F);
+    const Tensor<2, dim>          F     = dx * invert(dX);
+    const SymmetricTensor<2, dim> C     = symmetrize(transpose(F) * F);
     double                        worst = 0.;
     for (const double c : eigenvalues(C))
       worst = std::max(worst, std::abs(std::sqrt(std::max(c, 0.)) - 1.));
@@ -81,10 +81,9 @@ namespace pfem
         centre += ctx.cloud.position[p] / (dim + 1.);
       const unsigned int body = mesh.cell_body[where];
       ctx.out << "warning: step 1 strained an element of body '"
-              << ctx.model.bodies[body].name << "' by "
-              << std::setprecision(3) << worst << " (its largest principal strain, "
-              << "|stretch - 1|; element at "
-              << format_vector<dim>(centre)
+              << ctx.model.bodies[body].name << "' by " << std::setprecision(3)
+              << worst << " (its largest principal strain, "
+              << "|stretch - 1|; element at " << format_vector<dim>(centre)
               << " m), more than " << limit
               << " in one step: check the loads and prescribed motions "
                  "against Young's modulus "
