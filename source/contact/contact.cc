@@ -40,7 +40,65 @@ namespace pfem
     Contact<dim>::prior_gap(const unsigned int body_a,
                             const unsigned int body_b) const
   {
+    if (const auto it = rest_distance.find(
+          {std::min(body_a, body_b), std::max(body_a, body_b)});
+        it != rest_distance.end())
+      return it->second;
     return parameters.prior_gap * std::min(spacing[body_a], spacing[body_b]);
+  }
+
+  template <int dim>
+  std::string
+    Contact<dim>::rest_at_initial_gaps(
+      const std::vector<ContactElement<dim>> &elements,
+      const std::vector<std::string>         &names)
+  {
+    std::map<std::pair<unsigned int, unsigned int>, double> closest;
+    for (const auto &e : elements)
+      if (!e.self && e.gap0 > 0. &&
+          e.gap0 < (1. - initial_closure_tolerance) * e.prior_gap)
+        {
+          const std::pair<unsigned int, unsigned int> pair{
+            std::min(e.body_a, e.body_b), std::max(e.body_a, e.body_b)};
+          const auto it = closest.find(pair);
+          if (it == closest.end() || e.gap0 < it->second)
+            closest[pair] = e.gap0;
+        }
+    std::ostringstream lines;
+    for (const auto &[pair, gap] : closest)
+      {
+        const auto name = [&](const unsigned int b) {
+          return "'" + (b < names.size() ? names[b] : std::to_string(b + 1)) +
+                 "'";
+        };
+        lines << "  bodies " << name(pair.first) << " and " << name(pair.second)
+              << " start " << gap << " m apart, closer than their prior gap "
+              << prior_gap(pair.first, pair.second)
+              << " m: that distance is their rest distance (Contact/Initial "
+                 "closure = rest)\n";
+        rest_distance[pair] = gap;
+      }
+    return lines.str();
+  }
+
+  template <int dim>
+  std::vector<double>
+    Contact<dim>::rest_distance_rows() const
+  {
+    std::vector<double> rows;
+    for (const auto &[pair, gap] : rest_distance)
+      rows.insert(rows.end(), {double(pair.first), double(pair.second), gap});
+    return rows;
+  }
+
+  template <int dim>
+  void
+    Contact<dim>::restore_rest_distances(const std::vector<double> &rows)
+  {
+    rest_distance.clear();
+    for (std::size_t i = 0; i + 2 < rows.size(); i += 3)
+      rest_distance[{static_cast<unsigned int>(rows[i]),
+                     static_cast<unsigned int>(rows[i + 1])}] = rows[i + 2];
   }
 
   // ---------------------------------------------------------------------
@@ -242,8 +300,10 @@ namespace pfem
           << " times the finer body's median particle size): the contact "
              "would push them apart at once with "
           << c.force << " N. Place them at least " << c.prior_gap
-          << " m apart, or set Contact/Prior gap below "
-          << parameters.prior_gap * c.gap / c.prior_gap;
+          << " m apart, set Contact/Prior gap below "
+          << parameters.prior_gap * c.gap / c.prior_gap
+          << ", or set Contact/Initial closure = rest (they then rest "
+             "where they start)";
     else
       {
         why << " overlap at t = 0 (a gap of " << c.gap

@@ -104,6 +104,22 @@ namespace pfem
          "numbers a, b as in 'Body N' (a = b: self-contact of that body), for "
          "example '1 2: 0.3 0.2'.",
          nullptr},
+        {"Initial closure",
+         d.initial_closure_rest ? "rest" : "push",
+         Patterns::Selection("rest|push").clone(),
+         "Two bodies that start closer than their prior gap g^_N in a "
+         "dynamic run (by more than 0.1 % of it; overlapping bodies are "
+         "refused). push: g^_N stays, and the contact pushes them apart at "
+         "once with the force the run's warning gives: what a body placed "
+         "at the closure of its load wants (it carries the load from t = "
+         "0), and what launches a tool placed well inside g^_N. rest: the "
+         "pair's closest distance at t = 0 becomes its rest distance (its "
+         "g^_N for the whole run, kept by the checkpoint), so nothing "
+         "pushes at t = 0; the header says so. A tool then does not cut "
+         "deeper for starting closer: place it at its depth of cut. "
+         "Quasi-static runs keep g^_N: their first step finds the "
+         "equilibrium.",
+         nullptr},
         {"Active set iterations",
          Patterns::Tools::to_string(d.active_set_iterations),
          Patterns::Integer(1).clone(),
@@ -134,6 +150,7 @@ namespace pfem
     enabled                 = prm.get_bool("Enabled");
     self_contact            = prm.get_bool("Self contact");
     active_set_iterations   = prm.get_integer("Active set iterations");
+    initial_closure_rest    = prm.get("Initial closure") == "rest";
     const std::string pairs = prm.get("Friction pairs");
     prm.leave_subsection();
 

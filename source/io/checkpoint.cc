@@ -105,6 +105,7 @@ namespace pfem
       integers[i_next_particle_id]        = cloud.next_particle_id();
       put(f, "run.integers", integers, n_run_integers);
       put(f, "run.damage_memory", state.damage_memory, dim + 3);
+      put(f, "run.contact_rest_distances", state.contact_rest_distances, 3);
     }
 
     template <int dim>
@@ -278,6 +279,10 @@ namespace pfem
       state.total_newton_iterations = integers[i_total_newton_iterations];
       state.vtu_counter             = integers[i_vtu_counter];
       state.damage_memory = get<double>(f, "run.damage_memory", dim + 3);
+      // absent from the checkpoints of versions before it: no rest distance
+      if (H5Lexists(f, "run.contact_rest_distances", H5P_DEFAULT) > 0)
+        state.contact_rest_distances =
+          get<double>(f, "run.contact_rest_distances", 3);
 
       const auto         pvd_times = get<double>(f, "output.pvd_times", 1);
       std::istringstream pvd_files(

@@ -370,13 +370,21 @@ namespace pfem
     std::vector<std::string> warnings;
     const std::string        closer =
       m.contact.check_initial_gaps(contact_elements, names);
+    // as the run does (start_at_zero): rest there, or a warning
+    std::string at_rest;
     if (!closer.empty() && !m.time_parameters.quasi_static)
-      warnings.push_back(closer);
+      {
+        if (m.contact_parameters.initial_closure_rest)
+          at_rest = m.contact.rest_at_initial_gaps(contact_elements, names);
+        else
+          warnings.push_back(closer);
+      }
     for (const auto &line : m.model_warnings())
       warnings.push_back(line);
     if (m.root)
       {
         m.print_header(topology, space);
+        m.out << at_rest;
         m.write_derived_numbers(m.out, contact_elements);
         for (const auto &line : warnings)
           m.out << "warning: " << line << "\n";

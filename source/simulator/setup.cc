@@ -400,16 +400,25 @@ namespace pfem
     const auto        states = particles_to_integration_points(cloud, space);
     StepResult<dim>   initial;
     ContactStatistics statistics;
-    const auto        contact_elements =
-      contact_parameters.enabled ? contact.detect(cloud, topology, statistics) :
-                                          std::vector<ContactElement<dim>>();
+    auto              contact_elements = contact_parameters.enabled ?
+                                           contact.detect(cloud, topology, statistics) :
+                                           std::vector<ContactElement<dim>>();
     // bodies closer than their contact's rest distance (overlapping ones
     // are refused); a quasi-static first step finds their equilibrium
     std::vector<std::string> names;
     for (const auto &body : bodies)
       names.push_back(body.name);
-    const std::string closer =
-      contact.check_initial_gaps(contact_elements, names);
+    std::string closer = contact.check_initial_gaps(contact_elements, names);
+    // Initial closure = rest: such a pair rests where it starts
+    std::string at_rest;
+    if (!closer.empty() && !time_parameters.quasi_static &&
+        contact_parameters.initial_closure_rest)
+      {
+        at_rest    = contact.rest_at_initial_gaps(contact_elements, names);
+        statistics = ContactStatistics();
+        contact_elements = contact.detect(cloud, topology, statistics);
+        closer.clear();
+      }
     if (!time_parameters.quasi_static)
       {
         StepContext<dim> c = context();
@@ -444,6 +453,7 @@ namespace pfem
         print_header(topology, space);
         for (auto &module : modules)
           module.second->write_header(c, out);
+        out << at_rest;
         if (!closer.empty() && !time_parameters.quasi_static)
           out << "warning: " << closer << "\n";
         for (const auto &line : model_warnings())
@@ -507,8 +517,10 @@ namespace pfem
           throw std::runtime_error("checkpoint " + file +
                                    " is incompatible: " + e.what());
         }
-    // the per-body contact data of the restored particles
+    // the per-body contact data of the restored particles, and the rest
+    // distances taken at t = 0
     setup_contact();
+    contact.restore_rest_distances(state.contact_rest_distances);
     vtu->restore(state.vtu_counter, state.vtu_records);
     meshing->load(state);
     stepper.restore(state.step, state.time, state.dt, state.next_output_time);

@@ -148,6 +148,7 @@ namespace pfem
       state.total_newton_iterations = newton_iterations;
       state.vtu_counter             = vtu->next_number();
       state.vtu_records             = vtu->pvd_records();
+      state.contact_rest_distances  = contact.rest_distance_rows();
       meshing->save(state);
       for (const auto &module : modules)
         {

@@ -2,7 +2,7 @@
 # uninterrupted run's results, on 1 and 2 ranks and across rank counts; bad
 # checkpoints are refused. Each case runs pfem 2-3 times on a 231-particle
 # block (about 1 s a run); see run_checkpoint_test.cmake for the cases.
-set(_cases exact_1 exact_2 exact_carry ranks_2_1 ranks_1_2 truncated corrupt incompatible
+set(_cases exact_1 exact_2 exact_carry exact_rest ranks_2_1 ranks_1_2 truncated corrupt incompatible
   no_checkpoint leftover_tmp unfinished mid_run_cuts mid_run_plain_fem
   wall_time signal excavation_1 excavation_2 another_run staged end_before
   smaller_step signal_mpi signal_mpi_term signal_mid_step signal_after_step)
@@ -11,6 +11,8 @@ foreach(_case ${_cases})
   set(_prm restart_2d.prm)
   if(_case STREQUAL "exact_carry")
     set(_prm restart_carry_2d.prm)
+  elseif(_case STREQUAL "exact_rest")
+    set(_prm rest_contact_2d.prm)
   elseif(_case STREQUAL "mid_run_cuts")
     set(_prm time_step_cut_2d.prm)
     set(_extra -DEND=1 -DRESUME_STEP=3 -DLAST_STEP=5)

@@ -3,6 +3,9 @@
 #   -DCASE=<case> [-DEND=<s>] [-DHALF=<s>]
 # Every pfem run gets its own working directory under WORKDIR (the input's
 # Output/Directory is relative to it). The cases:
+#   exact_rest         exact_1 with rest_contact_2d.prm (two bodies held at
+#                      the rest distance taken at t = 0: Contact/Initial
+#                      closure = rest, a part of the run state).
 #   exact_carry        exact_1 with restart_carry_2d.prm (Meshing/Carry
 #                      states of an unchanged mesh = true).
 #   exact_1, exact_2   run to END uninterrupted; run to HALF, then --resume
@@ -230,7 +233,8 @@ function(check_equivalence _exact _last_step)
   message(STATUS "resumed run = uninterrupted run:\n${_b}")
 endfunction()
 
-if(CASE STREQUAL "exact_1" OR CASE STREQUAL "exact_carry")
+if(CASE STREQUAL "exact_1" OR CASE STREQUAL "exact_carry" OR
+   CASE STREQUAL "exact_rest")
   full_and_resumed(0 0 0)
   check_equivalence(TRUE 10)
 elseif(CASE STREQUAL "exact_2")

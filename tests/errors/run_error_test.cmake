@@ -12,6 +12,7 @@
 #   stderr: <regex>      stderr must match (CMake regex; every such line)
 #   stdout: <regex>      stdout must match
 #   not-stderr: <regex>  stderr must not match
+#   not-stdout: <regex>  stdout must not match
 #   link: <path> <target>  before the run, <path> (in the scratch directory)
 #                        is a symbolic link to <target> (e.g. /dev/full)
 #   write: <path> <text> before the run, <path> holds <text> (\\n: a new
@@ -39,6 +40,7 @@ set(_links)
 set(_writes)
 set(_absent)
 set(_present)
+set(_not_stdout_regexes)
 set(_not_stderr_regexes
   "Stacktrace" "An error occurred in line" "terminate called"
   "Segmentation fault" "Aborted" "signal [0-9]+")
@@ -60,6 +62,8 @@ foreach(_line IN LISTS _lines)
     list(APPEND _stdout_regexes "${CMAKE_MATCH_1}")
   elseif(_line MATCHES "^not-stderr:[ \t]*(.*)$")
     list(APPEND _not_stderr_regexes "${CMAKE_MATCH_1}")
+  elseif(_line MATCHES "^not-stdout:[ \t]*(.*)$")
+    list(APPEND _not_stdout_regexes "${CMAKE_MATCH_1}")
   elseif(_line MATCHES "^link:[ \t]*([^ \t]+)[ \t]+([^ \t]+)[ \t]*$")
     list(APPEND _links "${CMAKE_MATCH_1}|${CMAKE_MATCH_2}")
   elseif(_line MATCHES "^write:[ \t]*([^ \t]+)[ \t]+(.*)$")
@@ -135,6 +139,11 @@ endforeach()
 foreach(_re IN LISTS _not_stderr_regexes)
   if(_err MATCHES "${_re}")
     string(APPEND _failures "  stderr matches '${_re}', which it must not\n")
+  endif()
+endforeach()
+foreach(_re IN LISTS _not_stdout_regexes)
+  if(_out MATCHES "${_re}")
+    string(APPEND _failures "  stdout matches '${_re}', which it must not\n")
   endif()
 endforeach()
 

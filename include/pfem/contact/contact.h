@@ -27,6 +27,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -129,6 +130,9 @@ namespace pfem
     std::vector<std::array<unsigned int, 2>> friction_pairs;
     std::vector<std::array<double, 2>>       friction_values;
     unsigned int                             active_set_iterations = 8;
+    /// Initial closure = rest: a pair closer than g^ at t = 0 rests there
+    /// (default push: the contact pushes it apart at once).
+    bool initial_closure_rest = false;
     /// Each side's mean particle normal must make at least this cosine with
     /// the contact normal (towards the other side): cos 75 deg. Rejects an
     /// element resting on a lateral facet at the end of a contact zone
@@ -270,6 +274,22 @@ namespace pfem
       check_initial_gaps(const std::vector<ContactElement<dim>> &elements,
                          const std::vector<std::string>         &names) const;
 
+    /// Initial closure = rest: every body pair that check_initial_gaps
+    /// finds closer than its g^ takes its closest distance at t = 0 as its
+    /// rest distance from now on (prior_gap returns it). Returns a line per
+    /// pair for the run's header ("" when none); the caller detects the
+    /// contact elements again.
+    std::string
+      rest_at_initial_gaps(const std::vector<ContactElement<dim>> &elements,
+                           const std::vector<std::string>         &names);
+
+    /// The rest distances taken at t = 0, as rows (body a, body b, g^), for
+    /// the checkpoint, and their restoration at a resume.
+    std::vector<double>
+      rest_distance_rows() const;
+    void
+      restore_rest_distances(const std::vector<double> &rows);
+
     /// How much closer than g^ two bodies may start (the slider of
     /// prm/slider_wear_2d.prm starts at the closure of its load, 1e-5 g^;
     /// at 1e-3 g^ the contact pushes with 1e-3 K, above the strength of
@@ -289,6 +309,8 @@ namespace pfem
     ContactParameters   parameters;
     std::vector<double> bulk_moduli;
     std::vector<double> spacing;
+    /// Body pairs (a < b) whose rest distance is their distance at t = 0.
+    std::map<std::pair<unsigned int, unsigned int>, double> rest_distance;
   };
 
   /// The run's Contact, lent by the loop to the step modules

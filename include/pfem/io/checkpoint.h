@@ -41,6 +41,9 @@ namespace pfem
     /// The damaged elements of the last mesh (ElementDamageMemory rows:
     /// dim + 1 particle ids, kappa, d).
     std::vector<double> damage_memory;
+    /// The contact's rest distances taken at t = 0 (Contact/Initial
+    /// closure = rest): rows (body a, body b, distance in m).
+    std::vector<double> contact_rest_distances;
     // the VTU writer's file counter and the PVD records (time, file)
     unsigned int                                vtu_counter = 0;
     std::vector<std::pair<double, std::string>> vtu_records;
