@@ -35,6 +35,20 @@ namespace pfem
         }
   }
 
+  namespace
+  {
+    /// A body as the initial-gap messages name it: 'name' (and
+    /// "(body N)").
+    std::string
+      body_label(const std::vector<std::string> &names,
+                 const unsigned int              b,
+                 const bool                      with_number)
+    {
+      return "'" + (b < names.size() ? names[b] : std::to_string(b + 1)) + "'" +
+             (with_number ? " (body " + std::to_string(b + 1) + ")" : "");
+    }
+  } // namespace
+
   template <int dim>
   double
     Contact<dim>::prior_gap(const unsigned int body_a,
@@ -53,31 +67,18 @@ namespace pfem
       const std::vector<ContactElement<dim>> &elements,
       const std::vector<std::string>         &names)
   {
-    std::map<std::pair<unsigned int, unsigned int>, double> closest;
-    for (const auto &e : elements)
-      if (!e.self && e.gap0 > 0. &&
-          e.gap0 < (1. - initial_closure_tolerance) * e.prior_gap)
-        {
-          const std::pair<unsigned int, unsigned int> pair{
-            std::min(e.body_a, e.body_b), std::max(e.body_a, e.body_b)};
-          const auto it = closest.find(pair);
-          if (it == closest.end() || e.gap0 < it->second)
-            closest[pair] = e.gap0;
-        }
     std::ostringstream lines;
-    for (const auto &[pair, gap] : closest)
-      {
-        const auto name = [&](const unsigned int b) {
-          return "'" + (b < names.size() ? names[b] : std::to_string(b + 1)) +
-                 "'";
-        };
-        lines << "  bodies " << name(pair.first) << " and " << name(pair.second)
-              << " start " << gap << " m apart, closer than their prior gap "
-              << prior_gap(pair.first, pair.second)
-              << " m: that distance is their rest distance (Contact/Initial "
-                 "closure = rest)\n";
-        rest_distance[pair] = gap;
-      }
+    for (const auto &[pair, c] : initial_closures(elements))
+      if (c.gap > 0.) // overlap: check_initial_gaps refuses it
+        {
+          lines << "  bodies " << body_label(names, pair.first, false)
+                << " and " << body_label(names, pair.second, false) << " start "
+                << c.gap << " m apart, closer than their prior gap "
+                << c.prior_gap
+                << " m: that distance is their rest distance "
+                   "(Contact/Initial closure = rest)\n";
+          rest_distance[pair] = c.gap;
+        }
     return lines.str();
   }
 
@@ -248,34 +249,39 @@ namespace pfem
   }
 
   template <int dim>
-  std::string
-    Contact<dim>::check_initial_gaps(
-      const std::vector<ContactElement<dim>> &elements,
-      const std::vector<std::string>         &names) const
+  std::map<std::pair<unsigned int, unsigned int>,
+           typename Contact<dim>::InitialClosure>
+    Contact<dim>::initial_closures(
+      const std::vector<ContactElement<dim>> &elements)
   {
-    // per body pair: the closest element and the force at rest
-    struct Closest
-    {
-      double gap = 0., prior_gap = 0., force = 0.;
-      bool   found = false;
-    };
-    std::map<std::pair<unsigned int, unsigned int>, Closest> pairs;
-    const std::array<Tensor<1, dim>, dim + 1>                at_rest{};
+    std::map<std::pair<unsigned int, unsigned int>, InitialClosure> pairs;
+    const std::array<Tensor<1, dim>, dim + 1>                       at_rest{};
     for (const auto &e : elements)
       {
         if (e.self ||
             !(e.gap0 < (1. - initial_closure_tolerance) * e.prior_gap))
           continue;
-        Closest &c =
-          pairs[{std::min(e.body_a, e.body_b), std::max(e.body_a, e.body_b)}];
-        if (!c.found || e.gap0 < c.gap)
+        const std::pair<unsigned int, unsigned int> key{
+          std::min(e.body_a, e.body_b), std::max(e.body_a, e.body_b)};
+        const bool      first = pairs.find(key) == pairs.end();
+        InitialClosure &c     = pairs[key];
+        if (first || e.gap0 < c.gap)
           {
             c.gap       = e.gap0;
             c.prior_gap = e.prior_gap;
           }
-        c.found = true;
         c.force += e.area * evaluate(e, at_rest, false).pressure;
       }
+    return pairs;
+  }
+
+  template <int dim>
+  std::string
+    Contact<dim>::check_initial_gaps(
+      const std::vector<ContactElement<dim>> &elements,
+      const std::vector<std::string>         &names) const
+  {
+    const auto pairs = initial_closures(elements);
     if (pairs.empty())
       return "";
     // an overlapping pair first (refused), else the first pair
@@ -287,12 +293,9 @@ namespace pfem
           break;
         }
     const auto &[bodies, c] = *closest;
-    const auto name         = [&](const unsigned int b) {
-      return "'" + (b < names.size() ? names[b] : std::to_string(b + 1)) +
-             "' (body " + std::to_string(b + 1) + ")";
-    };
     std::ostringstream why;
-    why << "bodies " << name(bodies.first) << " and " << name(bodies.second);
+    why << "bodies " << body_label(names, bodies.first, true) << " and "
+        << body_label(names, bodies.second, true);
     if (c.gap > 0.)
       why << " are " << c.gap << " m apart at t = 0 where they are closest, "
           << "closer than their contact's rest distance, the prior gap "

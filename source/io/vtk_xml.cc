@@ -59,6 +59,58 @@ namespace pfem
             }
         return bytes;
       }
+
+      /// Base64 (RFC 4648, with padding) of `size` bytes.
+      std::string
+        base64(const unsigned char *bytes, const std::size_t size)
+      {
+        static const char alphabet[] =
+          "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+        std::string out;
+        out.reserve((size + 2) / 3 * 4);
+        for (std::size_t i = 0; i < size; i += 3)
+          {
+            const std::size_t   n = size - i < 3 ? size - i : 3;
+            const std::uint32_t word =
+              (std::uint32_t(bytes[i]) << 16) |
+              (n > 1 ? std::uint32_t(bytes[i + 1]) << 8 : 0u) |
+              (n > 2 ? std::uint32_t(bytes[i + 2]) : 0u);
+            out += alphabet[(word >> 18) & 63];
+            out += alphabet[(word >> 12) & 63];
+            out += n > 1 ? alphabet[(word >> 6) & 63] : '=';
+            out += n > 2 ? alphabet[word & 63] : '=';
+          }
+        return out;
+      }
+
+      /// The bytes of a binary data array as VTK stores them: the
+      /// zlib-compressed data in one block behind its header {1, n, n, c}
+      /// (UInt64: blocks, block size, last block size, compressed size),
+      /// the header and the data each base64-encoded (what
+      /// vtkXMLDataParser reads for header_type="UInt64").
+      std::string
+        compressed_base64(const std::vector<unsigned char> &bytes)
+      {
+        uLongf                     size = compressBound(bytes.size());
+        std::vector<unsigned char> compressed(size);
+        // level 1: on a 3d160k step the arrays compress to 32 % instead of
+        // 31 % at zlib's default level 6, 2.3 times faster (doc/performance.md,
+        // "Output")
+        if (compress2(compressed.data(),
+                      &size,
+                      bytes.data(),
+                      bytes.size(),
+                      Z_BEST_SPEED) != Z_OK)
+          throw std::runtime_error("zlib could not compress a VTU data array");
+        std::vector<unsigned char> header;
+        for (const std::uint64_t word : {std::uint64_t(1),
+                                         std::uint64_t(bytes.size()),
+                                         std::uint64_t(bytes.size()),
+                                         std::uint64_t(size)})
+          append(header, word);
+        return base64(header.data(), header.size()) +
+               base64(compressed.data(), size);
+      }
     } // namespace
 
     const char *
@@ -86,52 +138,6 @@ namespace pfem
         return "version=\"0.1\" byte_order=\"" + order + "\"";
       return "version=\"1.0\" byte_order=\"" + order +
              "\" header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\"";
-    }
-
-    std::string
-      base64(const unsigned char *bytes, const std::size_t size)
-    {
-      static const char alphabet[] =
-        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-      std::string out;
-      out.reserve((size + 2) / 3 * 4);
-      for (std::size_t i = 0; i < size; i += 3)
-        {
-          const std::size_t   n = size - i < 3 ? size - i : 3;
-          const std::uint32_t word =
-            (std::uint32_t(bytes[i]) << 16) |
-            (n > 1 ? std::uint32_t(bytes[i + 1]) << 8 : 0u) |
-            (n > 2 ? std::uint32_t(bytes[i + 2]) : 0u);
-          out += alphabet[(word >> 18) & 63];
-          out += alphabet[(word >> 12) & 63];
-          out += n > 1 ? alphabet[(word >> 6) & 63] : '=';
-          out += n > 2 ? alphabet[word & 63] : '=';
-        }
-      return out;
-    }
-
-    std::string
-      compressed_base64(const std::vector<unsigned char> &bytes)
-    {
-      uLongf                     size = compressBound(bytes.size());
-      std::vector<unsigned char> compressed(size);
-      // level 1: on a 3d160k step the arrays compress to 32 % instead of
-      // 31 % at zlib's default level 6, 2.3 times faster (doc/performance.md,
-      // "Output")
-      if (compress2(compressed.data(),
-                    &size,
-                    bytes.data(),
-                    bytes.size(),
-                    Z_BEST_SPEED) != Z_OK)
-        throw std::runtime_error("zlib could not compress a VTU data array");
-      std::vector<unsigned char> header;
-      for (const std::uint64_t word : {std::uint64_t(1),
-                                       std::uint64_t(bytes.size()),
-                                       std::uint64_t(bytes.size()),
-                                       std::uint64_t(size)})
-        append(header, word);
-      return base64(header.data(), header.size()) +
-             base64(compressed.data(), size);
     }
 
     void

@@ -20,34 +20,37 @@
 
 namespace pfem
 {
-  /// The largest principal engineering strain |lambda - 1| of an element
-  /// (lambda the principal stretches, the square roots of the eigenvalues of
-  /// C = F^T F, F the element's constant deformation gradient from its
-  /// nodes at x - u to x). Unlike the Green-Lagrange strain, bounded by
-  /// -1/2 in compression, it measures compression and extension alike.
-  template <int dim>
-  double
-    element_strain(const ParticleCloud<dim>                &cloud,
-                   const std::array<unsigned int, dim + 1> &cell)
+  namespace
   {
-    Tensor<2, dim> dx, dX;
-    for (unsigned int k = 0; k < dim; ++k)
-      for (unsigned int d = 0; d < dim; ++d)
-        {
-          const unsigned int a = cell[k + 1], o = cell[0];
-          dx[d][k] = cloud.position[a][d] - cloud.position[o][d];
-          dX[d][k] =
-            dx[d][k] - (cloud.displacement[a][d] - cloud.displacement[o][d]);
-        }
-    if (!(std::abs(determinant(dX)) > 0.))
-      return 0.;
-    const Tensor<2, dim>          F     = dx * invert(dX);
-    const SymmetricTensor<2, dim> C     = symmetrize(transpose(F) * F);
-    double                        worst = 0.;
-    for (const double c : eigenvalues(C))
-      worst = std::max(worst, std::abs(std::sqrt(std::max(c, 0.)) - 1.));
-    return worst;
-  }
+    /// The largest principal engineering strain |lambda - 1| of an element
+    /// (lambda the principal stretches, the square roots of the eigenvalues of
+    /// C = F^T F, F the element's constant deformation gradient from its
+    /// nodes at x - u to x). Unlike the Green-Lagrange strain, bounded by
+    /// -1/2 in compression, it measures compression and extension alike.
+    template <int dim>
+    double
+      element_strain(const ParticleCloud<dim>                &cloud,
+                     const std::array<unsigned int, dim + 1> &cell)
+    {
+      Tensor<2, dim> dx, dX;
+      for (unsigned int k = 0; k < dim; ++k)
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            const unsigned int a = cell[k + 1], o = cell[0];
+            dx[d][k] = cloud.position[a][d] - cloud.position[o][d];
+            dX[d][k] =
+              dx[d][k] - (cloud.displacement[a][d] - cloud.displacement[o][d]);
+          }
+      if (!(std::abs(determinant(dX)) > 0.))
+        return 0.;
+      const Tensor<2, dim>          F     = dx * invert(dX);
+      const SymmetricTensor<2, dim> C     = symmetrize(transpose(F) * F);
+      double                        worst = 0.;
+      for (const double c : eigenvalues(C))
+        worst = std::max(worst, std::abs(std::sqrt(std::max(c, 0.)) - 1.));
+      return worst;
+    }
+  } // namespace
 
   template <int dim>
   class FirstStepStrain : public StepModule<dim>

@@ -360,37 +360,52 @@ namespace pfem
     FESpace<dim> space(m.comm);
     space.reinit(cloud, topology);
     ContactStatistics statistics;
-    const auto        contact_elements =
-      m.contact_parameters.enabled ?
-               m.contact.detect(cloud, topology, statistics) :
-               std::vector<ContactElement<dim>>();
-    std::vector<std::string> names;
-    for (const auto &body : m.bodies)
-      names.push_back(body.name);
-    std::vector<std::string> warnings;
-    const std::string        closer =
-      m.contact.check_initial_gaps(contact_elements, names);
+    auto              contact_elements = m.contact_parameters.enabled ?
+                                           m.contact.detect(cloud, topology, statistics) :
+                                           std::vector<ContactElement<dim>>();
     // as the run does (start_at_zero): rest there, or a warning
-    std::string at_rest;
-    if (!closer.empty() && !m.time_parameters.quasi_static)
-      {
-        if (m.contact_parameters.initial_closure_rest)
-          at_rest = m.contact.rest_at_initial_gaps(contact_elements, names);
-        else
-          warnings.push_back(closer);
-      }
+    const auto closure =
+      m.settle_initial_closure(topology, contact_elements, statistics);
+    std::vector<std::string> warnings;
+    if (!closure.warning.empty())
+      warnings.push_back(closure.warning);
     for (const auto &line : m.model_warnings())
       warnings.push_back(line);
     if (m.root)
       {
         m.print_header(topology, space);
-        m.out << at_rest;
+        m.out << closure.at_rest;
         m.write_derived_numbers(m.out, contact_elements);
         for (const auto &line : warnings)
           m.out << "warning: " << line << "\n";
         m.out << "check: no error; the run would start\n";
       }
     return warnings.size();
+  }
+
+  template <int dim>
+  typename Simulator<dim>::Impl::InitialClosureNotes
+    Simulator<dim>::Impl::settle_initial_closure(
+      const MeshTopology<dim>          &topology,
+      std::vector<ContactElement<dim>> &elements,
+      ContactStatistics                &statistics)
+  {
+    std::vector<std::string> names;
+    for (const auto &body : bodies)
+      names.push_back(body.name);
+    InitialClosureNotes notes;
+    const std::string   closer = contact.check_initial_gaps(elements, names);
+    if (closer.empty() || time_parameters.quasi_static)
+      return notes;
+    if (!contact_parameters.initial_closure_rest)
+      {
+        notes.warning = closer;
+        return notes;
+      }
+    notes.at_rest = contact.rest_at_initial_gaps(elements, names);
+    statistics    = ContactStatistics();
+    elements      = contact.detect(cloud, topology, statistics);
+    return notes;
   }
 
 #define PFEM_INSTANTIATE(d)                                                    \

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <pfem/core/parameter_table.h>
+#include <pfem/io/vtk_xml.h>
 #include <pfem/meshing/alpha_shape_mesher.h>
 #include <pfem/transfer/transfer.h>
 
@@ -37,6 +38,14 @@ namespace pfem
     unsigned int interval      = 1;        ///< steps between VTU files
     double       time_interval = 0.;       ///< s; 0: every `interval` steps
     bool         print_timings = true, progress = true;
+
+    /// VTU format as the writer takes it.
+    vtk_xml::Encoding
+      vtu_encoding() const
+    {
+      return vtu_format == "ascii" ? vtk_xml::Encoding::ascii :
+                                     vtk_xml::Encoding::binary;
+    }
 
     static const ParameterTable<OutputSettings> &
       table();

@@ -403,22 +403,8 @@ namespace pfem
     auto              contact_elements = contact_parameters.enabled ?
                                            contact.detect(cloud, topology, statistics) :
                                            std::vector<ContactElement<dim>>();
-    // bodies closer than their contact's rest distance (overlapping ones
-    // are refused); a quasi-static first step finds their equilibrium
-    std::vector<std::string> names;
-    for (const auto &body : bodies)
-      names.push_back(body.name);
-    std::string closer = contact.check_initial_gaps(contact_elements, names);
-    // Initial closure = rest: such a pair rests where it starts
-    std::string at_rest;
-    if (!closer.empty() && !time_parameters.quasi_static &&
-        contact_parameters.initial_closure_rest)
-      {
-        at_rest    = contact.rest_at_initial_gaps(contact_elements, names);
-        statistics = ContactStatistics();
-        contact_elements = contact.detect(cloud, topology, statistics);
-        closer.clear();
-      }
+    const auto        closure =
+      settle_initial_closure(topology, contact_elements, statistics);
     if (!time_parameters.quasi_static)
       {
         StepContext<dim> c = context();
@@ -453,9 +439,9 @@ namespace pfem
         print_header(topology, space);
         for (auto &module : modules)
           module.second->write_header(c, out);
-        out << at_rest;
-        if (!closer.empty() && !time_parameters.quasi_static)
-          out << "warning: " << closer << "\n";
+        out << closure.at_rest;
+        if (!closure.warning.empty())
+          out << "warning: " << closure.warning << "\n";
         for (const auto &line : model_warnings())
           out << "warning: " << line << "\n";
       }

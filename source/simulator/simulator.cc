@@ -113,9 +113,7 @@ namespace pfem
     m.vtu = std::make_unique<VtuWriter<dim>>(m.comm,
                                              m.output.directory,
                                              m.output.base_name,
-                                             m.output.vtu_format == "ascii" ?
-                                               vtk_xml::Encoding::ascii :
-                                               vtk_xml::Encoding::binary);
+                                             m.output.vtu_encoding());
     m.make_meshing();
 
     // the modules see the particles as made (they declare their fields

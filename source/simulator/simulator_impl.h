@@ -258,6 +258,19 @@ namespace pfem
     /// depend on the time step: no cut can help).
     void
       check_bodies_held(const std::vector<ContactElement<dim>> &elements) const;
+    /// t = 0, the contact elements of the first mesh: bodies closer than
+    /// their prior gap (overlapping ones throw, Contact::check_initial_gaps).
+    /// In a dynamic run with Contact/Initial closure = rest they rest there
+    /// (`elements` detected again; `at_rest`: the header lines); otherwise a
+    /// dynamic run gets the `warning`. Quasi-static: neither.
+    struct InitialClosureNotes
+    {
+      std::string at_rest, warning;
+    };
+    InitialClosureNotes
+      settle_initial_closure(const MeshTopology<dim>          &topology,
+                             std::vector<ContactElement<dim>> &elements,
+                             ContactStatistics                &statistics);
     /// Writes the checkpoint of (cloud, state) and prints its line, with
     /// `note` after the file name; returns the file.
     std::string

@@ -306,6 +306,16 @@ namespace pfem
                        ParticleCloud<dim>                     &cloud) const;
 
   private:
+    /// Per body pair closer than its g^ at t = 0 (by more than the
+    /// tolerance): the closest element's gap and g^, and the force the
+    /// pair's elements push with at rest.
+    struct InitialClosure
+    {
+      double gap = 0., prior_gap = 0., force = 0.;
+    };
+    static std::map<std::pair<unsigned int, unsigned int>, InitialClosure>
+      initial_closures(const std::vector<ContactElement<dim>> &elements);
+
     ContactParameters   parameters;
     std::vector<double> bulk_moduli;
     std::vector<double> spacing;

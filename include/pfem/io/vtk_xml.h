@@ -52,16 +52,5 @@ namespace pfem
                        const unsigned int         n_components,
                        const Encoding             encoding);
 
-    /// Base64 (RFC 4648, with padding) of `size` bytes.
-    std::string
-      base64(const unsigned char *bytes, const std::size_t size);
-
-    /// The bytes of a binary data array as VTK stores them: the
-    /// zlib-compressed data in one block, behind its header {1, n, n, c}
-    /// (UInt64: blocks, block size, last block size, compressed size), the
-    /// header and the data each base64-encoded (what vtkXMLDataParser
-    /// reads for header_type="UInt64").
-    std::string
-      compressed_base64(const std::vector<unsigned char> &bytes);
   } // namespace vtk_xml
 } // namespace pfem
