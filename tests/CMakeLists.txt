@@ -95,6 +95,16 @@ if(PFEM_DEBIAN_PYTHON3)
       $<TARGET_FILE:pfem> ${DEAL_II_MPIEXEC})
   set_tests_properties(scripts/vtu_format PROPERTIES
     LABELS scripts TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAILED")
+  # Issue 30, the chisel ladder's first rung in a reduced form: a chisel
+  # at d = 5 mm, its mean cutting force between Nishimatsu and Evans
+  # (doc/validation.md 9.6)
+  add_test(NAME validation/chisel_cutting_2d
+    COMMAND ${PFEM_DEBIAN_PYTHON3}
+      ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_chisel_cutting.py
+      ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/validation-chisel-cutting
+      $<TARGET_FILE:pfem>)
+  set_tests_properties(validation/chisel_cutting_2d PROPERTIES
+    LABELS validation TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAILED")
   # A python3 without matplotlib (Debian's own with its site-packages off,
   # -S): the script says which module and package are missing instead of
   # an ImportError traceback (scripts/pfem_python.py; under another python3

@@ -5,6 +5,8 @@
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
+#include <deal.II/physics/elasticity/standard_tensors.h>
+
 #include "materials_internal.h"
 
 #include <algorithm>
@@ -117,11 +119,26 @@ namespace pfem
     const SymmetricTensor<4, dim> C =
       lambda * outer_product(I, I) + 2. * mu * identity_tensor<dim>();
     SymmetricTensor<4, dim> D = (1. - d_s) * C;
+    SymmetricTensor<2, dim> S = (1. - d_s) * S_bar;
+    // Crushed stiffness = bulk: d S_c, S_c = K ln J C^-1 in compression
+    SymmetricTensor<2, dim> S_c;
+    if (this->props.crushed_bulk && d_s > 0. && J < 1.)
+      {
+        const double                  K    = lambda + 2. * mu / 3.;
+        const double                  ln_J = std::log(J);
+        const SymmetricTensor<2, dim> C_inv =
+          invert(symmetrize(transpose(F) * F));
+        S_c = K * ln_J * C_inv;
+        S += d_s * S_c;
+        // dC^-1/dE = -2 C^-1 (.) C^-1 = 2 dC_inv_dC
+        D +=
+          d_s * K *
+          (outer_product(C_inv, C_inv) +
+           2. * ln_J * Physics::Elasticity::StandardTensors<dim>::dC_inv_dC(F));
+      }
     if (this->props.consistent_tangent && !old_state.secant_tangent &&
         d_prime > 0.)
-      D -= d_prime * outer_product(S_bar, d_eps);
-
-    const SymmetricTensor<2, dim> S = (1. - d_s) * S_bar;
+      D -= d_prime * outer_product(S_bar - S_c, d_eps);
     // Relative to the configuration at t: P = f Sigma with the PK2 stress
     // pushed to t, Sigma = F_t S F_t^T / det F_t (then P = det f sigma
     // f^{-T}). A_iJkL = d_ik Sigma_LJ + F_iA D_ABCD (F_t)_JB (F_t)_LC F_kD
@@ -184,7 +201,35 @@ namespace pfem
                                 1. - this->props.residual_stiffness);
     const double psi0 =
       0.5 * (lambda * trace(E) * trace(E) + 2. * mu * (E * E));
-    return (1. - d) * psi0 / J;
+    double psi = (1. - d) * psi0;
+    if (this->props.crushed_bulk && J < 1.)
+      psi += d * 0.5 * (lambda + 2. * mu / 3.) * std::log(J) * std::log(J);
+    return psi / J;
+  }
+
+  template <int dim>
+  double
+    IsotropicDamage<dim>::out_of_plane_stress(
+      const SymmetricTensor<2, dim>                  &stress,
+      const Tensor<2, dim>                           &F,
+      const std::array<double, n_internal_variables> &internal) const
+  {
+    const double in_plane =
+      Material<dim>::out_of_plane_stress(stress, F, internal);
+    if (!this->props.crushed_bulk || this->props.plane_stress)
+      return in_plane;
+    const double J = determinant(F);
+    if (!(J > 0.) || J >= 1.)
+      return in_plane;
+    // sigma = (1 - d) sigma_bar + d p I, p = K ln J / J; the in-plane trace
+    // holds 2 d p, of which only the (1 - d) part has sigma_zz = nu tr
+    const double d = std::clamp(internal[InternalVariable::damage],
+                                0.,
+                                1. - this->props.residual_stiffness);
+    const double p = (lambda + 2. * mu / 3.) * std::log(J) / J;
+    return this->props.poisson_ratio *
+             (stress[0][0] + stress[1][1] - 2. * d * p) +
+           d * p;
   }
 
   // ---------------------------------------------------------------------

@@ -171,6 +171,20 @@ namespace pfem
          "quasi-static step is singular. d itself (output, release) is not "
          "capped. In [0, 0.1).",
          &MaterialProperties::residual_stiffness},
+        {"Crushed stiffness",
+         "none",
+         Patterns::Selection("none|bulk").clone(),
+         "Damage laws: what a damaged element keeps of the sound rock. none: "
+         "the stress is (1 - d) times the sound one, so a broken element "
+         "keeps only Residual stiffness and a tool pressing on it can "
+         "squeeze it flat (an element inverted: the step is retried). bulk: "
+         "it also keeps the sound bulk modulus K = lambda + 2 mu / 3 against "
+         "compression, S = (1 - d) S_bar + d K min(ln J, 0) C^-1 (energy "
+         "d K (ln J)^2 / 2 for J < 1): crushed rock carries pressure like a "
+         "compacted powder, resists no tension and no shear, and its volume "
+         "cannot be pressed to zero. The same as none in tension and "
+         "before damage.",
+         nullptr},
         {"Release damage",
          "0.99",
          Patterns::Double().clone(),
@@ -322,6 +336,7 @@ namespace pfem
 
     p.tension_only       = prm.get("Equivalent strain") == "tension only";
     p.consistent_tangent = prm.get("Damage tangent") == "consistent";
+    p.crushed_bulk       = prm.get("Crushed stiffness") == "bulk";
     *this                = p;
   }
 

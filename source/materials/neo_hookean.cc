@@ -82,8 +82,10 @@ namespace pfem
 
   template <int dim>
   double
-    NeoHookean<dim>::out_of_plane_stress(const SymmetricTensor<2, dim> &,
-                                         const Tensor<2, dim> &F) const
+    NeoHookean<dim>::out_of_plane_stress(
+      const SymmetricTensor<2, dim> &,
+      const Tensor<2, dim> &F,
+      const std::array<double, n_internal_variables> &) const
   {
     const double J = positive_determinant(F, *this, "det F");
     return lambda * std::log(J) / J;

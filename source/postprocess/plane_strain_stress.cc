@@ -63,7 +63,7 @@ namespace pfem
       auto &szz   = cloud.fields.template get<double>("stress_zz");
       for (unsigned int p = 0; p < cloud.size(); ++p)
         szz[p] = ctx.model.materials[cloud.material[p]]->out_of_plane_stress(
-          cloud.stress[p], cloud.deformation_gradient[p]);
+          cloud.stress[p], cloud.deformation_gradient[p], cloud.internal[p]);
     }
   };
 

@@ -352,3 +352,202 @@ TEST(MaterialsDamage, ElementTooLarge)
         << e.what();
     }
 }
+
+// ---------------------------------------------------------------------
+// Crushed stiffness = bulk: a damaged element keeps the sound bulk modulus
+// K = lambda + 2 mu / 3 against compression (S_c = K ln J C^-1, J < 1).
+// ---------------------------------------------------------------------
+namespace
+{
+  MaterialProperties
+    crushed(const std::string &model)
+  {
+    MaterialProperties p = properties(model, false);
+    p.crushed_bulk       = true;
+    return p;
+  }
+
+  double
+    bulk_modulus()
+  {
+    return young / (3. * (1. - 2. * nu));
+  }
+
+  /// A point broken at t (d = 1, kappa far past the onset).
+  template <int dim>
+  MaterialPointState<dim>
+    broken()
+  {
+    MaterialPointState<dim> state;
+    state.element_size                               = element;
+    state.internal[InternalVariable::damage_history] = 1.;
+    state.internal[InternalVariable::damage]         = 1.;
+    return state;
+  }
+
+  /// max |sigma_ij - p delta_ij| over the Cauchy stress of f from `state`.
+  template <int dim>
+  double
+    deviation_from(const Material<dim>           &law,
+                   const Tensor<2, dim>          &f,
+                   const MaterialPointState<dim> &state,
+                   const double                   p)
+  {
+    Tensor<2, dim>          P;
+    Tensor<4, dim>          A;
+    MaterialPointState<dim> out;
+    law.evaluate(f, state, P, A, out);
+    double worst = 0.;
+    for (unsigned int i = 0; i < dim; ++i)
+      for (unsigned int j = 0; j < dim; ++j)
+        worst = std::max(worst, std::abs(out.stress[i][j] - (i == j ? p : 0.)));
+    return worst;
+  }
+
+  // The consistent tangent of a loading step in compression (J < 1) from a
+  // damaged state: compression of 0.5-0.7 % with a lateral expansion of
+  // up to 0.1 % (J about 0.995; d rises from 0.3), so that both the
+  // crushed bulk's tangent and the damage term -d' (S_bar - S_c) (x)
+  // d eps/dE are exercised. Tolerance as for the other tangents.
+  template <int dim>
+  void
+    check_crushed_tangent(const std::string &model)
+  {
+    const auto   law  = create_material<dim>(crushed(model));
+    const auto   none = create_material<dim>(properties(model, false));
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1., 1.);
+    for (unsigned int trial = 0; trial < 4; ++trial)
+      {
+        MaterialPointState<dim> state;
+        state.element_size                               = element;
+        state.internal[InternalVariable::damage_history] = 2.e-4;
+        state.internal[InternalVariable::damage]         = 0.3;
+        Tensor<2, dim> f = unit_symmetric_tensor<dim>();
+        f[0][0] -= (6. + u(rng)) * 1e-3;
+        f[1][1] += 0.5e-3 * (1. + u(rng));
+        f[0][1] += 0.4e-3 * u(rng);
+        f[1][0] += 0.4e-3 * u(rng);
+        if (dim == 3)
+          f[2][2] += 0.5e-3 * (1. + u(rng));
+        ASSERT_LT(determinant(f), 1.);
+        double       d     = 0.;
+        const double error = tangent_error(*law, f, state, d);
+        EXPECT_LT(error, fd_tolerance) << model << " trial " << trial;
+        EXPECT_GT(d, 0.3) << "the step must load the damage";
+        // and the crushed part must be there to be tested: the stress
+        // differs from that of Crushed stiffness = none by > 10 %
+        Tensor<2, dim>          P_bulk, P_none;
+        Tensor<4, dim>          A;
+        MaterialPointState<dim> out;
+        law->evaluate(f, state, P_bulk, A, out);
+        none->evaluate(f, state, P_none, A, out);
+        EXPECT_GT((P_bulk - P_none).norm(), 0.1 * P_none.norm());
+        std::cout << model << " crushed bulk " << dim << "D trial " << trial
+                  << ": d = " << d << ", relative tangent error " << error
+                  << std::endl;
+      }
+  }
+} // namespace
+
+TEST(MaterialsDamage, CrushedBulkTangentDruckerPrager2D)
+{
+  check_crushed_tangent<2>("Drucker-Prager damage");
+}
+TEST(MaterialsDamage, CrushedBulkTangentDruckerPrager3D)
+{
+  check_crushed_tangent<3>("Drucker-Prager damage");
+}
+TEST(MaterialsDamage, CrushedBulkTangentSimoJu3D)
+{
+  check_crushed_tangent<3>("Simo-Ju damage");
+}
+
+// A broken point (d = 1) with the crushed bulk: under hydrostatic
+// compression to J = 0.9 it carries the pressure of the sound bulk,
+// sigma = K ln J / J I (-2.37 GPa here: the (1 - d) part is the Residual
+// stiffness 1e-6 of it, so 1e-5 relative); in an isochoric shear of 0.1
+// and in a tension of 1 % it carries only the residual stiffness (below
+// 1e-5 of K times the strain). Without it (none) the compression is
+// carried by the residual stiffness alone. Its energy density is
+// K (ln J)^2 / 2 per reference volume.
+TEST(MaterialsDamage, CrushedBulkCarriesPressureOnly)
+{
+  const double K = bulk_modulus();
+  for (const std::string model : {"Drucker-Prager damage", "Simo-Ju damage"})
+    {
+      const auto         law  = create_material<3>(crushed(model));
+      const auto         none = create_material<3>(properties(model, false));
+      const double       s    = std::cbrt(0.9);
+      const Tensor<2, 3> f    = s * Tensor<2, 3>(unit_symmetric_tensor<3>());
+      const double       p    = K * std::log(0.9) / 0.9;
+      EXPECT_LT(deviation_from(*law, f, broken<3>(), p), 1e-5 * std::abs(p))
+        << model;
+      EXPECT_GT(deviation_from(*none, f, broken<3>(), p), 0.99 * std::abs(p))
+        << model;
+
+      Tensor<2, 3> shear = unit_symmetric_tensor<3>();
+      shear[0][1]        = 0.1;
+      EXPECT_LT(deviation_from(*law, shear, broken<3>(), 0.), 1e-5 * K * 0.1)
+        << model;
+      const Tensor<2, 3> tension =
+        1.01 * Tensor<2, 3>(unit_symmetric_tensor<3>());
+      EXPECT_LT(deviation_from(*law, tension, broken<3>(), 0.), 1e-5 * K * 0.01)
+        << model;
+
+      Tensor<2, 3>          P;
+      Tensor<4, 3>          A;
+      MaterialPointState<3> out;
+      law->evaluate(f, broken<3>(), P, A, out);
+      const double W = law->strain_energy_density(out) * 0.9;
+      EXPECT_NEAR(W,
+                  0.5 * K * std::log(0.9) * std::log(0.9),
+                  1e-5 * 0.5 * K * std::log(0.9) * std::log(0.9))
+        << model;
+    }
+}
+
+// Plane strain sigma_zz of a half-damaged point with the crushed bulk in
+// compression (d = 0.5 kept: the near-hydrostatic state does not load the
+// Drucker-Prager cone): the 2D law's out_of_plane_stress against the zz
+// stress of the 3D law under the same in-plane gradient with F_zz = 1. The
+// (1 - d) part is nu tr sigma_bar, exact to first order in the strain (the
+// strain is 1.5 %: tolerance 3 times that of the stress, as the linear
+// law's test); the crushed pressure is isotropic, so it enters whole. The
+// plain nu (sigma_xx + sigma_yy), which takes the pressure for an elastic
+// stress, misses by more than that.
+TEST(MaterialsDamage, CrushedBulkOutOfPlaneStress)
+{
+  const auto law_2d = create_material<2>(crushed("Drucker-Prager damage"));
+  const auto law_3d = create_material<3>(crushed("Drucker-Prager damage"));
+  MaterialPointState<2> old_2d, new_2d;
+  MaterialPointState<3> old_3d, new_3d;
+  old_2d.element_size = old_3d.element_size = element;
+  old_2d.internal[InternalVariable::damage] =
+    old_3d.internal[InternalVariable::damage] = 0.5;
+  Tensor<2, 2> g                              = unit_symmetric_tensor<2>();
+  g[0][0]                                     = 0.985;
+  g[1][1]                                     = 0.99;
+  g[0][1]                                     = 0.001;
+  Tensor<2, 3> g3                             = unit_symmetric_tensor<3>();
+  for (unsigned int i = 0; i < 2; ++i)
+    for (unsigned int j = 0; j < 2; ++j)
+      g3[i][j] = g[i][j];
+  Tensor<2, 2> P2;
+  Tensor<4, 2> A2;
+  Tensor<2, 3> P3;
+  Tensor<4, 3> A3;
+  law_2d->evaluate(g, old_2d, P2, A2, new_2d);
+  law_3d->evaluate(g3, old_3d, P3, A3, new_3d);
+  ASSERT_EQ(new_2d.internal[InternalVariable::damage], 0.5);
+  ASSERT_EQ(new_3d.internal[InternalVariable::damage], 0.5);
+  const double szz   = law_2d->out_of_plane_stress(new_2d.stress,
+                                                 new_2d.deformation_gradient,
+                                                 new_2d.internal);
+  const double scale = new_3d.stress.norm();
+  EXPECT_NEAR(szz, new_3d.stress[2][2], 3. * 0.015 * scale);
+  const double plain = nu * (new_2d.stress[0][0] + new_2d.stress[1][1]);
+  EXPECT_GT(std::abs(plain - new_3d.stress[2][2]), 3. * 0.015 * scale);
+  std::cout << "crushed bulk sigma_zz: 2D " << szz << ", 3D "
+            << new_3d.stress[2][2] << ", nu tr " << plain << " Pa\n";
+}

@@ -54,7 +54,8 @@ namespace
                     new_3d.stress[i][j],
                     1e-12 * new_3d.stress.norm());
     return {law_2d->out_of_plane_stress(new_2d.stress,
-                                        new_2d.deformation_gradient),
+                                        new_2d.deformation_gradient,
+                                        new_2d.internal),
             new_3d.stress[2][2],
             new_3d.stress.norm()};
   }
@@ -129,7 +130,8 @@ TEST(PlaneStressLaw, UniaxialStressStateOfTheSmallStrainLaws)
       EXPECT_NEAR(new_state.stress[0][0], E * e, 1e-5 * E * e) << model;
       EXPECT_NEAR(new_state.stress[1][1], 0., 1e-5 * E * e) << model;
       EXPECT_EQ(law->out_of_plane_stress(new_state.stress,
-                                         new_state.deformation_gradient),
+                                         new_state.deformation_gradient,
+                                         new_state.internal),
                 0.)
         << model;
       // plane strain: (lambda (1 - nu) + 2 mu) e, 2.8 % above E e

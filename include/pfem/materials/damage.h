@@ -45,6 +45,14 @@ namespace pfem
    * d eps_eq/dE on loading), or secant ((1 - d) C, symmetric positive
    * definite but Newton converges linearly once damage grows), selected by
    * `Damage tangent`.
+   *
+   * Crushed stiffness = bulk adds what a damaged element keeps against
+   * compression: S = (1 - d) S_bar + d S_c, S_c = K min(ln J, 0) C^-1 with
+   * the sound bulk modulus K = lambda + 2 mu / 3 (energy K (ln J)^2 / 2 for
+   * J < 1, zero in expansion), so that crushed rock carries pressure, no
+   * tension and no shear, and cannot be pressed to zero volume. Its tangent
+   * is d K (C^-1 (x) C^-1 - 2 ln J C^-1 (.) C^-1), and the consistent
+   * tangent's damage term becomes -d' (S_bar - S_c) (x) d eps_eq/dE.
    */
   template <int dim>
   class IsotropicDamage : public Material<dim>
@@ -59,10 +67,19 @@ namespace pfem
                Tensor<4, dim>                &A,
                MaterialPointState<dim>       &new_state) const override;
 
-    /// (1 - d) 1/2 S_bar : E per unit current volume.
+    /// (1 - d) 1/2 S_bar : E (+ d K (ln J)^2 / 2 for a crushed bulk in
+    /// compression) per unit current volume.
     double
       strain_energy_density(
         const MaterialPointState<dim> &state) const override;
+
+    /// nu (sigma_xx + sigma_yy) for the (1 - d) part; the crushed bulk's
+    /// pressure is isotropic, so its sigma_zz is its in-plane stress.
+    double
+      out_of_plane_stress(const SymmetricTensor<2, dim> &stress,
+                          const Tensor<2, dim>          &F,
+                          const std::array<double, n_internal_variables>
+                            &internal) const override;
 
     /// The equivalent strain of a Green-Lagrange strain E and its
     /// derivative d eps_eq / dE (symmetric).

@@ -40,6 +40,9 @@ namespace pfem
     double release_damage = 0.99;
     /// Fraction of the stiffness a fully damaged element keeps.
     double residual_stiffness = 1e-6;
+    /// Crushed stiffness = bulk: a damaged element keeps the sound bulk
+    /// modulus against compression (J < 1), d K min(ln J, 0) C^-1.
+    bool crushed_bulk = false;
 
     // ---- abrasive wear (§4.1, Eq. 22) ----
     /// Archard wear coefficient k_abr, - (0: the material does not wear).
@@ -177,13 +180,18 @@ namespace pfem
      * F, Pa. This default, nu (sigma_xx + sigma_yy), is exact for isotropic
      * linear elasticity and for a scalar damage of it (both parts scale by
      * 1 - d), and holds to first order in the strain for the incremental
-     * (updated-Lagrangian) linear law. The Neo-Hookean law overrides it.
+     * (updated-Lagrangian) linear law. The Neo-Hookean law and the damage
+     * laws (for Crushed stiffness = bulk, which needs the point's damage
+     * from `internal`) override it.
      */
     virtual double
-      out_of_plane_stress(const SymmetricTensor<2, dim> &stress,
-                          const Tensor<2, dim>          &F) const
+      out_of_plane_stress(
+        const SymmetricTensor<2, dim>                  &stress,
+        const Tensor<2, dim>                           &F,
+        const std::array<double, n_internal_variables> &internal) const
     {
       (void)F;
+      (void)internal;
       if (props.plane_stress)
         return 0.;
       return props.poisson_ratio * (stress[0][0] + stress[1][1]);

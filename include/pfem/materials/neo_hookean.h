@@ -51,8 +51,10 @@ namespace pfem
     /// sigma_zz = lambda ln J / J with F_zz = 1 (the zz part of
     /// (mu (b - I) + lambda ln J I) / J, b_zz = 1).
     double
-      out_of_plane_stress(const SymmetricTensor<2, dim> &stress,
-                          const Tensor<2, dim>          &F) const override;
+      out_of_plane_stress(
+        const SymmetricTensor<2, dim> &stress,
+        const Tensor<2, dim>          &F,
+        const std::array<double, n_internal_variables> &) const override;
 
   private:
     using Material<dim>::lambda;
