@@ -20,6 +20,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -141,9 +142,12 @@ namespace
         std::cout << usage
                   << "\nStep modules (each runs where the input enables "
                      "it; doc/architecture.md):\n";
+        std::size_t width = 0;
         for (const auto &module : pfem::registered_step_modules())
-          std::cout << "  " << std::left << std::setw(13) << module.name
-                    << module.description << "\n";
+          width = std::max(width, module.name.size());
+        for (const auto &module : pfem::registered_step_modules())
+          std::cout << "  " << std::left << std::setw(int(width) + 2)
+                    << module.name << module.description << "\n";
       }
     return 0;
   }

@@ -101,6 +101,54 @@ namespace pfem
   /// element across surfaces that met or a closed crack does.
   constexpr double max_reference_stretch = 4.;
 
+  namespace
+  {
+    /// The rotation R of the polar decomposition F = R U (det F > 0).
+    template <int dim>
+    Tensor<2, dim>
+      rotation_of(const Tensor<2, dim> &F)
+    {
+      SymmetricTensor<2, dim> U_inv;
+      for (const auto &[l, v] : eigenvectors(symmetrize(transpose(F) * F)))
+        U_inv += (1. / std::sqrt(l)) * symmetrize(outer_product(v, v));
+      return F * Tensor<2, dim>(U_inv);
+    }
+
+    /// A deformation gradient for an element whose particles' mean F is
+    /// inverted and one of whose particles carries damage (particles of
+    /// one element turned far apart, as in a chip breaking off): R U with U the
+    /// mean of the particles' stretches (a mean of positive definite tensors)
+    /// and R the rotation nearest the mean of their rotations (that of the
+    /// first particle when the rotations cancel). Particles whose own F is
+    /// inverted are left out; the identity when none is left.
+    template <int dim, typename Nodes>
+    Tensor<2, dim>
+      polar_mean(const ParticleCloud<dim> &cloud, const Nodes &nodes)
+    {
+      Tensor<2, dim>          R_sum, R_first;
+      SymmetricTensor<2, dim> U_mean;
+      unsigned int            n = 0;
+      for (const unsigned int p : nodes)
+        {
+          const Tensor<2, dim> &F = cloud.deformation_gradient[p];
+          if (!(determinant(F) > 0.))
+            continue;
+          const Tensor<2, dim> R = rotation_of(F);
+          if (n == 0)
+            R_first = R;
+          R_sum += R;
+          U_mean += symmetrize(transpose(R) * F);
+          ++n;
+        }
+      if (n == 0)
+        return unit_symmetric_tensor<dim>();
+      U_mean /= static_cast<double>(n);
+      const Tensor<2, dim> R =
+        determinant(R_sum) > 1e-12 ? rotation_of(R_sum) : R_first;
+      return R * Tensor<2, dim>(U_mean);
+    }
+  } // namespace
+
   template <int dim>
   std::vector<MaterialPointState<dim>>
     particles_to_integration_points(const ParticleCloud<dim> &cloud,
@@ -122,6 +170,19 @@ namespace pfem
             s.deformation_gradient += w * cloud.deformation_gradient[p];
             for (unsigned int q = 0; q < n_internal_variables; ++q)
               s.internal[q] += w * cloud.internal[p][q];
+          }
+        // broken rock only: in a sound body an inverted mean is a crushed
+        // element, which the law refuses (the step is cut)
+        if (!(determinant(s.deformation_gradient) > 0.) &&
+            std::any_of(space.cell_particles[c].begin(),
+                        space.cell_particles[c].end(),
+                        [&](const unsigned int p) {
+                          return cloud.internal[p][InternalVariable::damage] >
+                                 0.;
+                        }))
+          {
+            s.deformation_gradient = polar_mean(cloud, space.cell_particles[c]);
+            s.rebuilt_deformation  = true;
           }
         // §2.2: a new element takes damage from its particles only when all
         // of them carry damage, and then the least of theirs: the minimum

@@ -495,6 +495,64 @@ namespace
         EXPECT_GT(at_dragged, 0u);
       }
   }
+
+  /// A new element whose particles' mean F is inverted: dim of its
+  /// particles unstrained (F = I), the last turned by 180 degrees and
+  /// stretched, F = -diag(4, 1/4) (3D: diag(-4, -1/4, 1), a turn about z),
+  /// so that the mean has det < 0 (a chip's particles after it broke off
+  /// and turned). In a sound body it keeps that mean (the law refuses
+  /// it); with damage on the turned particle it gets R U instead: U the mean of
+  /// the particles' stretches, diag(4, 1/4[, 1]) and I, so (dim I + diag(4,
+  /// 1/4[, 1])) / (dim + 1), and R the rotation nearest the mean of their
+  /// rotations (their sum, I + ... + R_180, has the polar rotation I: R =
+  /// I); it is marked rebuilt. Elements without that particle
+  /// keep the mean, I, and are not marked. Eigen decompositions of
+  /// diagonal tensors: exact to 1e-12.
+  template <int dim>
+  void
+    check_inverted_mean(const InitialMesh<dim> &mesh)
+  {
+    Lattice<dim>       lattice(mesh);
+    auto              &cloud           = lattice.cloud;
+    const auto        &first           = lattice.space.cell_particles[0];
+    const unsigned int turned          = first[dim];
+    Tensor<2, dim>     F               = unit_symmetric_tensor<dim>();
+    F[0][0]                            = -4.;
+    F[1][1]                            = -0.25;
+    cloud.deformation_gradient[turned] = F;
+    // a sound body: the mean stays (inverted), for the law to refuse
+    {
+      const auto sound = particles_to_integration_points(cloud, lattice.space);
+      EXPECT_FALSE(sound[0].rebuilt_deformation);
+      EXPECT_LT(determinant(sound[0].deformation_gradient), 0.);
+    }
+    // broken rock: the turned particle carries damage
+    cloud.internal[turned][InternalVariable::damage] = 0.5;
+    const auto states = particles_to_integration_points(cloud, lattice.space);
+    Tensor<2, dim> expected = unit_symmetric_tensor<dim>();
+    expected[0][0]          = (dim + 4.) / (dim + 1.);
+    expected[1][1]          = (dim + 0.25) / (dim + 1.);
+    EXPECT_TRUE(states[0].rebuilt_deformation);
+    EXPECT_LT((states[0].deformation_gradient - expected).norm(), 1e-12)
+      << states[0].deformation_gradient;
+    EXPECT_GT(determinant(states[0].deformation_gradient), 0.);
+    for (unsigned int c = 0; c < lattice.n_cells(); ++c)
+      {
+        const auto &nodes = lattice.space.cell_particles[c];
+        if (std::find(nodes.begin(), nodes.end(), turned) != nodes.end())
+          {
+            EXPECT_GT(determinant(states[c].deformation_gradient), 0.)
+              << "cell " << c;
+            continue;
+          }
+        EXPECT_FALSE(states[c].rebuilt_deformation) << "cell " << c;
+        EXPECT_EQ((states[c].deformation_gradient -
+                   Tensor<2, dim>(unit_symmetric_tensor<dim>()))
+                    .norm(),
+                  0.)
+          << "cell " << c;
+      }
+  }
 } // namespace
 
 TEST(TransferReference, DraggedParticleKeepsTheInterpolatedF2D)
@@ -555,4 +613,14 @@ TEST(TransferDamage, ParticleTakesLargestDamagePatchRecovery3D)
 TEST(TransferDamage, CrackBandOneElementWideDoesNotWiden2D)
 {
   check_band_does_not_widen();
+}
+
+TEST(TransferDeformation, InvertedMeanIsRebuiltFromStretchesAndRotations2D)
+{
+  check_inverted_mean<2>(rectangle());
+}
+
+TEST(TransferDeformation, InvertedMeanIsRebuiltFromStretchesAndRotations3D)
+{
+  check_inverted_mean<3>(box());
 }

@@ -120,6 +120,11 @@ namespace pfem
     /// step failed with the consistent tangent. Set by the mechanics before
     /// each evaluation; not stored on particles.
     bool secant_tangent = false;
+    /// The transfer gave this new element a rebuilt F (the polar mean of
+    /// its particles' stretches and rotations) because their mean F was
+    /// inverted (transfer.h). Read by the transfer's report; not stored on
+    /// particles.
+    bool rebuilt_deformation = false;
     /// grad_{x_t}(Delta u) of the step (f = I + it), when the mechanics has
     /// set it before the evaluation (has_step_gradient; not stored on
     /// particles). The incremental law forms the step's strain
