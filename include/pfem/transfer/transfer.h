@@ -136,6 +136,13 @@ namespace pfem
   /// since t = 0 their own F does not know, e.g. a surface particle
   /// dragged along by a tool and now meshed with the rock under it), the
   /// interpolated F is kept.
+  ///
+  /// A cell whose interpolated F is inverted (det <= 0) and one of whose
+  /// particles carries damage (a chip that broke off and turned) takes R U
+  /// instead: U the mean of its particles' stretches, R the rotation
+  /// nearest the mean of their rotations; its state is marked
+  /// rebuilt_deformation (the step module rebuilt_deformation reports it).
+  /// In a sound body the inverted mean stays, for the law to refuse.
   template <int dim>
   std::vector<MaterialPointState<dim>>
     particles_to_integration_points(
