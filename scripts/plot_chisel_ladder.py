@@ -27,23 +27,8 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-C, PHI, MU = 4e6, math.radians(30.), 0.3
+from cutting_references import evans, nishimatsu  # noqa: E402
 
-
-def nishimatsu(d, alpha):
-    i = math.atan(MU)
-    n = 11.3 - 0.18 * math.degrees(alpha)
-    return (2. * C * d * math.cos(PHI) * math.cos(i - alpha)
-            / ((n + 1.) * (1. - math.sin(PHI - alpha + i))))
-
-
-def evans(d, alpha):
-    s = math.sin(PHI)
-    a = 2. * s / (math.sqrt(3.) * (3. - s))
-    k = 6. * C * math.cos(PHI) / (math.sqrt(3.) * (3. - s))
-    f_t = k / (a + 1. / math.sqrt(3.))
-    theta = (math.pi / 2. - alpha) / 2.
-    return 2. * f_t * d * math.sin(theta) / (1. - math.sin(theta))
 
 
 def main():

@@ -124,7 +124,7 @@ namespace pfem
     SymmetricTensor<2, dim> S_c;
     if (this->props.crushed_bulk && d_s > 0. && J < 1.)
       {
-        const double                  K    = lambda + 2. * mu / 3.;
+        const double                  K    = crushed_bulk_modulus();
         const double                  ln_J = std::log(J);
         const SymmetricTensor<2, dim> C_inv =
           invert(symmetrize(transpose(F) * F));
@@ -203,7 +203,7 @@ namespace pfem
       0.5 * (lambda * trace(E) * trace(E) + 2. * mu * (E * E));
     double psi = (1. - d) * psi0;
     if (this->props.crushed_bulk && J < 1.)
-      psi += d * 0.5 * (lambda + 2. * mu / 3.) * std::log(J) * std::log(J);
+      psi += d * 0.5 * crushed_bulk_modulus() * std::log(J) * std::log(J);
     return psi / J;
   }
 
@@ -226,7 +226,7 @@ namespace pfem
     const double d = std::clamp(internal[InternalVariable::damage],
                                 0.,
                                 1. - this->props.residual_stiffness);
-    const double p = (lambda + 2. * mu / 3.) * std::log(J) / J;
+    const double p = crushed_bulk_modulus() * std::log(J) / J;
     return this->props.poisson_ratio *
              (stress[0][0] + stress[1][1] - 2. * d * p) +
            d * p;

@@ -11,7 +11,7 @@ The rock fails by its own damage and release (no excavation law).
 Checked, against references computed here from the input's rock (c = 4 MPa,
 phi = 30 deg, the Drucker-Prager law's own tensile strength f_t = k /
 (alpha_DP + 1/sqrt 3) = 5.94 MPa) and tool friction (0.3), independently of
-pfem's excavation/cutting_models:
+pfem's excavation/cutting_models (scripts/cutting_references.py):
 - the mean cutting force per metre, the mean of -contact_force_2_x over the
   steps with the tool advanced 10 to 40 mm (time-weighted: the steps are
   not all of one length), lies between Nishimatsu's shear-chip peak force
@@ -27,12 +27,14 @@ pfem's excavation/cutting_models:
 Usage: test_chisel_cutting.py <source dir> <scratch dir> <pfem>
 """
 import csv
-import math
 import os
 import subprocess
 import sys
 
 source, scratch, pfem = sys.argv[1:4]
+sys.path.insert(0, os.path.join(source, "scripts"))
+import cutting_references  # noqa: E402
+
 os.makedirs(scratch, exist_ok=True)
 
 d = 0.005  # depth of cut of prm/chisel_2d.prm, m
@@ -75,17 +77,9 @@ mean_fn = normal / weight
 retried = sum(1 for r in rows if int(r["step_cuts"]) > 0)
 
 # the references, from the rock of prm/chisel_2d.prm
-c, phi, mu, alpha = 4e6, math.radians(30.), 0.3, 0.
-i_tool = math.atan(mu)
-n = 11.3 - 0.18 * math.degrees(alpha)
-nishimatsu = (2. * c * d * math.cos(phi) * math.cos(i_tool - alpha)
-              / ((n + 1.) * (1. - math.sin(phi - alpha + i_tool))))
-s = math.sin(phi)
-alpha_dp = 2. * s / (math.sqrt(3.) * (3. - s))
-k_dp = 6. * c * math.cos(phi) / (math.sqrt(3.) * (3. - s))
-f_t = k_dp / (alpha_dp + 1. / math.sqrt(3.))
-theta = (math.pi / 2. - alpha) / 2.
-evans = 2. * f_t * d * math.sin(theta) / (1. - math.sin(theta))
+nishimatsu = cutting_references.nishimatsu(d, 0.)
+evans = cutting_references.evans(d, 0.)
+f_t = cutting_references.drucker_prager_tensile_strength()
 
 print(f"depth of cut {d * 1e3:g} mm, {len(rows)} steps, {retried} retried "
       f"({100. * retried / len(rows):.1f} %)")

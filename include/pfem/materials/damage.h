@@ -111,6 +111,13 @@ namespace pfem
   protected:
     using Material<dim>::lambda;
     using Material<dim>::mu;
+    /// The sound bulk modulus K = lambda + 2 mu / 3 that Crushed stiffness
+    /// = bulk keeps against compression, Pa.
+    double
+      crushed_bulk_modulus() const
+    {
+      return lambda + 2. * mu / 3.;
+    }
     /// kappa_0 = f_t / E.
     double
       onset() const
