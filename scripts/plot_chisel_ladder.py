@@ -2,13 +2,20 @@
 """Plot the chisel runs of doc/validation.md 9.6 beside Nishimatsu and Evans.
 
 Reads a CSV of measured mean forces (doc/figures/chisel_ladder.csv: one row
-a run, columns block, rake_deg, d_mm, dt_ms, start_um, F_c, F_n in kN/m,
-lines starting with # are comments) and writes one PNG of two panels:
-the mean cutting force against the depth of cut d, with Nishimatsu's
-shear-chip and Evans' tensile-chip forces for the rock of
-prm/chisel_2d.prm (c = 4 MPa, phi = 30 deg, the Drucker-Prager law's f_t =
-5.94 MPa, tool friction 0.3) at rake 0 and 20 degrees; and F_n / F_c
-against d.
+a run, columns block, rake_deg, d_mm, dt_ms, hf_mm (the rock's spacing in
+the cutting band; 2.5 mm unless studied), start_um, law, F_c, F_n in
+kN/m; law is "none" (the rock fails by its own damage) or the drag pick
+law with K of Eq. 24, "eq24 H=<hardness in Pa>"; lines starting with # are
+comments) and writes one PNG of four panels: the mean cutting force
+against the depth of cut d, with Nishimatsu's shear-chip and Evans'
+tensile-chip forces for the rock of prm/chisel_2d.prm (c = 4 MPa, phi = 30
+deg, the Drucker-Prager law's f_t = 5.94 MPa, tool friction 0.3) at rake 0
+and 20 degrees; F_n / F_c against d; the specific energy, the cutting
+work per volume of the groove, F_c / d (per metre of width), against d
+beside the two models' (both are linear in d, so their specific energy is
+one value each); and the mean cutting force at d = 5 mm, rake 0, against
+the rock's spacing in the cutting band (the runs at a time step of 0.125
+ms or less), beside a line proportional to 1 / spacing.
 
     /usr/bin/python3 scripts/plot_chisel_ladder.py doc/figures/chisel_ladder.csv \\
         -o doc/figures/chisel_ladder.png
@@ -38,7 +45,7 @@ def main():
     args = parser.parse_args()
     rows = [r for r in csv.DictReader(
         line for line in open(args.csv) if not line.startswith("#"))]
-    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig, (ax, ax2, ax3, ax4) = plt.subplots(1, 4, figsize=(19, 4.2))
     depths = [0.002 + 0.0002 * k for k in range(100)]
     for alpha, style in ((0., "-"), (20., "--")):
         a = math.radians(alpha)
@@ -48,25 +55,60 @@ def main():
         ax.plot([d * 1e3 for d in depths],
                 [evans(d, a) / 1e3 for d in depths], "r" + style,
                 lw=1, label=f"Evans, rake {alpha:g}°")
+        # F / d: J/m^3 = N/m / m, in MJ/m^3
+        ax3.plot([d * 1e3 for d in depths],
+                 [nishimatsu(d, a) / d / 1e6 for d in depths], "k" + style,
+                 lw=1, label=f"Nishimatsu, rake {alpha:g}°")
+        ax3.plot([d * 1e3 for d in depths],
+                 [evans(d, a) / d / 1e6 for d in depths], "r" + style,
+                 lw=1, label=f"Evans, rake {alpha:g}°")
     marks = {("reduced", "0", "0.25"): ("o", "C0", "rake 0, Δt 0.25 ms"),
              ("reduced", "0", "0.125"): ("v", "C1", "rake 0, Δt 0.125 ms"),
              ("reduced", "0", "0.0625"): ("^", "C2", "rake 0, Δt 0.0625 ms"),
              ("reduced", "20", "0.25"): ("s", "C3", "rake 20°, Δt 0.25 ms"),
+             ("reduced", "20", "0.0625"): ("P", "C5",
+                                           "rake 20°, Δt 0.0625 ms"),
              ("larger", "0", "0.25"): ("D", "C4",
                                        "rake 0, larger block, Δt 0.25 ms")}
     seen = set()
+    law_colours, hf_colours = {}, {}
+    spacing = []  # (hf, F_c) of the mesh series
+    plotted = 0
     for r in rows:
+        law = r["law"].strip()
         key = (r["block"], r["rake_deg"], r["dt_ms"])
         m, colour, label = marks.get(key, ("x", "k", "other"))
+        if float(r["hf_mm"]) != 2.5:
+            # another spacing in the rock's cutting band (the mesh study)
+            key = key + (r["hf_mm"],)
+            # colour: the spacing; marker: the time step
+            colour = hf_colours.setdefault(
+                r["hf_mm"], ("C8", "C9", "k", "C7")[len(hf_colours) % 4])
+            m = {"0.25": "p", "0.125": "h", "0.0625": "d"}.get(r["dt_ms"],
+                                                             "x")
+            label = (f"rake {r['rake_deg']}, Δt {r['dt_ms']} ms, "
+                     f"rock spacing {r['hf_mm']} mm")
+        if law != "none":
+            # the drag pick law on: filled, one colour per hardness
+            key = key + (law,)
+            colour = law_colours.setdefault(law, f"C{6 + len(law_colours)}")
+            m = "*"
+            label = f"rake {r['rake_deg']}, Δt {r['dt_ms']} ms, law {law}"
         d, fc, fn = float(r["d_mm"]), float(r["F_c"]), float(r["F_n"])
         lab = None if key in seen else label
         seen.add(key)
-        ax.plot(d, fc, m, color=colour, label=lab, ms=6, mfc="none")
-        ax2.plot(d, fn / fc, m, color=colour, label=lab, ms=6, mfc="none")
+        fill = "none" if law == "none" else colour
+        ax.plot(d, fc, m, color=colour, ms=6, mfc=fill)
+        ax2.plot(d, fn / fc, m, color=colour, label=lab, ms=6, mfc=fill)
+        ax3.plot(d, fc / d, m, color=colour, ms=6, mfc=fill)
+        if (law == "none" and r["block"] == "reduced" and d == 5.
+                and r["rake_deg"] == "0" and float(r["dt_ms"]) <= 0.125):
+            spacing.append((float(r["hf_mm"]), fc))
+        plotted += 1
     ax.set_yscale("log")
     ax.set_xlabel("depth of cut d [mm]")
     ax.set_ylabel("mean cutting force [kN/m]")
-    ax.set_title("chisel in Drucker–Prager rock (no excavation law)")
+    ax.set_title("chisel in Drucker–Prager rock: mean cutting force")
     ax.legend(fontsize=7, loc="upper left")
     ax.grid(True, which="both", alpha=0.3)
     ax2.set_xlabel("depth of cut d [mm]")
@@ -74,9 +116,35 @@ def main():
     ax2.set_ylim(0, 0.5)
     ax2.grid(True, alpha=0.3)
     ax2.set_title("force ratio")
+    ax2.legend(fontsize=6, loc="upper right")
+    # kN/m / mm = MN/m^2 per m = MJ/m^3
+    ax3.set_yscale("log")
+    ax3.set_xlabel("depth of cut d [mm]")
+    ax3.set_ylabel("specific energy F_c / d [MJ/m³]")
+    ax3.set_title("specific energy (groove volume)")
+    ax3.legend(fontsize=7, loc="upper right")
+    ax3.grid(True, which="both", alpha=0.3)
+    nish = nishimatsu(0.005, 0.) / 1e3
+    ax4.axhline(nish, color="k", lw=1, label="Nishimatsu, rake 0°")
+    ax4.plot([h for h, _ in spacing], [f for _, f in spacing], "o",
+             color="C0", mfc="none", label="pfem, Δt ≤ 0.125 ms")
+    hs = sorted({h for h, _ in spacing})
+    if hs:
+        # the 1 / hf line through the finest point: what the series follows
+        h0 = hs[0]
+        f0 = max(f for h, f in spacing if h == h0)
+        ax4.plot(hs, [f0 * h0 / h for h in hs], ":", color="C3", lw=1,
+                 label="∝ 1 / hf")
+    ax4.set_xlabel("rock spacing in the cutting band hf [mm]")
+    ax4.set_ylabel("mean cutting force [kN/m]")
+    ax4.set_title("mesh series, d = 5 mm: not converged")
+    ax4.set_xlim(0, 3)
+    ax4.set_ylim(0, None)
+    ax4.legend(fontsize=7)
+    ax4.grid(True, alpha=0.3)
     fig.tight_layout()
     fig.savefig(args.out, dpi=110)
-    print("wrote", args.out)
+    print(f"wrote {args.out}: {plotted} runs")
 
 
 if __name__ == "__main__":

@@ -16,14 +16,17 @@ pfem's excavation/cutting_models (scripts/cutting_references.py):
   steps with the tool advanced 10 to 40 mm (time-weighted: the steps are
   not all of one length), lies between Nishimatsu's shear-chip peak force
   (9.9 kN/m at d = 5 mm) and Evans' tensile-chip peak force (143 kN/m):
-  the band the issue names, a factor of 14 wide. Measured 12.5 kN/m when
-  this test was written, 1.26 times Nishimatsu: the bound that could fail
-  is the lower one (a contact or damage law that lets the tool through
-  the rock at a fraction of its strength: the forced excavation
-  coefficients of the machine cases gave 1/40 - 1/600 of it);
+  the band the issue names, a factor of 14 wide. Measured 14.1 kN/m (1.42
+  times Nishimatsu; four starts 1 um apart gave 14.0-16.0): the bound that
+  could fail is the lower one (a contact or damage law that lets the tool
+  through the rock at a fraction of its strength: the forced excavation
+  coefficients of the machine cases gave 1/40 - 1/600 of it). It is not a
+  converged value: this 2.5 mm mesh chips, finer meshes crush, and the
+  mean force grows about as 1 / spacing (25 kN/m at 1.25 mm, 33 at 0.88
+  mm; doc/validation.md 9.6);
 - the run ends (no step dies at the minimum time step) and at most 25 % of
   its steps were retried. This is a regression guard, not the issue's
-  goal of 10 % (measured: 15 %, see doc/validation.md 9.6).
+  goal of 10 % (measured: 10.1 %; 3.4 % at half the time step).
 Usage: test_chisel_cutting.py <source dir> <scratch dir> <pfem>
 """
 import csv
