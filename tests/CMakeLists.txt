@@ -106,6 +106,16 @@ if(PFEM_DEBIAN_PYTHON3)
       $<TARGET_FILE:pfem>)
   set_tests_properties(validation/chisel_cutting_2d PROPERTIES
     LABELS validation TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAILED")
+  # Issue 30 items 1 and 4.2: the same chisel with the drag pick law and
+  # Eq. 24's K; the law's books against what it removes
+  add_test(NAME validation/chisel_excavation_law_2d
+    COMMAND ${PFEM_DEBIAN_PYTHON3}
+      ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_chisel_excavation_law.py
+      ${CMAKE_SOURCE_DIR}
+      ${CMAKE_CURRENT_BINARY_DIR}/validation-chisel-excavation-law
+      $<TARGET_FILE:pfem>)
+  set_tests_properties(validation/chisel_excavation_law_2d PROPERTIES
+    LABELS validation TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAILED")
   # A python3 without matplotlib (Debian's own with its site-packages off,
   # -S): the script says which module and package are missing instead of
   # an ImportError traceback (scripts/pfem_python.py; under another python3
