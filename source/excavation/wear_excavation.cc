@@ -24,6 +24,12 @@ namespace pfem
   // parameters
   // -------------------------------------------------------------------
 
+  namespace
+  {
+    /// Damage cap's default: Eq. (28)'s 1 / (1 - d) at most 100
+    constexpr double default_damage_cap = 0.99;
+  } // namespace
+
   template <int dim>
   void
     WearExcavation<dim>::declare_body_entries(ParameterHandler &prm)
@@ -100,13 +106,15 @@ namespace pfem
                       "(Material/Wear coefficient) is multiplied by this "
                       "factor (> 0); reported as for the excavation factor.");
     prm.declare_entry("Damage cap",
-                      "0.99",
+                      Patterns::Tools::to_string(default_damage_cap),
                       Patterns::Double(),
                       "Eq. (28) divides the excavation rate of a ground "
                       "particle by 1 - d with d capped at this value, in "
                       "[0, 1) (at d = 1 the rate is infinite; a surface "
                       "particle at its Release damage is released by the "
-                      "damage module).");
+                      "damage module). An entry of the excavated (ground) "
+                      "body: on a tool, a body with an Excavation law, any "
+                      "other value than the default is an error.");
     prm.declare_entry("Elastic contact layer",
                       "auto",
                       Patterns::Selection("auto|true|false"),
@@ -248,6 +256,17 @@ namespace pfem
     e.tool_laws.clear();
     if (law == "none")
       return;
+    // Eq. (28) caps the damage of the ground a tool excavates; a body with
+    // a law is a tool and is never excavated by one, so a cap set here
+    // would be read nowhere (a setting meant for the ground)
+    if (e.damage_cap != default_damage_cap)
+      throw InputError(body_path(b, "Damage cap"),
+                       "acts on the ground a tool excavates (Eq. 28), but "
+                       "this body is a tool (Excavation law = " +
+                         law +
+                         ") and is never excavated by one: set it in the "
+                         "Wear and excavation section of the excavated "
+                         "body");
     const std::string coefficient_text =
       Utilities::trim(prm.get("Excavation coefficient"));
     // one value, or one per tool ("300 | 300 | 210")
