@@ -38,6 +38,18 @@ from cutting_references import evans, nishimatsu  # noqa: E402
 
 
 
+def dress(axis, ylabel, title, log=False, legend=(7, "best"),
+          xlabel="depth of cut d [mm]"):
+    """Labels, title, legend and grid of one panel."""
+    if log:
+        axis.set_yscale("log")
+    axis.set_xlabel(xlabel)
+    axis.set_ylabel(ylabel)
+    axis.set_title(title)
+    axis.legend(fontsize=legend[0], loc=legend[1])
+    axis.grid(True, which="both" if log else "major", alpha=0.3)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("csv")
@@ -105,25 +117,16 @@ def main():
                 and r["rake_deg"] == "0" and float(r["dt_ms"]) <= 0.125):
             spacing.append((float(r["hf_mm"]), fc))
         plotted += 1
-    ax.set_yscale("log")
-    ax.set_xlabel("depth of cut d [mm]")
-    ax.set_ylabel("mean cutting force [kN/m]")
-    ax.set_title("chisel in Drucker–Prager rock: mean cutting force")
-    ax.legend(fontsize=7, loc="upper left")
-    ax.grid(True, which="both", alpha=0.3)
-    ax2.set_xlabel("depth of cut d [mm]")
-    ax2.set_ylabel("mean normal / mean cutting force")
+    dress(ax, "mean cutting force [kN/m]",
+          "chisel in Drucker–Prager rock: mean cutting force", log=True,
+          legend=(7, "upper left"))
+    dress(ax2, "mean normal / mean cutting force", "force ratio",
+          legend=(6, "upper right"))
     ax2.set_ylim(0, 0.5)
-    ax2.grid(True, alpha=0.3)
-    ax2.set_title("force ratio")
-    ax2.legend(fontsize=6, loc="upper right")
     # kN/m / mm = MN/m^2 per m = MJ/m^3
-    ax3.set_yscale("log")
-    ax3.set_xlabel("depth of cut d [mm]")
-    ax3.set_ylabel("specific energy F_c / d [MJ/m³]")
-    ax3.set_title("specific energy (groove volume)")
-    ax3.legend(fontsize=7, loc="upper right")
-    ax3.grid(True, which="both", alpha=0.3)
+    dress(ax3, "specific energy F_c / d [MJ/m³]",
+          "specific energy (groove volume)", log=True,
+          legend=(7, "upper right"))
     nish = nishimatsu(0.005, 0.) / 1e3
     ax4.axhline(nish, color="k", lw=1, label="Nishimatsu, rake 0°")
     ax4.plot([h for h, _ in spacing], [f for _, f in spacing], "o",
@@ -135,13 +138,11 @@ def main():
         f0 = max(f for h, f in spacing if h == h0)
         ax4.plot(hs, [f0 * h0 / h for h in hs], ":", color="C3", lw=1,
                  label="∝ 1 / hf")
-    ax4.set_xlabel("rock spacing in the cutting band hf [mm]")
-    ax4.set_ylabel("mean cutting force [kN/m]")
-    ax4.set_title("mesh series, d = 5 mm: not converged")
+    dress(ax4, "mean cutting force [kN/m]",
+          "mesh series, d = 5 mm: not converged",
+          xlabel="rock spacing in the cutting band hf [mm]")
     ax4.set_xlim(0, 3)
     ax4.set_ylim(0, None)
-    ax4.legend(fontsize=7)
-    ax4.grid(True, alpha=0.3)
     fig.tight_layout()
     fig.savefig(args.out, dpi=110)
     print(f"wrote {args.out}: {plotted} runs")
