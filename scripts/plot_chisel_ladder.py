@@ -61,19 +61,16 @@ def main():
     depths = [0.002 + 0.0002 * k for k in range(100)]
     for alpha, style in ((0., "-"), (20., "--")):
         a = math.radians(alpha)
-        ax.plot([d * 1e3 for d in depths],
-                [nishimatsu(d, a) / 1e3 for d in depths], "k" + style,
-                lw=1, label=f"Nishimatsu, rake {alpha:g}°")
-        ax.plot([d * 1e3 for d in depths],
-                [evans(d, a) / 1e3 for d in depths], "r" + style,
-                lw=1, label=f"Evans, rake {alpha:g}°")
-        # F / d: J/m^3 = N/m / m, in MJ/m^3
-        ax3.plot([d * 1e3 for d in depths],
-                 [nishimatsu(d, a) / d / 1e6 for d in depths], "k" + style,
-                 lw=1, label=f"Nishimatsu, rake {alpha:g}°")
-        ax3.plot([d * 1e3 for d in depths],
-                 [evans(d, a) / d / 1e6 for d in depths], "r" + style,
-                 lw=1, label=f"Evans, rake {alpha:g}°")
+        for model, name, colour in ((nishimatsu, "Nishimatsu", "k"),
+                                    (evans, "Evans", "r")):
+            label = f"{name}, rake {alpha:g}°"
+            ax.plot([d * 1e3 for d in depths],
+                    [model(d, a) / 1e3 for d in depths], colour + style,
+                    lw=1, label=label)
+            # F / d: J/m^3 = N/m / m, in MJ/m^3
+            ax3.plot([d * 1e3 for d in depths],
+                     [model(d, a) / d / 1e6 for d in depths], colour + style,
+                     lw=1, label=label)
     marks = {("reduced", "0", "0.25"): ("o", "C0", "rake 0, Δt 0.25 ms"),
              ("reduced", "0", "0.125"): ("v", "C1", "rake 0, Δt 0.125 ms"),
              ("reduced", "0", "0.0625"): ("^", "C2", "rake 0, Δt 0.0625 ms"),
