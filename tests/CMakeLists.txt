@@ -96,26 +96,24 @@ if(PFEM_DEBIAN_PYTHON3)
       $<TARGET_FILE:pfem> ${DEAL_II_MPIEXEC})
   set_tests_properties(scripts/vtu_format PROPERTIES
     LABELS scripts TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAILED")
-  # Issue 30, the chisel ladder's first rung in a reduced form: a chisel
-  # at d = 5 mm, its mean cutting force between Nishimatsu and Evans
-  # (doc/validation.md 9.6)
-  add_test(NAME validation/chisel_cutting_2d
-    COMMAND ${PFEM_DEBIAN_PYTHON3}
-      ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_chisel_cutting.py
-      ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/validation-chisel-cutting
-      $<TARGET_FILE:pfem>)
-  set_tests_properties(validation/chisel_cutting_2d PROPERTIES
-    LABELS validation TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAILED")
-  # Issue 30 items 1 and 4.2: the same chisel with the drag pick law and
-  # Eq. 24's K; the law's books against what it removes
-  add_test(NAME validation/chisel_excavation_law_2d
-    COMMAND ${PFEM_DEBIAN_PYTHON3}
-      ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_chisel_excavation_law.py
-      ${CMAKE_SOURCE_DIR}
-      ${CMAKE_CURRENT_BINARY_DIR}/validation-chisel-excavation-law
-      $<TARGET_FILE:pfem>)
-  set_tests_properties(validation/chisel_excavation_law_2d PROPERTIES
-    LABELS validation TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAILED")
+  # Issue 30, the chisel ladder (doc/validation.md 9.6), each a run of
+  # prm/chisel_2d.prm by tests/scripts/test_<name>.py (chisel_run.py):
+  # chisel_cutting: the first rung in a reduced form, d = 5 mm, its mean
+  #   cutting force between Nishimatsu and Evans;
+  # chisel_softening_length: item 1 converged, a softening length on a
+  #   1.77 mm cutting band, its force at the finer meshes' value;
+  # chisel_excavation_law: items 1 and 4.2, the drag pick law with Eq. 24's
+  #   K, the law's books against what it removes.
+  foreach(_chisel chisel_cutting chisel_softening_length chisel_excavation_law)
+    string(REPLACE "_" "-" _dir "validation-${_chisel}")
+    add_test(NAME validation/${_chisel}_2d
+      COMMAND ${PFEM_DEBIAN_PYTHON3}
+        ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_${_chisel}.py
+        ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${_dir}
+        $<TARGET_FILE:pfem>)
+    set_tests_properties(validation/${_chisel}_2d PROPERTIES
+      LABELS validation TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAILED")
+  endforeach()
   # A python3 without matplotlib (Debian's own with its site-packages off,
   # -S): the script says which module and package are missing instead of
   # an ImportError traceback (scripts/pfem_python.py; under another python3

@@ -82,6 +82,8 @@ namespace pfem
       {
         out.strain_energy +=
           c.material->strain_energy_density(updated) * V * determinant(c.F);
+        out.dissipated_energy +=
+          c.material->dissipated_energy_density(*c.old_state, updated) * V;
       }
     };
 

@@ -187,7 +187,8 @@ namespace pfem
         FullMatrix<double> matrix;
         Vector<double>     rhs;
         double             mass = 0., kinetic = 0., strain = 0., gravity = 0.;
-        bool               ok = true;
+        double             dissipated = 0.;
+        bool               ok         = true;
         /// the failure is an UnrecoverableStepError
         bool fatal = false;
         /// the failure is an element at det F <= 0
@@ -236,6 +237,7 @@ namespace pfem
       std::vector<MaterialPointState<dim>> new_states;
       std::vector<SymmetricTensor<2, dim>> strain_increment;
       double       kinetic = 0., strain = 0., pe = 0., mass = 0.;
+      double       dissipated    = 0.;
       unsigned int changes       = 0;
       double       stored_energy = 0.;
       /// the last Newton correction, halved when its iterate inverts an
@@ -437,7 +439,7 @@ namespace pfem
       ScopedPhase phase(result.timings.build);
       inverted_ = false;
       system.zero(/*with_matrix=*/true);
-      kinetic = strain = pe = mass = 0.;
+      kinetic = strain = pe = mass = dissipated = 0.;
       bool        ok = true, fatal_here = false, flipped = false;
       std::string local_why;
       // Cells in chunks: the element terms of a chunk are computed on the
@@ -477,6 +479,7 @@ namespace pfem
               kinetic += w.kinetic;
               strain += w.strain;
               pe += w.gravity;
+              dissipated += w.dissipated;
               system.add_cell(c, &w.matrix, w.rhs);
             }
         }
@@ -587,6 +590,7 @@ namespace pfem
       w.matrix           = 0.;
       out.matrix         = &w.matrix;
       out.kinetic_energy = out.strain_energy = out.gravity_energy = 0.;
+      out.dissipated_energy                                       = 0.;
       try
         {
           for (const auto &term : run.terms)
@@ -609,10 +613,11 @@ namespace pfem
       strain_increment[c] = symmetrize(grad_du);
       for (unsigned int i = 0; i < n_local; ++i)
         w.rhs(i) = -out.residual[i];
-      w.mass    = cell.density * cell.volume;
-      w.kinetic = out.kinetic_energy;
-      w.strain  = out.strain_energy;
-      w.gravity = out.gravity_energy;
+      w.mass       = cell.density * cell.volume;
+      w.kinetic    = out.kinetic_energy;
+      w.strain     = out.strain_energy;
+      w.dissipated = out.dissipated_energy;
+      w.gravity    = out.gravity_energy;
     }
 
     /// The linear solve of one Newton iteration and du += its correction
@@ -689,12 +694,13 @@ namespace pfem
       result.acceleration.assign(cloud.size(), Tensor<1, dim>());
       // energies of the last assembly: the state at t + dt (at t for the
       // initial state, assembled at du = 0)
-      result.kinetic_energy = Utilities::MPI::sum(kinetic, run.comm);
-      result.strain_energy  = Utilities::MPI::sum(strain, run.comm);
-      result.gravity_energy = Utilities::MPI::sum(pe, run.comm);
-      result.mass           = Utilities::MPI::sum(mass, run.comm);
-      result.contact_energy = stored_energy; // the same on every rank
-      const auto in_mesh    = [&](const unsigned int p) {
+      result.kinetic_energy    = Utilities::MPI::sum(kinetic, run.comm);
+      result.strain_energy     = Utilities::MPI::sum(strain, run.comm);
+      result.dissipated_energy = Utilities::MPI::sum(dissipated, run.comm);
+      result.gravity_energy    = Utilities::MPI::sum(pe, run.comm);
+      result.mass              = Utilities::MPI::sum(mass, run.comm);
+      result.contact_energy    = stored_energy; // the same on every rank
+      const auto in_mesh       = [&](const unsigned int p) {
         return space.particle_dofs[p][0] != numbers::invalid_dof_index;
       };
       if (kind.initial)

@@ -20,6 +20,7 @@
 {"external_work", "J", "J", "work of the loads accumulated since t = 0 (2D: on the slab of Thickness)"},
 {"prescribed_work", "J", "J", "work of the prescribed motions (reactions times displacement) accumulated since t = 0 (2D: slab of Thickness)"},
 {"total_energy", "J", "J", "kinetic + strain + contact + gravity energy - external_work - prescribed_work, at the end of the step"},
+{"damage_dissipation", "J", "J", "energy the damage laws dissipated since t = 0: per element and step, the growth of the softening's dissipation D(kappa) (G_f / l per unit volume at d = 1) times the element's volume at t (written where a material has a damage law; 2D: of the slab of Thickness)"},
 {"mass", "kg", "kg", "mass of the meshed bodies at the end of the step (2D: of the slab of Thickness)"},
 {"self_contact_elements", "1", "1", "contact elements of the step's detection that join two surfaces of one body"},
 {"contact_active", "1", "1", "contact elements carrying a contact pressure at the end of the step"},

@@ -73,11 +73,15 @@ namespace pfem
       throw std::logic_error(this->name() +
                              ": the element size of the point is "
                              "not set (internal error)");
-    if (!(l < maximum_element_size()))
+    // the length the softening spreads G_f over (Softening length)
+    const double l_soft = std::max(l, this->props.softening_length);
+    if (!(l_soft < maximum_element_size()))
       {
         std::ostringstream message;
-        message << this->name() << ": element size " << l
-                << " m is not below 2 E G_f / f_t^2 = "
+        message << this->name()
+                << ": softening length max(element size, "
+                   "Softening length) = "
+                << l_soft << " m is not below 2 E G_f / f_t^2 = "
                 << maximum_element_size()
                 << " m, so the crack band cannot dissipate G_f (the law "
                    "would snap back); refine the mesh or raise Fracture "
@@ -104,7 +108,7 @@ namespace pfem
     const bool   loading = eps > kappa_t && !old_state.freeze_damage;
     const double kappa   = loading ? eps : kappa_t;
     double       d_prime = 0.;
-    const double d_kappa = damage(kappa, l, d_prime);
+    const double d_kappa = damage(kappa, l_soft, d_prime);
     const double d       = std::max(d_t, d_kappa);
     if (!loading || d_t > d_kappa)
       d_prime = 0.;
@@ -185,6 +189,26 @@ namespace pfem
     new_state.internal[InternalVariable::damage]            = d;
     new_state.internal[InternalVariable::equivalent_strain] = eps;
     new_state.element_size                                  = l;
+  }
+
+  template <int dim>
+  double
+    IsotropicDamage<dim>::dissipated_energy_density(
+      const MaterialPointState<dim> &old_state,
+      const MaterialPointState<dim> &new_state) const
+  {
+    const double kappa_0 = onset();
+    const double kappa_old =
+      std::max(old_state.internal[InternalVariable::damage_history], kappa_0);
+    const double kappa_new =
+      new_state.internal[InternalVariable::damage_history];
+    if (!(kappa_new > kappa_old))
+      return 0.;
+    const double l =
+      std::max(new_state.element_size, this->props.softening_length);
+    return softening_dissipation(kappa_new, kappa_0, l) -
+           (kappa_old > kappa_0 ? softening_dissipation(kappa_old, kappa_0, l) :
+                                  0.);
   }
 
   template <int dim>
@@ -321,6 +345,23 @@ namespace pfem
   }
 
   template <int dim>
+  double
+    SimoJuDamage<dim>::softening_dissipation(const double kappa,
+                                             const double kappa_0,
+                                             const double l) const
+  {
+    // sigma = E kappa_0 exp(A (1 - kappa / kappa_0)) on the softening:
+    // work E kappa_0^2 (1/2 + (1 - exp(A (1 - kappa/kappa_0))) / A) less
+    // the stored sigma kappa / 2; G_f / l as kappa grows without bound
+    const double A     = 2. / (this->energy_ratio(l) - 1.);
+    const double E     = this->props.youngs_modulus;
+    const double g     = std::exp(A * (1. - kappa / kappa_0));
+    const double work  = E * kappa_0 * kappa_0 * (0.5 + (1. - g) / A);
+    const double store = 0.5 * E * kappa_0 * g * kappa;
+    return std::max(work - store, 0.);
+  }
+
+  template <int dim>
   std::string
     SimoJuDamage<dim>::name() const
   {
@@ -436,6 +477,20 @@ namespace pfem
       return 1.;
     derivative = kappa_0 * (1. + H) / (kappa * kappa);
     return 1. + H - kappa_0 * (1. + H) / kappa;
+  }
+
+  template <int dim>
+  double
+    DruckerPragerDamage<dim>::softening_dissipation(const double kappa,
+                                                    const double kappa_0,
+                                                    const double l) const
+  {
+    // q = f_t (1 - H (kappa / kappa_0 - 1)): work less stored energy is
+    // E kappa_0 (1 + H) (kappa - kappa_0) / 2, G_f / l at kappa_u
+    const double H       = 1. / (this->energy_ratio(l) - 1.);
+    const double kappa_u = kappa_0 * (1. + 1. / H);
+    return 0.5 * this->props.youngs_modulus * kappa_0 * (1. + H) *
+           (std::min(kappa, kappa_u) - kappa_0);
   }
 
   template <int dim>

@@ -131,6 +131,21 @@ namespace pfem
          "volume in uniaxial tension). Elements must be smaller than 2 E G_f / "
          "f_t^2. Must be > 0.",
          &MaterialProperties::fracture_energy},
+        {"Softening length",
+         "0",
+         Patterns::Double().clone(),
+         "Damage laws: the length L, m, over which the softening spreads "
+         "G_f: an element of size l dissipates G_f / max(l, L) per unit "
+         "volume. 0: the crack band (G_f / l): one element wide crack "
+         "dissipates G_f per unit area on any mesh, but rock crushed under "
+         "a tool (every element of a volume broken) dissipates G_f / l per "
+         "unit volume, so the cutting force grows as the mesh is refined "
+         "(doc/validation.md 9.6). L > 0: a material length (a fragment "
+         "size): on elements finer than L a crushed volume dissipates G_f / "
+         "L per unit volume whatever the mesh, and a crack one element wide "
+         "G_f l / L per unit area (less than G_f). Must be >= 0 and below "
+         "2 E G_f / f_t^2.",
+         &MaterialProperties::softening_length},
         {"Equivalent strain",
          "tension only",
          Patterns::Selection("tension only|energy norm").clone(),
@@ -311,6 +326,10 @@ namespace pfem
       throw_bad_entry("Fracture energy",
                       p.fracture_energy,
                       "must be > 0 (J/m^2)");
+    if (!(p.softening_length >= 0.))
+      throw_bad_entry("Softening length",
+                      p.softening_length,
+                      "must be >= 0 (m)");
     if (!(p.cohesion > 0.))
       throw_bad_entry("Cohesion", p.cohesion, "must be > 0 (Pa)");
     if (!(p.friction_angle >= 0. && p.friction_angle < 90.))

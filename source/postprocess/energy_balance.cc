@@ -4,6 +4,7 @@
 // and their total, which a conservative run keeps at its initial value (a
 // drop is what friction, damage and removed particles dissipated).
 #include <pfem/core/step_module.h>
+#include <pfem/materials/material.h>
 #include <pfem/postprocess/summaries.h>
 #include <pfem/system/step_result.h>
 
@@ -22,6 +23,9 @@ namespace pfem
       read_model(const ModelDescription<dim> &model) override
     {
       quasi_static = model.quasi_static;
+      with_damage  = false;
+      for (const auto &law : model.materials)
+        with_damage = with_damage || (law != nullptr && law->has_damage());
     }
 
     void
@@ -76,6 +80,7 @@ namespace pfem
         reaction_ids   = std::move(ids);
         last_reactions = std::move(reactions);
       }
+      dissipated += r.dissipated_energy;
       kinetic = r.kinetic_energy;
       strain  = r.strain_energy;
       contact = r.contact_energy;
@@ -92,6 +97,8 @@ namespace pfem
       row.add("external_work", external_work);
       row.add("prescribed_work", prescribed_work);
       row.add("total_energy", total());
+      if (with_damage)
+        row.add("damage_dissipation", dissipated);
       row.add("mass", mass);
     }
 
@@ -134,6 +141,7 @@ namespace pfem
       items.add_resizable("reaction_ids", reaction_ids);
       items.add_resizable("last_reactions", last_reactions);
       items.add("initial_total_energy", initial_total);
+      items.add("damage_dissipation", dissipated);
       items.add("kinetic_energy", kinetic);
       items.add("strain_energy", strain);
       items.add("contact_energy", contact);
@@ -149,7 +157,11 @@ namespace pfem
              prescribed_work;
     }
 
-    bool   quasi_static  = false;
+    bool quasi_static = false;
+    /// a material of the model has a damage law (the dissipation column)
+    bool with_damage = false;
+    /// what the damage laws dissipated since t = 0, J
+    double dissipated    = 0.;
     double external_work = 0., last_power = 0., initial_total = 0.;
     double prescribed_work = 0.;
     /// The reactions of the last step at the particles that had one.

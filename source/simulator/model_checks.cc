@@ -202,6 +202,25 @@ namespace pfem
     for (unsigned int m = 0; m < materials.size(); ++m)
       if (const auto *law =
             dynamic_cast<const IsotropicDamage<dim> *>(materials[m].get()))
+        {
+          const double L = law->properties().softening_length;
+          if (!(L < law->maximum_element_size()))
+            {
+              std::ostringstream why;
+              why << "L = " << L << " m is not below the crack-band limit "
+                  << "2 E G_f / f_t^2 = " << law->maximum_element_size()
+                  << " m of " << law->name() << " in body '"
+                  << bodies[m / 2].name
+                  << "': the softening could not dissipate G_f (the law "
+                     "would snap back). Use a shorter length or a larger "
+                     "Fracture energy";
+              throw InputError(
+                body_entry(m / 2, m % 2 == 1, "Softening length"), why.str());
+            }
+        }
+    for (unsigned int m = 0; m < materials.size(); ++m)
+      if (const auto *law =
+            dynamic_cast<const IsotropicDamage<dim> *>(materials[m].get()))
         if (largest[m] > 0. && !(largest[m] < law->maximum_element_size()))
           {
             const unsigned int b = m / 2;
@@ -297,10 +316,19 @@ namespace pfem
           if (const auto *damage = dynamic_cast<const IsotropicDamage<dim> *>(
                 materials[2 * b + (region ? 1 : 0)].get());
               damage != nullptr && (!region || bodies[b].has_material_region))
-            os << "    " << (region ? "region material " : "") << damage->name()
-               << ": f_t " << damage->tensile_strength()
-               << " Pa, crack-band limit 2 E G_f / f_t^2 = "
-               << damage->maximum_element_size() << " m\n";
+            {
+              const MaterialProperties &props = damage->properties();
+              os << "    " << (region ? "region material " : "")
+                 << damage->name() << ": f_t " << damage->tensile_strength()
+                 << " Pa, crack-band limit 2 E G_f / f_t^2 = "
+                 << damage->maximum_element_size() << " m";
+              if (props.softening_length > 0.)
+                os << "; Softening length " << props.softening_length
+                   << " m: a crushed volume dissipates at least G_f / L = "
+                   << props.fracture_energy / props.softening_length
+                   << " J/m^3";
+              os << "\n";
+            }
       }
     if (contact_parameters.enabled && bodies.size() > 1)
       for (unsigned int a = 0; a < bodies.size(); ++a)

@@ -31,41 +31,24 @@ the rock leaves mostly by its own damage and release, and item 4.2 asks
 (doc/validation.md 9.6).
 Usage: test_chisel_excavation_law.py <source dir> <scratch dir> <pfem>
 """
-import csv
 import math
 import os
-import subprocess
 import sys
 
-source, scratch, pfem = sys.argv[1:4]
-os.makedirs(scratch, exist_ok=True)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from chisel_run import ChiselRun  # noqa: E402
 
+chisel = ChiselRun(sys.argv)
+check = chisel.check
 hardness = 1e7  # Pa
 k_dp = math.tan(math.radians(10. + 0.)) / math.pi  # Eq. 24
-failed = False
-
-
-def check(ok, what):
-    global failed
-    print(("ok    " if ok else "FAILED ") + what)
-    failed = failed or not ok
 
 
 def run(name, cap):
-    args = [pfem, os.path.join(source, "prm", "chisel_2d.prm"),
-            "--set", "Body 2/Wear and excavation/Excavation law=drag pick",
-            "--set", f"Body 2/Wear and excavation/Rock hardness={hardness}",
-            "--set", f"Body 1/Wear and excavation/Damage cap={cap}",
-            "--set", "Output/Directory=" + os.path.join(scratch, name),
-            "--set", "Output/Base name=" + name,
-            "--set", "Output/Interval=1000"]
-    r = subprocess.run(args, cwd=scratch, capture_output=True, text=True)
-    check(r.returncode == 0, f"{name}: pfem exits 0 (exit {r.returncode})")
-    if r.returncode != 0:
-        print((r.stdout + r.stderr)[-3000:])
-        sys.exit(1)
-    rows = list(csv.DictReader(open(os.path.join(scratch, name,
-                                                 name + ".csv"))))
+    rows = chisel.run(name, [
+        "Body 2/Wear and excavation/Excavation law=drag pick",
+        f"Body 2/Wear and excavation/Rock hardness={hardness}",
+        f"Body 1/Wear and excavation/Damage cap={cap}"], interval=1000)
     last = rows[-1]
     value = {k: float(last[k]) for k in (
         "excavated_volume_1", "excavated_volume_physical_1",
@@ -98,4 +81,4 @@ for name, cap in (("coupled", 0.99), ("uncoupled", 0.)):
           f"{name}: physical estimate = simulated volume (factor 1)")
     print(f"{name}: booked / lost by the rock in all {booked / lost:.3f} "
           "(not checked: the rock leaves mostly by its own damage)")
-sys.exit(1 if failed else 0)
+chisel.finish()

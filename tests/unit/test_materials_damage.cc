@@ -2,6 +2,7 @@
 // central finite differences, the energy a uniaxial tension test dissipates
 // (G_f / l, the crack-band calibration), the onset of the Drucker-Prager
 // surface against its closed form, and the tension-only norm.
+#include <pfem/core/step_error.h>
 #include <pfem/materials/damage.h>
 #include <pfem/materials/material.h>
 
@@ -132,10 +133,22 @@ namespace
   /// Dissipated energy per unit volume of a uniaxial-stress tension test to
   /// d ~ 1: the integral of S_xx dE_xx with E = diag(e, -nu e, -nu e) (the
   /// lateral contraction of zero lateral stress), by the trapezoidal rule.
-  double
-    uniaxial_dissipation(const std::string &model, double &peak)
+  /// What the law books as dissipated (dissipated_energy_density summed
+  /// over the steps) and the energy S E_xx / 2 still stored at the end.
+  struct Booked
   {
-    const auto            law = create_material<3>(properties(model));
+    double dissipated = 0., stored = 0.;
+  };
+
+  double
+    uniaxial_dissipation(const std::string &model,
+                         double            &peak,
+                         const double       softening_length = 0.,
+                         Booked            *booked           = nullptr)
+  {
+    MaterialProperties props  = properties(model);
+    props.softening_length    = softening_length;
+    const auto            law = create_material<3>(props);
     MaterialPointState<3> state;
     state.element_size = element;
     double work = 0., S_old = 0., e_old = 0.;
@@ -151,6 +164,8 @@ namespace
         Tensor<4, 3>          A;
         MaterialPointState<3> out;
         law->evaluate(stretch<3>({{e, -nu * e, -nu * e}}), state, P, A, out);
+        if (booked != nullptr)
+          booked->dissipated += law->dissipated_energy_density(state, out);
         state.internal = out.internal;
         const double S =
           P[0][0] / std::sqrt(1. + 2. * e); // S = f^-1 P for diagonal f
@@ -159,6 +174,8 @@ namespace
         S_old = S;
         e_old = e;
       }
+    if (booked != nullptr)
+      booked->stored = 0.5 * S_old * e_old;
     return work;
   }
 } // namespace
@@ -198,7 +215,9 @@ TEST(MaterialsDamage, TangentDruckerPrager3D)
   check_tangent<3>("Drucker-Prager damage", false);
 }
 
-// Crack band: a uniaxial tension test dissipates G_f / l per unit volume.
+// Crack band: a uniaxial tension test dissipates G_f / l per unit volume,
+// and the law books that energy as dissipated (dissipated_energy_density,
+// the damage_dissipation column).
 // The integral is taken to 80 kappa_0, where the exponential tail left out
 // is f_t kappa_0 exp(-79 A) / A (A = 2 / (2 E G_f / (l f_t^2) - 1) = 0.032
 // for l = 1 cm: 8 % of the total); so the exponential law is checked on the
@@ -213,8 +232,9 @@ TEST(MaterialsDamage, UniaxialDissipation)
   const double ratio = 2. * young * Gf / (element * ft * ft);
   {
     double       peak = 0.;
-    const double W    = uniaxial_dissipation("Simo-Ju damage", peak);
-    const double A    = 2. / (ratio - 1.);
+    Booked       booked;
+    const double W = uniaxial_dissipation("Simo-Ju damage", peak, 0., &booked);
+    const double A = 2. / (ratio - 1.);
     // int_0^k0 E e de + int_k0^60k0 f_t exp(A (1 - e/k0)) de
     const double exact =
       0.5 * ft * k0 + ft * k0 / A * (1. - std::exp(-A * 79.));
@@ -224,6 +244,11 @@ TEST(MaterialsDamage, UniaxialDissipation)
                 Gf / element,
                 1e-3 * Gf / element);
     EXPECT_NEAR(peak, ft, 1e-3 * ft);
+    // the booked dissipation D(kappa) is the work less the energy still
+    // stored (the stress at 80 kappa_0 is 8 % of f_t), to the rule's 1e-3
+    EXPECT_NEAR(booked.dissipated, W - booked.stored, 1e-3 * W);
+    std::cout << "Simo-Ju: booked " << booked.dissipated << " J/m^3, work " << W
+              << " less stored " << booked.stored << std::endl;
     std::cout << "Simo-Ju: dissipated to 80 kappa_0 " << W << " J/m^3, closed "
               << "form " << exact << ", G_f / l = " << Gf / element << ", peak "
               << peak << " Pa" << std::endl;
@@ -236,17 +261,53 @@ TEST(MaterialsDamage, UniaxialDissipation)
     const double k0_dp = ft_dp / young;
     const double r_dp  = 2. * young * Gf / (element * ft_dp * ft_dp);
     double       peak  = 0.;
-    const double W     = uniaxial_dissipation("Drucker-Prager damage", peak);
+    Booked       booked;
+    const double W =
+      uniaxial_dissipation("Drucker-Prager damage", peak, 0., &booked);
     // d = 1 at kappa_u = r_dp k0_dp: the triangle f_t kappa_u / 2 = G_f / l
     // if kappa_u lies in the test's strain range, 80 f_t / E
     const double e_end = 80. * ft / young;
     ASSERT_LT(r_dp * k0_dp, e_end);
     EXPECT_NEAR(W, Gf / element, 1e-3 * Gf / element);
     EXPECT_NEAR(peak, ft_dp, 1e-3 * ft_dp);
+    // d = 1 at the end: all of the work is booked as dissipated
+    EXPECT_NEAR(booked.dissipated, W, 1e-3 * W);
     std::cout << "Drucker-Prager: dissipated " << W
               << " J/m^3, G_f / l = " << Gf / element << ", peak " << peak
               << " Pa (closed form " << ft_dp << ")" << std::endl;
   }
+}
+
+// Softening length L: an element of size l dissipates G_f / max(l, L).
+// The Drucker-Prager triangle of the test above with L = 3 l dissipates
+// G_f / (3 l) (the same 0.1 % as there: the triangle ends inside the
+// strain range, and the trapezoidal rule is exact to 1e-6 on it), and
+// L = l / 2 leaves the crack band's G_f / l. A different length, by the
+// law's shape, moves the result by 50 % or more.
+TEST(MaterialsDamage, SofteningLength)
+{
+  double       peak = 0.;
+  const double W3 =
+    uniaxial_dissipation("Drucker-Prager damage", peak, 3. * element);
+  EXPECT_NEAR(W3, Gf / (3. * element), 1e-3 * Gf / (3. * element));
+  const double W_half =
+    uniaxial_dissipation("Drucker-Prager damage", peak, 0.5 * element);
+  EXPECT_NEAR(W_half, Gf / element, 1e-3 * Gf / element);
+  std::cout << "Drucker-Prager, L = 3 l: dissipated " << W3
+            << " J/m^3, G_f / L = " << Gf / (3. * element)
+            << "; L = l / 2: " << W_half << " J/m^3, G_f / l = " << Gf / element
+            << std::endl;
+
+  // a length at or beyond 2 E G_f / f_t^2 would snap back: refused
+  MaterialProperties props  = properties("Simo-Ju damage");
+  props.softening_length    = 1.; // > 0.63 m
+  const auto            law = create_material<2>(props);
+  MaterialPointState<2> state, out;
+  state.element_size = element;
+  Tensor<2, 2> P;
+  Tensor<4, 2> A;
+  EXPECT_THROW(law->evaluate(unit_symmetric_tensor<2>(), state, P, A, out),
+               UnrecoverableStepError);
 }
 
 // Drucker-Prager onset against the closed forms: uniaxial compression in

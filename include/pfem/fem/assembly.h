@@ -56,6 +56,8 @@ namespace pfem
     MaterialPointState<dim> new_state;
     // energies of the state at t + dt, J
     double kinetic_energy = 0., strain_energy = 0., gravity_energy = 0.;
+    /// dissipated by the material law over the step, J
+    double dissipated_energy = 0.;
   };
 
   /**

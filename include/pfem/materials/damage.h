@@ -104,6 +104,25 @@ namespace pfem
                 const double l,
                 double      &derivative) const = 0;
 
+    /// The energy per unit volume the softening has dissipated at history
+    /// kappa > kappa_0 on the uniaxial path it is calibrated on (the work
+    /// of the stress less the energy still stored), J/m^3: G_f / l at
+    /// d = 1.
+    virtual double
+      softening_dissipation(const double kappa,
+                            const double kappa_0,
+                            const double l) const = 0;
+
+    /// D(kappa_new) - D(kappa_old) of softening_dissipation with the
+    /// element's softening length: what the step's growth of the damage
+    /// history dissipated, bounded by G_f / l per element unless the
+    /// history of a point is lowered (a new element after a remesh taking
+    /// less than its predecessor had).
+    double
+      dissipated_energy_density(
+        const MaterialPointState<dim> &old_state,
+        const MaterialPointState<dim> &new_state) const override;
+
     /// Largest element size the regularisation accepts, 2 E G_f / f_t^2, m.
     double
       maximum_element_size() const;
@@ -163,6 +182,10 @@ namespace pfem
                 const double kappa_0,
                 const double l,
                 double      &derivative) const override;
+    double
+      softening_dissipation(const double kappa,
+                            const double kappa_0,
+                            const double l) const override;
     std::string
       name() const override;
     bool
@@ -210,6 +233,10 @@ namespace pfem
                 const double kappa_0,
                 const double l,
                 double      &derivative) const override;
+    double
+      softening_dissipation(const double kappa,
+                            const double kappa_0,
+                            const double l) const override;
     std::string
       name() const override;
 

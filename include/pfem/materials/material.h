@@ -30,8 +30,12 @@ namespace pfem
     // ---- damage laws (§2.4, §5.1) ----
     double tensile_strength = 2.8e6; ///< f_t of Simo-Ju, Pa
     double fracture_energy  = 100.;  ///< G_f, J/m^2
-    double cohesion         = 2.e6;  ///< c of Drucker-Prager, Pa
-    double friction_angle   = 30.;   ///< phi of Drucker-Prager, degrees
+    /// Softening length L of the damage laws, m: the softening dissipates
+    /// G_f / max(l, L) per unit volume in an element of size l (0: l, the
+    /// crack band).
+    double softening_length = 0.;
+    double cohesion         = 2.e6; ///< c of Drucker-Prager, Pa
+    double friction_angle   = 30.;  ///< phi of Drucker-Prager, degrees
     /// Simo-Ju norm: only tensile effective stresses drive damage.
     bool tension_only = true;
     /// Consistent (true) or secant (false) tangent of the damage laws.
@@ -200,6 +204,18 @@ namespace pfem
       if (props.plane_stress)
         return 0.;
       return props.poisson_ratio * (stress[0][0] + stress[1][1]);
+    }
+
+    /// Energy the law dissipated per unit volume from `old_state` to
+    /// `new_state` (a converged step of one element), J/m^3; 0 for the
+    /// elastic laws.
+    virtual double
+      dissipated_energy_density(const MaterialPointState<dim> &old_state,
+                                const MaterialPointState<dim> &new_state) const
+    {
+      (void)old_state;
+      (void)new_state;
+      return 0.;
     }
 
     /// True for the laws that carry damage in the InternalVariable slots

@@ -51,8 +51,10 @@ namespace pfem
     std::vector<Tensor<1, dim>> reactions;
     double                      kinetic_energy = 0.; ///< at t + dt, J
     double                      strain_energy  = 0.; ///< at t + dt, J
-    double                      mass = 0.; ///< of the meshed bodies, kg
-    double external_power            = 0.; ///< loads . velocity at t + dt, W
+    /// Dissipated by the material laws over the step (damage growth), J.
+    double dissipated_energy = 0.;
+    double mass              = 0.; ///< of the meshed bodies, kg
+    double external_power    = 0.; ///< loads . velocity at t + dt, W
     /// Work of the loads over the step, (F(t) + F(t + dt)) / 2 . du, J:
     /// exact for loads linear in time on a linear response (the
     /// quasi-static energy balance).

@@ -1,0 +1,69 @@
+"""What the chisel tests (tests/scripts/test_chisel_*.py, doc/validation.md
+9.6) share: run prm/chisel_2d.prm with some --set entries, collect the
+checks' failures, and read the mean cutting force from the CSV.
+
+    chisel = ChiselRun(sys.argv)
+    rows = chisel.run("name", ["Body 1/Material/Softening length=0.005"])
+    mean_fc, mean_fn = mean_forces(rows)
+    chisel.check(mean_fc > 0., "a force")
+    chisel.finish()
+"""
+import csv
+import os
+import subprocess
+import sys
+
+
+class ChiselRun:
+    """argv: the test's own (<source dir> <scratch dir> <pfem>)."""
+
+    def __init__(self, argv):
+        self.source, self.scratch, self.pfem = argv[1:4]
+        os.makedirs(self.scratch, exist_ok=True)
+        self.failed = False
+
+    def check(self, ok, what):
+        print(("ok    " if ok else "FAILED ") + what)
+        self.failed = self.failed or not ok
+
+    def run(self, name, entries, interval=100000):
+        """Runs the chisel with each "path=value" of entries set, its
+        output in <scratch>/<name>/; returns the CSV rows. A failed run is
+        a failed check, and the test stops there with pfem's last words."""
+        args = [self.pfem, os.path.join(self.source, "prm", "chisel_2d.prm")]
+        for entry in list(entries) + [
+                "Output/Directory=" + os.path.join(self.scratch, name),
+                "Output/Base name=" + name,
+                f"Output/Interval={interval}"]:
+            args += ["--set", entry]
+        r = subprocess.run(args, cwd=self.scratch, capture_output=True,
+                           text=True)
+        self.check(r.returncode == 0,
+                   f"{name}: pfem exits 0 (exit {r.returncode})")
+        if r.returncode != 0:
+            print((r.stdout + r.stderr)[-3000:])
+            sys.exit(1)
+        return list(csv.DictReader(open(os.path.join(self.scratch, name,
+                                                     name + ".csv"))))
+
+    def finish(self):
+        sys.exit(1 if self.failed else 0)
+
+
+def mean_forces(rows, first=0.010, last=0.040):
+    """The time means of the cutting force -contact_force_2_x and of the
+    normal force contact_force_2_y over the steps with the tool advanced
+    from first to last (m; the steps are not all of one length), N/m."""
+    total = normal = weight = 0.
+    for i in range(1, len(rows)):
+        if first < float(rows[i]["advance_2"]) <= last:
+            dt = float(rows[i]["time"]) - float(rows[i - 1]["time"])
+            total += -float(rows[i]["contact_force_2_x"]) * dt
+            normal += float(rows[i]["contact_force_2_y"]) * dt
+            weight += dt
+    return total / weight, normal / weight
+
+
+def retried(rows):
+    """The number of steps that were retried (step_cuts > 0)."""
+    return sum(1 for r in rows if int(r["step_cuts"]) > 0)
