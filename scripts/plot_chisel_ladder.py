@@ -4,8 +4,9 @@
 Reads a CSV of measured mean forces (doc/figures/chisel_ladder.csv: one row
 a run, columns block, rake_deg, d_mm, dt_ms, hf_mm (the rock's spacing in
 the cutting band; 2.5 mm unless studied), start_um, law, F_c, F_n in
-kN/m; law is "none" (the rock fails by its own damage) or the drag pick
-law with K of Eq. 24, "eq24 H=<hardness in Pa>"; lines starting with # are
+kN/m, L_mm; law is "none" (the rock fails by its own damage) or the drag
+pick law with K of Eq. 24, "eq24 H=<hardness in Pa>"; L_mm the rock's
+Softening length, 0 for the crack band; lines starting with # are
 comments) and writes one PNG of four panels: the mean cutting force
 against the depth of cut d, with Nishimatsu's shear-chip and Evans'
 tensile-chip forces for the rock of prm/chisel_2d.prm (c = 4 MPa, phi = 30
@@ -15,7 +16,8 @@ work per volume of the groove, F_c / d (per metre of width), against d
 beside the two models' (both are linear in d, so their specific energy is
 one value each); and the mean cutting force at d = 5 mm, rake 0, against
 the rock's spacing in the cutting band (the runs at a time step of 0.125
-ms or less), beside a line proportional to 1 / spacing.
+ms), one series per softening length, the crack band's beside a line
+proportional to 1 / spacing.
 
     /usr/bin/python3 scripts/plot_chisel_ladder.py doc/figures/chisel_ladder.csv \\
         -o doc/figures/chisel_ladder.png
@@ -81,13 +83,21 @@ def main():
                                        "rake 0, larger block, Δt 0.25 ms")}
     seen = set()
     law_colours, hf_colours = {}, {}
-    spacing = []  # (hf, F_c) of the mesh series
+    spacing = {}  # softening length: [(hf, F_c)] of the mesh series
     plotted = 0
     for r in rows:
         law = r["law"].strip()
         key = (r["block"], r["rake_deg"], r["dt_ms"])
         m, colour, label = marks.get(key, ("x", "k", "other"))
-        if float(r["hf_mm"]) != 2.5:
+        length = float(r.get("L_mm") or 0.)
+        if length > 0.:
+            # a softening length: its own colour, the marker the time step
+            key = key + ("L", length)
+            colour = {5.: "C2", 2.5: "C1"}.get(length, "C7")
+            m = {"0.125": "<", "0.0625": ">"}.get(r["dt_ms"], "x")
+            label = (f"rake {r['rake_deg']}, Δt {r['dt_ms']} ms, "
+                     f"Softening length {length:g} mm")
+        elif float(r["hf_mm"]) != 2.5:
             # another spacing in the rock's cutting band (the mesh study)
             key = key + (r["hf_mm"],)
             # colour: the spacing; marker: the time step
@@ -111,8 +121,8 @@ def main():
         ax2.plot(d, fn / fc, m, color=colour, label=lab, ms=6, mfc=fill)
         ax3.plot(d, fc / d, m, color=colour, ms=6, mfc=fill)
         if (law == "none" and r["block"] == "reduced" and d == 5.
-                and r["rake_deg"] == "0" and float(r["dt_ms"]) <= 0.125):
-            spacing.append((float(r["hf_mm"]), fc))
+                and r["rake_deg"] == "0" and r["dt_ms"] == "0.125"):
+            spacing.setdefault(length, []).append((float(r["hf_mm"]), fc))
         plotted += 1
     dress(ax, "mean cutting force [kN/m]",
           "chisel in Drucker–Prager rock: mean cutting force", log=True,
@@ -126,17 +136,23 @@ def main():
           legend=(7, "upper right"))
     nish = nishimatsu(0.005, 0.) / 1e3
     ax4.axhline(nish, color="k", lw=1, label="Nishimatsu, rake 0°")
-    ax4.plot([h for h, _ in spacing], [f for _, f in spacing], "o",
-             color="C0", mfc="none", label="pfem, Δt ≤ 0.125 ms")
-    hs = sorted({h for h, _ in spacing})
-    if hs:
-        # the 1 / hf line through the finest point: what the series follows
-        h0 = hs[0]
-        f0 = max(f for h, f in spacing if h == h0)
-        ax4.plot(hs, [f0 * h0 / h for h in hs], ":", color="C3", lw=1,
-                 label="∝ 1 / hf")
+    for length, series in sorted(spacing.items()):
+        series = sorted(series)
+        colour = {0.: "C0", 5.: "C2", 2.5: "C1"}.get(length, "C7")
+        name = ("crack band" if length == 0. else
+                f"Softening length {length:g} mm")
+        ax4.plot([h for h, _ in series], [f for _, f in series], "o-",
+                 color=colour, mfc="none", lw=0.8,
+                 label=f"pfem, {name}, Δt 0.125 ms")
+        if length == 0.:
+            # the 1 / hf line through the finest point of the crack band
+            h0 = series[0][0]
+            f0 = max(f for h, f in series if h == h0)
+            hs = sorted({h for h, _ in series})
+            ax4.plot(hs, [f0 * h0 / h for h in hs], ":", color="C3", lw=1,
+                     label="∝ 1 / hf")
     dress(ax4, "mean cutting force [kN/m]",
-          "mesh series, d = 5 mm: not converged",
+          "mesh series at d = 5 mm",
           xlabel="rock spacing in the cutting band hf [mm]")
     ax4.set_xlim(0, 3)
     ax4.set_ylim(0, None)
