@@ -354,6 +354,8 @@ namespace pfem
           continue;
         ++summary.active;
         (r.status == ContactStatus::stick ? summary.stick : summary.slip)++;
+        // the traction on A along B's motion relative to A: B drags A
+        summary.tangential_work += e.area * (r.traction * r.slip);
         // The element's F_N v_t goes whole to each side (action and
         // reaction), among its nodes by their gap shares; a share of the
         // other sign (a projection beyond the facet at the edge of a

@@ -94,6 +94,7 @@ namespace pfem
       self_contact          = step_contact_detection(ctx).self_contact;
       active_set_iterations = ctx.result->active_set_iterations;
       energy                = ctx.result->contact_energy;
+      friction_work += summary.tangential_work;
     }
 
     void
@@ -105,6 +106,7 @@ namespace pfem
       row.add("contact_slip", summary.slip);
       row.add("active_set_iterations", active_set_iterations);
       row.add("contact_energy", energy);
+      row.add("friction_work", friction_work);
       for (unsigned int b = 0; b < summary.body_force.size(); ++b)
         for (unsigned int d = 0; d < dim; ++d)
           row.add("contact_force_" + std::to_string(b + 1) + "_" + axis_name(d),
@@ -132,13 +134,16 @@ namespace pfem
       declare_checkpoint(CheckpointItems &items) override
     {
       items.add("body_force", summary.body_force);
+      items.add("friction_work", friction_work);
     }
 
   private:
-    bool                     on = false;
-    ContactSummary<dim>      summary;
-    unsigned int             self_contact = 0, active_set_iterations = 0;
-    double                   energy = 0.;
+    bool                on = false;
+    ContactSummary<dim> summary;
+    unsigned int        self_contact = 0, active_set_iterations = 0;
+    double              energy = 0.;
+    /// the tangential work of contact since t = 0, J
+    double                   friction_work = 0.;
     ContactContribution<dim> contribution;
   };
 

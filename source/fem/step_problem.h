@@ -236,10 +236,14 @@ namespace pfem
       Vector<double>                       du;
       std::vector<MaterialPointState<dim>> new_states;
       std::vector<SymmetricTensor<2, dim>> strain_increment;
-      double       kinetic = 0., strain = 0., pe = 0., mass = 0.;
-      double       dissipated    = 0.;
-      unsigned int changes       = 0;
-      double       stored_energy = 0.;
+      double kinetic = 0., strain = 0., pe = 0., mass = 0.;
+      double dissipated = 0.;
+      /// the strain energy of the first assembly (du = 0 in a step: the
+      /// state at t on this step's mesh), and whether it is taken
+      double       strain_at_start = 0.;
+      bool         start_taken     = false;
+      unsigned int changes         = 0;
+      double       stored_energy   = 0.;
       /// the last Newton correction, halved when its iterate inverts an
       /// element
       Vector<double> last_delta;
@@ -483,6 +487,11 @@ namespace pfem
               system.add_cell(c, &w.matrix, w.rhs);
             }
         }
+      if (ok && !start_taken)
+        {
+          strain_at_start = strain;
+          start_taken     = true;
+        }
       changes         = 0;
       stored_energy   = 0.;
       forces.follower = 0.;
@@ -697,10 +706,12 @@ namespace pfem
       result.kinetic_energy    = Utilities::MPI::sum(kinetic, run.comm);
       result.strain_energy     = Utilities::MPI::sum(strain, run.comm);
       result.dissipated_energy = Utilities::MPI::sum(dissipated, run.comm);
-      result.gravity_energy    = Utilities::MPI::sum(pe, run.comm);
-      result.mass              = Utilities::MPI::sum(mass, run.comm);
-      result.contact_energy    = stored_energy; // the same on every rank
-      const auto in_mesh       = [&](const unsigned int p) {
+      result.start_strain_energy =
+        Utilities::MPI::sum(strain_at_start, run.comm);
+      result.gravity_energy = Utilities::MPI::sum(pe, run.comm);
+      result.mass           = Utilities::MPI::sum(mass, run.comm);
+      result.contact_energy = stored_energy; // the same on every rank
+      const auto in_mesh    = [&](const unsigned int p) {
         return space.particle_dofs[p][0] != numbers::invalid_dof_index;
       };
       if (kind.initial)

@@ -81,6 +81,10 @@ namespace pfem
         last_reactions = std::move(reactions);
       }
       dissipated += r.dissipated_energy;
+      // between the last step's end and this one's start on its new mesh
+      if (steps > 0)
+        remesh_change += r.start_strain_energy - strain;
+      ++steps;
       kinetic = r.kinetic_energy;
       strain  = r.strain_energy;
       contact = r.contact_energy;
@@ -99,6 +103,7 @@ namespace pfem
       row.add("total_energy", total());
       if (with_damage)
         row.add("damage_dissipation", dissipated);
+      row.add("remesh_strain_change", remesh_change);
       row.add("mass", mass);
     }
 
@@ -142,6 +147,8 @@ namespace pfem
       items.add_resizable("last_reactions", last_reactions);
       items.add("initial_total_energy", initial_total);
       items.add("damage_dissipation", dissipated);
+      items.add("remesh_strain_change", remesh_change);
+      items.add("energy_steps", steps);
       items.add("kinetic_energy", kinetic);
       items.add("strain_energy", strain);
       items.add("contact_energy", contact);
@@ -161,9 +168,13 @@ namespace pfem
     /// a material of the model has a damage law (the dissipation column)
     bool with_damage = false;
     /// what the damage laws dissipated since t = 0, J
-    double dissipated    = 0.;
-    double external_work = 0., last_power = 0., initial_total = 0.;
-    double prescribed_work = 0.;
+    double dissipated = 0.;
+    /// the strain energy the meshes gained from one step's end to the
+    /// next one's start since t = 0, J, and the steps booked
+    double       remesh_change = 0.;
+    unsigned int steps         = 0;
+    double       external_work = 0., last_power = 0., initial_total = 0.;
+    double       prescribed_work = 0.;
     /// The reactions of the last step at the particles that had one.
     std::vector<std::uint64_t>  reaction_ids;
     std::vector<Tensor<1, dim>> last_reactions;

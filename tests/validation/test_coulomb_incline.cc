@@ -179,7 +179,9 @@ namespace
     double       mean_velocity = 0.; ///< plain mean of the block's v_x
     Tensor<1, 2> contact_force;      ///< on the block at the end, N
     double       energy_change = 0.; ///< of the dynamic phase, J
-    double       seconds       = 0.;
+    /// the CSV's friction_work over the dynamic phase, J
+    double friction_work = 0.;
+    double seconds       = 0.;
   };
 
   Incline
@@ -346,6 +348,8 @@ namespace
     m.final_stick    = last[csv.column("contact_stick")];
     m.final_slip     = last[csv.column("contact_slip")];
     m.energy_change  = last[csv.column("total_energy")] - e0;
+    m.friction_work  = last[csv.column("friction_work")] -
+                      csv.rows.at(0)[csv.column("friction_work")];
     m.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
         .count();
@@ -429,6 +433,13 @@ namespace
     EXPECT_NEAR(a / a_ref, 1., 0.05);
     // the energy the dynamic phase loses is the work of friction
     EXPECT_NEAR(-m.energy_change /
+                  (mu_d * mass * g * std::cos(theta) * m.s.back()),
+                1.,
+                0.05);
+    // and the contact books it as the tangential tractions' work (the
+    // CSV's friction_work), to the same 5 %
+    std::cout << "  friction_work " << m.friction_work << " J\n";
+    EXPECT_NEAR(m.friction_work /
                   (mu_d * mass * g * std::cos(theta) * m.s.back()),
                 1.,
                 0.05);

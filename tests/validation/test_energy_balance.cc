@@ -95,6 +95,15 @@ TEST(EnergyBalance, NonlinearArch)
             << work(s) << " J, gap " << 100. * total(s) / work(s) << " %\n";
   EXPECT_EQ(s.steps, 20u);
   EXPECT_LT(std::abs(total(s)), 0.005 * work(s));
+  // Without a remesh each step starts from the state the last one ended
+  // in: the CSV's remesh_strain_change (the strain energy a step starts
+  // with less the last one's at its end, summed) is round-off, measured
+  // 1.2e-14 J of 20 J; bound 1e-12 of the work. A step that did not start
+  // at du = 0, or a transfer that changed the states, would show here.
+  const Csv    csv    = read_csv("energy_balance_results/arch_fem.csv");
+  const double change = csv.rows.back()[csv.column("remesh_strain_change")];
+  std::cout << "arch: remesh_strain_change " << change << " J\n";
+  EXPECT_LT(std::abs(change), 1e-12 * work(s));
 }
 
 TEST(EnergyBalance, CantileverUnevenSteps)

@@ -211,6 +211,11 @@ namespace pfem
   struct ContactSummary
   {
     unsigned int active = 0, stick = 0, slip = 0;
+    /// The step's work of the tangential tractions on the relative
+    /// tangential motion, the sum over the active elements of a t_T .
+    /// slip, J (J/m in 2D): what friction dissipated (in slip) plus the
+    /// change of the stick springs' energy (in stick).
+    double tangential_work = 0.;
     /// Per body: resultant contact force on it, N.
     std::vector<Tensor<1, dim>> body_force;
   };

@@ -51,6 +51,10 @@ namespace pfem
     std::vector<Tensor<1, dim>> reactions;
     double                      kinetic_energy = 0.; ///< at t + dt, J
     double                      strain_energy  = 0.; ///< at t + dt, J
+    /// Strain energy of the state at t on the step's mesh (the first
+    /// assembly, at du = 0 in a step), J: against the last step's
+    /// strain_energy, what remeshing and the transfer changed.
+    double start_strain_energy = 0.;
     /// Dissipated by the material laws over the step (damage growth), J.
     double dissipated_energy = 0.;
     double mass              = 0.; ///< of the meshed bodies, kg
