@@ -183,7 +183,7 @@ namespace pfem
   }
 
   template <int dim>
-  void
+  std::vector<std::string>
     Simulator<dim>::Impl::check_crack_band(
       const MeshTopology<dim> &topology) const
   {
@@ -191,6 +191,8 @@ namespace pfem
     // of the elements the first step solves on, each of the material of
     // most of its nodes, as the mechanics gives it (step_problem.h)
     std::vector<double> largest(materials.size(), 0.);
+    std::vector<double> finest(materials.size(),
+                               std::numeric_limits<double>::infinity());
     for (const auto &cell : topology.cells)
       {
         const double l = characteristic_length(
@@ -198,6 +200,7 @@ namespace pfem
           std::abs(simplex::signed_volume<dim>(cell_vertices(cloud, cell))));
         const unsigned int best = cell_material(cloud, cell);
         largest[best]           = std::max(largest[best], l);
+        finest[best]            = std::min(finest[best], l);
       }
     for (unsigned int m = 0; m < materials.size(); ++m)
       if (const auto *law =
@@ -239,6 +242,35 @@ namespace pfem
             throw InputError(body_entry(b, m % 2 == 1, "Fracture energy"),
                              why.str());
           }
+    // a softening length the finest elements do not resolve: the chisel's
+    // cutting force converged from a spacing of L / 2.8 on (validation.md
+    // 9.6), with elements of l = 0.93 times the spacing
+    constexpr double         resolved = 1. / 2.8;
+    std::vector<std::string> warnings;
+    for (unsigned int m = 0; m < materials.size(); ++m)
+      if (const auto *law =
+            dynamic_cast<const IsotropicDamage<dim> *>(materials[m].get()))
+        {
+          const double L = law->properties().softening_length;
+          // (a material with no element: a region that holds none)
+          if (!(L > 0.) || !std::isfinite(finest[m]) ||
+              !(finest[m] > resolved * L))
+            continue;
+          std::ostringstream why;
+          why << body_entry(m / 2, m % 2 == 1, "Softening length") << " = " << L
+              << " m, but the finest elements of body '" << bodies[m / 2].name
+              << "' are l = " << finest[m] << " m, "
+              << (finest[m] >= L ? "not below L: the length changes nothing "
+                                   "(each element softens over its own l)" :
+                                   "coarser than L / 2.8")
+              << ". A crushed volume is resolved from a spacing of about L / "
+                 "2.8 = "
+              << resolved * L
+              << " m on (the chisel of doc/validation.md 9.6 converged "
+                 "there): refine where the tool cuts";
+          warnings.push_back(why.str());
+        }
+    return warnings;
   }
 
   template <int dim>
@@ -384,7 +416,8 @@ namespace pfem
     for (auto &module : m.modules)
       module.second->lend(m.model.parts);
     const MeshTopology<dim> topology = m.meshing->build(cloud);
-    m.check_crack_band(topology);
+    for (auto &line : m.check_crack_band(topology))
+      m.setup_warnings.push_back(std::move(line));
     FESpace<dim> space(m.comm);
     space.reinit(cloud, topology);
     ContactStatistics statistics;
@@ -440,8 +473,8 @@ namespace pfem
   template unsigned int             Simulator<d>::check();                     \
   template std::vector<std::string> Simulator<d>::Impl::check_model_at_setup() \
     const;                                                                     \
-  template void Simulator<d>::Impl::check_crack_band(const MeshTopology<d> &)  \
-    const;                                                                     \
+  template std::vector<std::string> Simulator<d>::Impl::check_crack_band(      \
+    const MeshTopology<d> &) const;                                            \
   template std::pair<double, unsigned int>                                     \
     Simulator<d>::Impl::finest_other_body(const unsigned int) const;           \
   template std::vector<std::string> Simulator<d>::Impl::model_warnings()       \
