@@ -73,8 +73,7 @@ namespace pfem
       throw std::logic_error(this->name() +
                              ": the element size of the point is "
                              "not set (internal error)");
-    // the length the softening spreads G_f over (Softening length)
-    const double l_soft = std::max(l, this->props.softening_length);
+    const double l_soft = softening_length(l);
     if (!(l_soft < maximum_element_size()))
       {
         std::ostringstream message;
@@ -204,8 +203,7 @@ namespace pfem
       new_state.internal[InternalVariable::damage_history];
     if (!(kappa_new > kappa_old))
       return 0.;
-    const double l =
-      std::max(new_state.element_size, this->props.softening_length);
+    const double l = softening_length(new_state.element_size);
     return softening_dissipation(kappa_new, kappa_0, l) -
            (kappa_old > kappa_0 ? softening_dissipation(kappa_old, kappa_0, l) :
                                   0.);

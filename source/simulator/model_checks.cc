@@ -183,9 +183,8 @@ namespace pfem
   }
 
   template <int dim>
-  std::vector<std::string>
-    Simulator<dim>::Impl::check_crack_band(
-      const MeshTopology<dim> &topology) const
+  void
+    Simulator<dim>::Impl::check_crack_band(const MeshTopology<dim> &topology)
   {
     // the crack band of each damage law (Bazant: 2 E G_f / f_t^2)
     // of the elements the first step solves on, each of the material of
@@ -202,75 +201,65 @@ namespace pfem
         largest[best]           = std::max(largest[best], l);
         finest[best]            = std::min(finest[best], l);
       }
+    // a softening length the finest elements do not resolve: the chisel's
+    // cutting force converged from a spacing of L / 2.8 on (validation.md
+    // 9.6), with elements of l = 0.93 times the spacing
+    constexpr double resolved = 1. / 2.8;
     for (unsigned int m = 0; m < materials.size(); ++m)
-      if (const auto *law =
-            dynamic_cast<const IsotropicDamage<dim> *>(materials[m].get()))
-        {
-          const double L = law->properties().softening_length;
-          if (!(L < law->maximum_element_size()))
-            {
-              std::ostringstream why;
-              why << "L = " << L << " m is not below the crack-band limit "
-                  << "2 E G_f / f_t^2 = " << law->maximum_element_size()
-                  << " m of " << law->name() << " in body '"
-                  << bodies[m / 2].name
-                  << "': the softening could not dissipate G_f (the law "
-                     "would snap back). Use a shorter length or a larger "
-                     "Fracture energy";
-              throw InputError(
-                body_entry(m / 2, m % 2 == 1, "Softening length"), why.str());
-            }
-        }
-    for (unsigned int m = 0; m < materials.size(); ++m)
-      if (const auto *law =
-            dynamic_cast<const IsotropicDamage<dim> *>(materials[m].get()))
-        if (largest[m] > 0. && !(largest[m] < law->maximum_element_size()))
+      {
+        const auto *law =
+          dynamic_cast<const IsotropicDamage<dim> *>(materials[m].get());
+        if (law == nullptr)
+          continue;
+        const unsigned int b      = m / 2;
+        const bool         region = m % 2 == 1;
+        const double       limit  = law->maximum_element_size();
+        const double       L      = law->properties().softening_length;
+        if (!(L < limit))
           {
-            const unsigned int b = m / 2;
+            std::ostringstream why;
+            why << "L = " << L << " m is not below the crack-band limit "
+                << "2 E G_f / f_t^2 = " << limit << " m of " << law->name()
+                << " in body '" << bodies[b].name
+                << "': the softening could not dissipate G_f (the law "
+                   "would snap back). Use a shorter length or a larger "
+                   "Fracture energy";
+            throw InputError(body_entry(b, region, "Softening length"),
+                             why.str());
+          }
+        if (largest[m] > 0. && !(largest[m] < limit))
+          {
             std::ostringstream why;
             why << "the largest element of body '" << bodies[b].name << "' ("
                 << law->name() << "), l = " << largest[m]
                 << " m, is not below the crack-band limit 2 E G_f / f_t^2 = "
-                << law->maximum_element_size()
+                << limit
                 << " m: its elements could not dissipate G_f (the law would "
                    "snap back). Use a spacing below "
-                << law->maximum_element_size() / 2.
-                << " m or a Fracture energy of at least "
-                << law->properties().fracture_energy * largest[m] /
-                     law->maximum_element_size() * 2.
+                << limit / 2. << " m or a Fracture energy of at least "
+                << law->properties().fracture_energy * largest[m] / limit * 2.
                 << " J/m^2 (each with a margin of 2)";
-            throw InputError(body_entry(b, m % 2 == 1, "Fracture energy"),
+            throw InputError(body_entry(b, region, "Fracture energy"),
                              why.str());
           }
-    // a softening length the finest elements do not resolve: the chisel's
-    // cutting force converged from a spacing of L / 2.8 on (validation.md
-    // 9.6), with elements of l = 0.93 times the spacing
-    constexpr double         resolved = 1. / 2.8;
-    std::vector<std::string> warnings;
-    for (unsigned int m = 0; m < materials.size(); ++m)
-      if (const auto *law =
-            dynamic_cast<const IsotropicDamage<dim> *>(materials[m].get()))
-        {
-          const double L = law->properties().softening_length;
-          // (a material with no element: a region that holds none)
-          if (!(L > 0.) || !std::isfinite(finest[m]) ||
-              !(finest[m] > resolved * L))
-            continue;
-          std::ostringstream why;
-          why << body_entry(m / 2, m % 2 == 1, "Softening length") << " = " << L
-              << " m, but the finest elements of body '" << bodies[m / 2].name
-              << "' are l = " << finest[m] << " m, "
-              << (finest[m] >= L ? "not below L: the length changes nothing "
-                                   "(each element softens over its own l)" :
-                                   "coarser than L / 2.8")
-              << ". A crushed volume is resolved from a spacing of about L / "
-                 "2.8 = "
-              << resolved * L
-              << " m on (the chisel of doc/validation.md 9.6 converged "
-                 "there): refine where the tool cuts";
-          warnings.push_back(why.str());
-        }
-    return warnings;
+        // (a material with no element: a region that holds none)
+        if (!(L > 0.) || !std::isfinite(finest[m]) ||
+            !(finest[m] > resolved * L))
+          continue;
+        std::ostringstream why;
+        why << body_entry(b, region, "Softening length") << " = " << L
+            << " m, but the finest elements of body '" << bodies[b].name
+            << "' are l = " << finest[m] << " m, "
+            << (finest[m] >= L ? "not below L: the length changes nothing "
+                                 "(each element softens over its own l)" :
+                                 "coarser than L / 2.8")
+            << ". A crushed volume is resolved from a spacing of about L / "
+               "2.8 = "
+            << resolved * L
+            << " m on (the chisel of doc/validation.md 9.6 converged "
+               "there): refine where the tool cuts";
+        setup_warnings.push_back(why.str());
+      }
   }
 
   template <int dim>
@@ -416,8 +405,7 @@ namespace pfem
     for (auto &module : m.modules)
       module.second->lend(m.model.parts);
     const MeshTopology<dim> topology = m.meshing->build(cloud);
-    for (auto &line : m.check_crack_band(topology))
-      m.setup_warnings.push_back(std::move(line));
+    m.check_crack_band(topology);
     FESpace<dim> space(m.comm);
     space.reinit(cloud, topology);
     ContactStatistics statistics;
@@ -473,8 +461,7 @@ namespace pfem
   template unsigned int             Simulator<d>::check();                     \
   template std::vector<std::string> Simulator<d>::Impl::check_model_at_setup() \
     const;                                                                     \
-  template std::vector<std::string> Simulator<d>::Impl::check_crack_band(      \
-    const MeshTopology<d> &) const;                                            \
+  template void Simulator<d>::Impl::check_crack_band(const MeshTopology<d> &); \
   template std::pair<double, unsigned int>                                     \
     Simulator<d>::Impl::finest_other_body(const unsigned int) const;           \
   template std::vector<std::string> Simulator<d>::Impl::model_warnings()       \

@@ -394,8 +394,7 @@ namespace pfem
     Simulator<dim>::Impl::start_at_zero()
   {
     MeshTopology<dim> topology = meshing->build(cloud);
-    for (auto &line : check_crack_band(topology))
-      setup_warnings.push_back(std::move(line));
+    check_crack_band(topology);
     FESpace<dim> space(comm);
     space.reinit(cloud, topology);
     const auto        states = particles_to_integration_points(cloud, space);

@@ -311,10 +311,10 @@ namespace pfem
     /// On the first mesh (start_at_zero, check): an element at or above a
     /// damage law's crack-band limit 2 E G_f / f_t^2 throws InputError
     /// (entry Fracture energy) with the spacing and the G_f to use, a
-    /// Softening length at or above it throws too. Returns the warnings
-    /// of a Softening length the finest elements do not resolve.
-    std::vector<std::string>
-      check_crack_band(const MeshTopology<dim> &topology) const;
+    /// Softening length at or above it throws too; a Softening length the
+    /// finest elements do not resolve adds to setup_warnings.
+    void
+      check_crack_band(const MeshTopology<dim> &topology);
     /// After setup_contact: setup_warnings and a prescribed motion that
     /// moves a body by more than another body's particle spacing within
     /// one time step (the lines a run prints as "warning:").

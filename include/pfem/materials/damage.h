@@ -7,6 +7,8 @@
 
 #include <pfem/materials/material.h>
 
+#include <algorithm>
+
 namespace pfem
 {
   /**
@@ -122,6 +124,14 @@ namespace pfem
       dissipated_energy_density(
         const MaterialPointState<dim> &old_state,
         const MaterialPointState<dim> &new_state) const override;
+
+    /// The length the softening of an element of size l spreads G_f
+    /// over: max(l, Softening length), m.
+    double
+      softening_length(const double l) const
+    {
+      return std::max(l, this->props.softening_length);
+    }
 
     /// Largest element size the regularisation accepts, 2 E G_f / f_t^2, m.
     double
