@@ -339,6 +339,7 @@ namespace pfem
     std::vector<std::uint8_t>   status(n, ContactStatus::open);
     ContactFields<dim>          fields(cloud);
     std::vector<double>         power(n, 0.);
+    double                      gap_weight = 0.;
     for (unsigned int p = 0; p < n; ++p)
       {
         fields.normal_force[p]     = Tensor<1, dim>();
@@ -356,6 +357,12 @@ namespace pfem
         (r.status == ContactStatus::stick ? summary.stick : summary.slip)++;
         // the traction on A along B's motion relative to A: B drags A
         summary.tangential_work += e.area * (r.traction * r.slip);
+        if (!e.self)
+          {
+            gap_weight += e.area * r.pressure;
+            summary.contact_gap +=
+              e.area * r.pressure * r.jacobian * e.prior_gap;
+          }
         // The element's F_N v_t goes whole to each side (action and
         // reaction), among its nodes by their gap shares; a share of the
         // other sign (a projection beyond the facet at the edge of a
@@ -407,6 +414,8 @@ namespace pfem
             fields.sliding_velocity[p] = Tensor<1, dim>();
           }
       }
+    if (gap_weight > 0.)
+      summary.contact_gap /= gap_weight;
     return summary;
   }
 

@@ -107,6 +107,7 @@ namespace pfem
       row.add("active_set_iterations", active_set_iterations);
       row.add("contact_energy", energy);
       row.add("friction_work", friction_work);
+      row.add("contact_gap", summary.contact_gap);
       for (unsigned int b = 0; b < summary.body_force.size(); ++b)
         for (unsigned int d = 0; d < dim; ++d)
           row.add("contact_force_" + std::to_string(b + 1) + "_" + axis_name(d),

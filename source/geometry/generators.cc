@@ -49,14 +49,24 @@ namespace pfem
                                       ": the spacing h must be > 0");
       }
 
+      /// The checks of every generator's arguments: a positive spacing and
+      /// the shape's own condition (the message says what it needs).
+      void
+        check_shape(const double h,
+                    const bool   shape_ok,
+                    const char  *generator,
+                    const char  *needs)
+      {
+        check_spacing(h, generator);
+        if (!shape_ok)
+          throw std::invalid_argument(std::string(generator) + ": " + needs);
+      }
+
       /// The checks of a round shape: a positive spacing and radius.
       void
         check_radius(const double h, const double radius, const char *generator)
       {
-        check_spacing(h, generator);
-        if (!(radius > 0.))
-          throw std::invalid_argument(std::string(generator) +
-                                      ": the radius must be > 0");
+        check_shape(h, radius > 0., generator, "the radius must be > 0");
       }
 
       unsigned int
@@ -248,9 +258,10 @@ namespace pfem
     InitialMesh<2>
       rectangle(const Point<2> &p0, const Point<2> &p1, const double h)
     {
-      check_spacing(h, "rectangle");
-      if (!(p1[0] > p0[0] && p1[1] > p0[1]))
-        throw std::invalid_argument("rectangle: needs p0 < p1 on both axes");
+      check_shape(h,
+                  p1[0] > p0[0] && p1[1] > p0[1],
+                  "rectangle",
+                  "needs p0 < p1 on both axes");
       const unsigned int nx = n_intervals(p1[0] - p0[0], h);
       const unsigned int ny = n_intervals(p1[1] - p0[1], h);
       InitialMesh<2>     mesh;
@@ -290,9 +301,10 @@ namespace pfem
     InitialMesh<3>
       box(const Point<3> &p0, const Point<3> &p1, const double h)
     {
-      check_spacing(h, "box");
-      if (!(p1[0] > p0[0] && p1[1] > p0[1] && p1[2] > p0[2]))
-        throw std::invalid_argument("box: needs p0 < p1 on every axis");
+      check_shape(h,
+                  p1[0] > p0[0] && p1[1] > p0[1] && p1[2] > p0[2],
+                  "box",
+                  "needs p0 < p1 on every axis");
       std::array<unsigned int, 3> n;
       for (unsigned int d = 0; d < 3; ++d)
         n[d] = n_intervals(p1[d] - p0[d], h);
@@ -421,10 +433,10 @@ namespace pfem
               const double    outer_radius,
               const double    h)
     {
-      check_spacing(h, "annulus");
-      if (!(inner_radius > 0. && outer_radius > inner_radius))
-        throw std::invalid_argument(
-          "annulus: needs 0 < inner_radius < outer_radius");
+      check_shape(h,
+                  inner_radius > 0. && outer_radius > inner_radius,
+                  "annulus",
+                  "needs 0 < inner_radius < outer_radius");
       return ring_mesh(center, inner_radius, outer_radius, h, "annulus");
     }
 
@@ -434,10 +446,10 @@ namespace pfem
                const double    height,
                const double    h)
     {
-      check_spacing(h, "cylinder");
-      if (!(radius > 0. && height > 0.))
-        throw std::invalid_argument(
-          "cylinder: the radius and the height must be > 0");
+      check_shape(h,
+                  radius > 0. && height > 0.,
+                  "cylinder",
+                  "the radius and the height must be > 0");
       const InitialMesh<2> section =
         disk(Point<2>(base_center[0], base_center[1]), radius, h);
       const unsigned int n_layers =

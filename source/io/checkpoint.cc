@@ -526,26 +526,17 @@ namespace pfem
     state_out = std::move(state);
   }
 
-  template std::string
-    write_checkpoint(const MPI_Comm,
-                     const std::string &,
-                     const CheckpointLayout &,
-                     const ParticleCloud<2> &,
-                     const RunState<2> &);
-  template std::string
-    write_checkpoint(const MPI_Comm,
-                     const std::string &,
-                     const CheckpointLayout &,
-                     const ParticleCloud<3> &,
-                     const RunState<3> &);
-  template void
-    read_checkpoint(const std::string &,
-                    const CheckpointLayout &,
-                    ParticleCloud<2> &,
-                    RunState<2> &);
-  template void
-    read_checkpoint(const std::string &,
-                    const CheckpointLayout &,
-                    ParticleCloud<3> &,
-                    RunState<3> &);
+#define PFEM_INSTANTIATE(d)                                       \
+  template std::string write_checkpoint(const MPI_Comm,           \
+                                        const std::string &,      \
+                                        const CheckpointLayout &, \
+                                        const ParticleCloud<d> &, \
+                                        const RunState<d> &);     \
+  template void        read_checkpoint(const std::string &,       \
+                                       const CheckpointLayout &,  \
+                                       ParticleCloud<d> &,        \
+                                       RunState<d> &);
+  PFEM_INSTANTIATE(2)
+  PFEM_INSTANTIATE(3)
+#undef PFEM_INSTANTIATE
 } // namespace pfem

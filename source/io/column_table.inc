@@ -30,6 +30,7 @@
 {"active_set_iterations", "1", "1", "Newton iterations of the step's converged solve in which the contact active set changed"},
 {"contact_energy", "J", "J", "energy stored in the normal contact law at the end of the step (2D: of the slab of Thickness)"},
 {"friction_work", "J", "J", "work of the contact's tangential tractions on the relative tangential motion since t = 0, a t_T . slip summed over the active contact elements of each step: what friction dissipated, plus the stick springs' energy (2D: of the slab of Thickness)"},
+{"contact_gap", "m", "m", "mean gap of the active contact elements between two bodies at the end of the step, weighted by their normal force: how far apart the surfaces are where they push on each other (about the prior gap under a stiff penalty); a tool's depth of cut is short of its placed depth by about this much, 0 when no two bodies touch"},
 {"contact_force_<b>_<axis>", "N", "N", "component of the resultant contact force on body b at the end of the step (2D: on the slab of Thickness)"},
 {"damage_released", "1", "1", "surface particles flagged at the end of the step as fully damaged, to leave before the next mesh"},
 {"max_damage_<b>", "1", "1", "largest damage d of a particle of body b at the end of the step"},

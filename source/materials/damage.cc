@@ -73,21 +73,19 @@ namespace pfem
       throw std::logic_error(this->name() +
                              ": the element size of the point is "
                              "not set (internal error)");
-    const double l_soft = softening_length(l);
-    if (!(l_soft < maximum_element_size()))
+    if (!(this->props.softening_length < maximum_element_size()))
       {
+        // (the set-up refuses it first: Simulator::check_crack_band)
         std::ostringstream message;
-        message << this->name()
-                << ": softening length max(element size, "
-                   "Softening length) = "
-                << l_soft << " m is not below 2 E G_f / f_t^2 = "
+        message << this->name() << ": Softening length "
+                << this->props.softening_length
+                << " m is not below 2 E G_f / f_t^2 = "
                 << maximum_element_size()
-                << " m, so the crack band cannot dissipate G_f (the law "
-                   "would snap back); refine the mesh or raise Fracture "
-                   "energy";
-        // the element sizes of this mesh do not change with the time step
+                << " m, so the softening cannot dissipate G_f (the law "
+                   "would snap back); shorten it or raise Fracture energy";
         throw UnrecoverableStepError(message.str());
       }
+    const double l_soft = softening_length(l);
 
     const SymmetricTensor<2, dim> I = unit_symmetric_tensor<dim>();
     const SymmetricTensor<2, dim> E = 0.5 * (symmetrize(transpose(F) * F) - I);

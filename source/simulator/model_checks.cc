@@ -309,6 +309,44 @@ namespace pfem
   }
 
   template <int dim>
+  std::string
+    Simulator<dim>::Impl::contact_closure_line(const unsigned int a,
+                                               const unsigned int b) const
+  {
+    // the law's K of the pair: the penalty factor times the smaller bulk
+    // modulus (contact_detection.cc); the strength of that softer body
+    const unsigned int soft =
+      bodies[a].material.bulk_modulus() <= bodies[b].material.bulk_modulus() ?
+        a :
+        b;
+    const auto *law =
+      dynamic_cast<const DruckerPragerDamage<dim> *>(materials[2 * soft].get());
+    if (law == nullptr)
+      return "";
+    const double K =
+      contact_parameters.penalty_factor * bodies[soft].material.bulk_modulus();
+    const double p = law->compressive_strength();
+    // the gap ratio J at which sigma_c = K ln J / J is -p (Eq. 11): Newton
+    // on K ln J + p J = 0 from J = 1, monotone for J in (0, 1]
+    double J = 1.;
+    for (unsigned int k = 0; k < 50; ++k)
+      {
+        const double f  = K * std::log(J) + p * J;
+        const double df = K / J + p;
+        J               = std::max(J - f / df, 1e-3);
+        if (std::abs(f) < 1e-14 * K)
+          break;
+      }
+    const double       g = contact.prior_gap(a, b);
+    std::ostringstream line;
+    line << ", closure " << g * (1. - J) << " m (" << 1. - J
+         << " of the rest distance) under the compressive strength " << p
+         << " Pa of '" << bodies[soft].name << "' at Penalty factor "
+         << contact_parameters.penalty_factor;
+    return line.str();
+  }
+
+  template <int dim>
   void
     Simulator<dim>::Impl::write_derived_numbers(
       std::ostream                           &os,
@@ -364,9 +402,14 @@ namespace pfem
                << "': rest distance (prior gap) " << contact.prior_gap(a, b)
                << " m, ";
             if (std::isfinite(closest))
-              os << "closest at t = 0 " << closest << " m\n";
+              os << "closest at t = 0 " << closest << " m";
             else
-              os << "not within the detection distance at t = 0\n";
+              os << "not within the detection distance at t = 0";
+            os << contact_closure_line(a, b)
+               << "; a tool of this pair cuts about the rest distance less "
+                  "deep than placed: keep it below a tenth of the depth of "
+                  "cut (Contact/Prior gap; the CSV's contact_gap is the "
+                  "distance the surfaces push at)\n";
           }
     os << "  time step " << dt << " s"
        << (time_parameters.quasi_static ? " (quasi-static)" : "") << "\n";
@@ -466,6 +509,8 @@ namespace pfem
     Simulator<d>::Impl::finest_other_body(const unsigned int) const;           \
   template std::vector<std::string> Simulator<d>::Impl::model_warnings()       \
     const;                                                                     \
+  template std::string Simulator<d>::Impl::contact_closure_line(               \
+    const unsigned int, const unsigned int) const;                             \
   template void Simulator<d>::Impl::write_derived_numbers(                     \
     std::ostream &, const std::vector<ContactElement<d>> &) const;
   PFEM_INSTANTIATE(2)

@@ -323,6 +323,13 @@ namespace pfem
     /// The body other than `body` with the finest median spacing: (h, b).
     std::pair<double, unsigned int>
       finest_other_body(const unsigned int body) const;
+    /// --check: ", closure <m> m (<f> of the rest distance) under the
+    /// compressive strength <p> Pa of '<body>' ...": how far the contact
+    /// of bodies a, b closes below its rest distance when it presses with
+    /// the softer body's compressive strength (Eq. 11 at the pair's K);
+    /// "" when that body has no Drucker-Prager damage law (no strength).
+    std::string
+      contact_closure_line(const unsigned int a, const unsigned int b) const;
     /// --check: the numbers the checks are derived from, one line each.
     void
       write_derived_numbers(

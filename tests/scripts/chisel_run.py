@@ -9,6 +9,7 @@ checks' failures, and read the mean cutting force from the CSV.
     chisel.finish()
 """
 import csv
+import math
 import os
 import subprocess
 import sys
@@ -67,3 +68,30 @@ def mean_forces(rows, first=0.010, last=0.040):
 def retried(rows):
     """The number of steps that were retried (step_cuts > 0)."""
     return sum(1 for r in rows if int(r["step_cuts"]) > 0)
+
+
+def mean_contact_gap(rows, first=0.010, last=0.040):
+    """The mean of the CSV's contact_gap (the force-weighted gap of the
+    active contact elements) over the steps with the tool advanced from
+    first to last, weighted by the step's length and the magnitude of the
+    tool's contact force (steps without contact weigh nothing), m."""
+    total = weight = 0.
+    for i in range(1, len(rows)):
+        gap = float(rows[i]["contact_gap"])
+        if first < float(rows[i]["advance_2"]) <= last and gap > 0.:
+            w = (float(rows[i]["time"]) - float(rows[i - 1]["time"])) * \
+                math.hypot(float(rows[i]["contact_force_2_x"]),
+                           float(rows[i]["contact_force_2_y"]))
+            total += gap * w
+            weight += w
+    return total / weight if weight > 0. else 0.
+
+
+def prior_gap(log_file):
+    """The rest distance g^ the run's header prints for bodies 1-2, m."""
+    key = "contact prior gap: bodies 1-2 "
+    for line in open(log_file):
+        if key in line:
+            return float(line.split(key)[1].split()[0])
+    return 0.
+

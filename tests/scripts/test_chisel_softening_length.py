@@ -26,7 +26,14 @@ Checked:
   and at least half of G_f / L times the released volume (every released
   particle's elements reached d = 0.99, where the linear softening has
   dissipated 0.9 G_f / L per unit volume; measured about 3 times it: the
-  damaged zone is larger than what leaves).
+  damaged zone is larger than what leaves);
+- issue 30 item 3.1, the contact does not set the depth of cut: the gap
+  at which the tool pushes (the CSV's contact_gap, force-weighted over the
+  advance 10-40 mm) lies within 10 % below the rest distance g^ the header
+  prints (the penalty's closure under the rock's strength is 0.5 % of g^,
+  `--check`; measured 0.480 of 0.488 mm) and is at most a tenth of d
+  (measured 0.096 d: this tool's 1 mm spacing puts g^ = 0.5 h at the
+  bound; Contact/Prior gap 0.1 gives 0.019 d, doc/validation.md 9.6).
 The force is printed against Nishimatsu's (9.9 kN/m at d = 5 mm), which it
 does not reach with this L (0.73 times; with L = 2.5 mm the series tends to
 about 15 kN/m, 1.5 times): the force scales with G_f / L, a property of
@@ -39,7 +46,8 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(sys.argv[1], "scripts"))
 import cutting_references  # noqa: E402
-from chisel_run import ChiselRun, mean_forces, retried  # noqa: E402
+from chisel_run import (ChiselRun, mean_forces, retried,  # noqa: E402
+                        mean_contact_gap, prior_gap)
 
 chisel = ChiselRun(sys.argv)
 d = 0.005         # depth of cut of prm/chisel_2d.prm, m
@@ -57,6 +65,8 @@ dissipated = float(last["damage_dissipation"])
 work = float(last["cutting_energy_2"])
 released = float(last["released_volume_1"])
 nishimatsu = cutting_references.nishimatsu(d, 0.)
+gap = mean_contact_gap(rows)
+rest = prior_gap(os.path.join(chisel.scratch, "chisel_L5", "chisel_L5.log"))
 
 print(f"{len(rows)} steps, {n_retried} retried "
       f"({100. * n_retried / len(rows):.1f} %)")
@@ -67,6 +77,13 @@ print(f"mean cutting force {mean_fc / 1e3:.3f} kN/m (advance 10-40 mm), "
 print(f"damage dissipation {dissipated:.4g} J, work of the drive {work:.4g} "
       f"J ({dissipated / work:.3f}), released volume {released:.4g} m^3 x "
       f"G_f / L = {released * G_f / L:.4g} J")
+print(f"contact gap {gap * 1e3:.4f} mm where the tool pushes (force-weighted"
+      f" mean), rest distance {rest * 1e3:.4f} mm: {gap / d:.4f} of the "
+      f"depth of cut, closure {(rest - gap) / d:.5f} of it")
+chisel.check(0.9 * rest <= gap <= rest,
+             "contact gap within 10 % below the rest distance")
+chisel.check(gap <= 0.10 * d,
+             "contact gap at most a tenth of the depth of cut")
 chisel.check(abs(mean_fc / converged - 1.) <= 0.15,
              "mean cutting force within 15 % of the converged 6.87 kN/m")
 chisel.check(n_retried <= 0.10 * len(rows),

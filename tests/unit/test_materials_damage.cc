@@ -144,13 +144,14 @@ namespace
     uniaxial_dissipation(const std::string &model,
                          double            &peak,
                          const double       softening_length = 0.,
-                         Booked            *booked           = nullptr)
+                         Booked            *booked           = nullptr,
+                         const double       element_size     = element)
   {
     MaterialProperties props  = properties(model);
     props.softening_length    = softening_length;
     const auto            law = create_material<3>(props);
     MaterialPointState<3> state;
-    state.element_size = element;
+    state.element_size = element_size;
     double work = 0., S_old = 0., e_old = 0.;
     peak                     = 0.;
     const unsigned int n     = 200000;
@@ -310,6 +311,34 @@ TEST(MaterialsDamage, SofteningLength)
                UnrecoverableStepError);
 }
 
+// An element larger than the crack-band limit 2 E G_f / f_t^2 (one crushed
+// under a tool during a run: its size is that of its reference volume)
+// softens at the steepest the law allows, over the limit / 1.05, instead
+// of failing the run: the Drucker-Prager triangle then dissipates
+// 1.05 G_f / limit. The booked D(kappa), the closed form, is that to
+// round-off (1e-9); the test's trapezoidal stress work, on a triangle only
+// 5 % of the onset strain wide, is 0.54 % more (measured; 1 % allowed).
+// Without the cap the element snapped back and the run stopped (the chisel
+// at d = 10 mm with Prior gap 0.1, doc/validation.md 9.6).
+TEST(MaterialsDamage, CrushedElementSoftensBrittle)
+{
+  MaterialProperties p   = properties("Drucker-Prager damage");
+  const double       phi = p.friction_angle * M_PI / 180.;
+  const double ft_dp = 6. * p.cohesion * std::cos(phi) / (3. + std::sin(phi));
+  const double limit = 2. * young * Gf / (ft_dp * ft_dp);
+  double       peak  = 0.;
+  Booked       booked;
+  const double W = uniaxial_dissipation(
+    "Drucker-Prager damage", peak, 0., &booked, 3. * limit);
+  const double expected = IsotropicDamage<3>::brittle_margin * Gf / limit;
+  EXPECT_NEAR(booked.dissipated, expected, 1e-9 * expected);
+  EXPECT_NEAR(W, expected, 1e-2 * expected);
+  EXPECT_NEAR(peak, ft_dp, 1e-3 * ft_dp);
+  std::cout << "Drucker-Prager, element 3 x the limit " << limit
+            << " m: dissipated " << W << " J/m^3, 1.05 G_f / limit " << expected
+            << std::endl;
+}
+
 // Drucker-Prager onset against the closed forms: uniaxial compression in
 // 3D starts damage at f_c = 2 c cos phi / (1 - sin phi) (the Mohr-Coulomb
 // value the cone is matched to), and in 2D plane strain, where the
@@ -392,23 +421,32 @@ TEST(MaterialsDamage, TensionOnly)
   EXPECT_NEAR(out_t.internal[InternalVariable::equivalent_strain], t, 1e-9 * t);
 }
 
-// An element too large for the crack band is refused with a message that
-// says what to do.
+// An element too large for the crack band (during a run: the set-up
+// refuses such a mesh) is brittle, Simo-Ju's exponential at A = 40: at
+// twice the onset strain it is broken (d = 1 - exp(-40) / 2). A Softening
+// length that large is refused with a message that says what to do.
 TEST(MaterialsDamage, ElementTooLarge)
 {
-  const auto            law = create_material<2>(properties("Simo-Ju damage"));
+  MaterialProperties    props = properties("Simo-Ju damage");
+  const auto            law   = create_material<2>(props);
   MaterialPointState<2> state, out;
   state.element_size = 1.; // > 2 E G_f / f_t^2 = 0.63 m
   Tensor<2, 2> P;
   Tensor<4, 2> A;
+  const double e = 2. * ft / young;
+  law->evaluate(stretch<2>({{e, -nu * e, 0.}}), state, P, A, out);
+  EXPECT_NEAR(out.internal[InternalVariable::damage], 1., 1e-12);
+  props.softening_length = 1.;
+  const auto too_long    = create_material<2>(props);
   try
     {
-      law->evaluate(unit_symmetric_tensor<2>(), state, P, A, out);
+      too_long->evaluate(unit_symmetric_tensor<2>(), state, P, A, out);
       FAIL() << "no error";
     }
   catch (const std::runtime_error &e)
     {
-      EXPECT_NE(std::string(e.what()).find("refine the mesh"),
+      EXPECT_NE(std::string(e.what()).find("shorten it or raise Fracture "
+                                           "energy"),
                 std::string::npos)
         << e.what();
     }

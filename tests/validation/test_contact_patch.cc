@@ -135,7 +135,9 @@ namespace
     double       gap      = 0.017; ///< initial gap, m
     unsigned int steps    = 2;
     bool         friction = true; ///< else: upper top corner fixed in x
-    std::string  name;
+    /// Contact/Prior gap: g^ in units of the finer body's median spacing
+    double      prior_gap_factor = 0.5;
+    std::string name;
   };
 
   /// The last line of a CSV file as column -> value.
@@ -241,6 +243,7 @@ namespace
       << "\n"
       << "  set Dynamic friction coefficient = " << (c.friction ? 0.4 : 0.)
       << "\n"
+      << "  set Prior gap = " << c.prior_gap_factor << "\n"
       << "end\n";
     for (unsigned int b = 0; b < 2; ++b)
       s << "subsection Body " << b + 1 << "\n"
@@ -300,8 +303,8 @@ namespace
     simulator.setup();
     Result<dim> r;
     {
-      // the prior gap as the contact room defines it: Prior gap (0.5)
-      // times the median alpha size of the finer body at the start
+      // the prior gap as the contact room defines it: Prior gap (0.5 by
+      // default) times the median alpha size of the finer body at the start
       std::array<std::vector<double>, 2> h;
       const auto                        &start = simulator.particles();
       for (unsigned int p = 0; p < start.size(); ++p)
@@ -313,7 +316,7 @@ namespace
           std::nth_element(v.begin(), mid, v.end());
           finer = std::min(finer, *mid);
         }
-      r.prior_gap = 0.5 * finer;
+      r.prior_gap = c.prior_gap_factor * finer;
     }
     r.summary = simulator.run();
     r.cloud   = simulator.particles();
@@ -463,6 +466,11 @@ namespace
     std::cout << c.name << ": gap " << gap << " m, J " << J
               << ", contact pressure from the law " << pc << " Pa\n";
     EXPECT_NEAR(pc / (f2 / area_before), 1., 1e-6);
+    // the contact_gap column (the force-weighted gap of the active
+    // elements) is this gap: every element has it (round-off)
+    std::cout << c.name << ": contact_gap column " << r.csv.at("contact_gap")
+              << " m\n";
+    EXPECT_NEAR(r.csv.at("contact_gap") / gap, 1., 1e-9);
   }
 } // namespace
 
@@ -485,6 +493,20 @@ TEST(ValidationContactPatch, UniformPressure2DFrictionless)
   c.steps    = 4;
   c.friction = false;
   c.name     = "contact_patch_2d_frictionless";
+  check<2>(c, run<2>(c));
+}
+
+// 2D as the first case with a rest distance five times smaller (Prior gap
+// 0.1: g^ = 3.8e-3 m, the gap 0.9 g^): the law is as exact when the
+// contact elements are slivers 15 times wider than high, and the gap at
+// which the blocks carry the load shrinks with g^ (what issue 30 asks of
+// a cutting tool: a rest distance well below its depth of cut).
+TEST(ValidationContactPatch, UniformPressure2DSmallRestDistance)
+{
+  Case c;
+  c.gap              = 0.0034;
+  c.prior_gap_factor = 0.1;
+  c.name             = "contact_patch_2d_small_gap";
   check<2>(c, run<2>(c));
 }
 

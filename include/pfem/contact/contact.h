@@ -216,6 +216,12 @@ namespace pfem
     /// slip, J (J/m in 2D): what friction dissipated (in slip) plus the
     /// change of the stick springs' energy (in stick).
     double tangential_work = 0.;
+    /// The gap g = J^n g^ at the end of the step of the active elements
+    /// between two bodies (not self-contact), weighted by their normal
+    /// force a p: how far apart the surfaces are where they push on each
+    /// other, m (0 when none is active). A tool's depth of cut is short of
+    /// its placed depth by about this much.
+    double contact_gap = 0.;
     /// Per body: resultant contact force on it, N.
     std::vector<Tensor<1, dim>> body_force;
   };

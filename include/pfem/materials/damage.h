@@ -126,12 +126,25 @@ namespace pfem
         const MaterialPointState<dim> &new_state) const override;
 
     /// The length the softening of an element of size l spreads G_f
-    /// over: max(l, Softening length), m.
+    /// over: max(l, Softening length), m, but below the crack-band limit
+    /// 2 E G_f / f_t^2 by brittle_margin. The set-up refuses a mesh and a
+    /// Softening length that reach the limit; during a run an element can
+    /// still reach it, crushed under a tool (its size is that of its
+    /// reference volume, which grows as 1/det F while it is compressed:
+    /// an element of a 1.77 mm chisel band at 84 mm). Such an element
+    /// softens as steeply as the law allows without snapping back
+    /// (brittle) instead of failing the run.
     double
       softening_length(const double l) const
     {
-      return std::max(l, this->props.softening_length);
+      return std::min(std::max(l, this->props.softening_length),
+                      maximum_element_size() / brittle_margin);
     }
+
+    /// The steepest softening: at a length of the crack-band limit / 1.05
+    /// the Drucker-Prager damage law's stress falls to zero within 5 % of
+    /// its peak strain (H = 20), Simo-Ju's exponential at A = 40.
+    static constexpr double brittle_margin = 1.05;
 
     /// Largest element size the regularisation accepts, 2 E G_f / f_t^2, m.
     double
