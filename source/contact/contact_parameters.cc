@@ -52,7 +52,10 @@ namespace pfem
          "below it (J^n = gap / g^_N < 1), so bodies at rest in contact sit "
          "about this far apart. The run prints g^_N of each body pair; place "
          "touching bodies with a gap of about g^_N (coincident particles of "
-         "two bodies are refused).",
+         "two bodies are refused). A tool cuts about g^_N less deep than "
+         "placed: keep g^_N below a tenth of its depth of cut (--check "
+         "prints it with the closure under the rock's strength; the CSV's "
+         "contact_gap is the gap the bodies push at).",
          &ContactParameters::prior_gap},
         {"Penalty factor",
          Patterns::Tools::to_string(d.penalty_factor),
