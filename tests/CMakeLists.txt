@@ -79,7 +79,7 @@ set_tests_properties(prm/howto_cut_2d_mpi2 PROPERTIES LABELS example
 find_program(PFEM_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(PFEM_DEBIAN_PYTHON3)
   foreach(_script plot_machine plot_vtu_surface plot_vtu_section
-      plot_chisel_ladder)
+      plot_chisel_ladder cutting_references)
     add_test(NAME scripts/${_script}
       COMMAND ${PFEM_DEBIAN_PYTHON3}
         ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_${_script}.py
