@@ -319,8 +319,11 @@ namespace pfem
       bodies[a].material.bulk_modulus() <= bodies[b].material.bulk_modulus() ?
         a :
         b;
-    const auto *law =
-      dynamic_cast<const DruckerPragerDamage<dim> *>(materials[2 * soft].get());
+    // the body's Material, else its Region material (the law where a
+    // tool cuts, in the machine cases)
+    const DruckerPragerDamage<dim> *law = nullptr;
+    for (unsigned int m = 2 * soft; m < 2 * soft + 2 && law == nullptr; ++m)
+      law = dynamic_cast<const DruckerPragerDamage<dim> *>(materials[m].get());
     if (law == nullptr)
       return "";
     const double K =
