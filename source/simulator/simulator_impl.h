@@ -327,7 +327,8 @@ namespace pfem
     /// compressive strength <p> Pa of '<body>' ...": how far the contact
     /// of bodies a, b closes below its rest distance when it presses with
     /// the softer body's compressive strength (Eq. 11 at the pair's K);
-    /// "" when that body has no Drucker-Prager damage law (no strength).
+    /// "" when neither its Material nor its Region material is a
+    /// Drucker-Prager damage law (no strength to press with).
     std::string
       contact_closure_line(const unsigned int a, const unsigned int b) const;
     /// --check: the numbers the checks are derived from, one line each.
