@@ -51,17 +51,23 @@ class ChiselRun:
         sys.exit(1 if self.failed else 0)
 
 
+def advance_window(rows, first=0.010, last=0.040):
+    """(row, dt) of each step with the tool advanced from first to last
+    (m), dt its length (the steps are not all of one length)."""
+    for i in range(1, len(rows)):
+        if first < float(rows[i]["advance_2"]) <= last:
+            yield rows[i], float(rows[i]["time"]) - float(rows[i - 1]["time"])
+
+
 def mean_forces(rows, first=0.010, last=0.040):
     """The time means of the cutting force -contact_force_2_x and of the
     normal force contact_force_2_y over the steps with the tool advanced
-    from first to last (m; the steps are not all of one length), N/m."""
+    from first to last (m), N/m."""
     total = normal = weight = 0.
-    for i in range(1, len(rows)):
-        if first < float(rows[i]["advance_2"]) <= last:
-            dt = float(rows[i]["time"]) - float(rows[i - 1]["time"])
-            total += -float(rows[i]["contact_force_2_x"]) * dt
-            normal += float(rows[i]["contact_force_2_y"]) * dt
-            weight += dt
+    for row, dt in advance_window(rows, first, last):
+        total += -float(row["contact_force_2_x"]) * dt
+        normal += float(row["contact_force_2_y"]) * dt
+        weight += dt
     return total / weight, normal / weight
 
 
@@ -76,12 +82,11 @@ def mean_contact_gap(rows, first=0.010, last=0.040):
     first to last, weighted by the step's length and the magnitude of the
     tool's contact force (steps without contact weigh nothing), m."""
     total = weight = 0.
-    for i in range(1, len(rows)):
-        gap = float(rows[i]["contact_gap"])
-        if first < float(rows[i]["advance_2"]) <= last and gap > 0.:
-            w = (float(rows[i]["time"]) - float(rows[i - 1]["time"])) * \
-                math.hypot(float(rows[i]["contact_force_2_x"]),
-                           float(rows[i]["contact_force_2_y"]))
+    for row, dt in advance_window(rows, first, last):
+        gap = float(row["contact_gap"])
+        if gap > 0.:
+            w = dt * math.hypot(float(row["contact_force_2_x"]),
+                                float(row["contact_force_2_y"]))
             total += gap * w
             weight += w
     return total / weight if weight > 0. else 0.
