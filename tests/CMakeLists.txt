@@ -96,6 +96,15 @@ if(PFEM_DEBIAN_PYTHON3)
       $<TARGET_FILE:pfem> ${DEAL_II_MPIEXEC})
   set_tests_properties(scripts/vtu_format PROPERTIES
     LABELS scripts TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAILED")
+  # Newton/Check tangent on an elastic, a contact and a damage input: the
+  # assembled tangent equals the differences of the residual
+  add_test(NAME scripts/tangent_check
+    COMMAND ${PFEM_DEBIAN_PYTHON3}
+      ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_tangent_check.py
+      ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/scripts-tangent-check
+      $<TARGET_FILE:pfem>)
+  set_tests_properties(scripts/tangent_check PROPERTIES
+    LABELS scripts TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAILED")
   # Issue 30, the chisel ladder (doc/validation.md 9.6), each a run of
   # prm/chisel_2d.prm by tests/scripts/test_<name>.py (chisel_run.py):
   # chisel_cutting: the first rung in a reduced form, d = 5 mm, its mean

@@ -141,6 +141,7 @@ namespace pfem
     r.cut_cannot_help       = problem.fatal;
     r.newton_iterations     = outcome.iterations;
     r.newton_halvings       = outcome.halvings;
+    r.newton_line_searches  = outcome.line_search_halvings;
     r.newton_log            = outcome.log;
     r.active_set_iterations = outcome.active_set_iterations;
     r.active_set_changes    = outcome.active_set_changes;

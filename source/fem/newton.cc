@@ -17,6 +17,9 @@ namespace pfem
     /// forces).
     constexpr double round_off_margin = 1e3;
     constexpr double eps              = std::numeric_limits<double>::epsilon();
+    /// Armijo's sufficient decrease of the residual norm in the line
+    /// search: |R(u + a du)| <= (1 - armijo a) |R(u)|.
+    constexpr double armijo = 1e-4;
   } // namespace
 
   NewtonDriver::NewtonDriver(const NewtonParameters &parameters,
@@ -84,7 +87,12 @@ namespace pfem
         outcome.log.push_back("  newton " + std::to_string(it) + ": " + line);
     };
     NewtonCorrection last; // of the previous iteration
-    const auto       relative_correction = [&]() {
+    // the line search: the residual of the last iterate taken, the
+    // length of the current correction (1: whole) and its halvings
+    double       accepted_residual   = std::numeric_limits<double>::infinity();
+    double       step                = 1.;
+    unsigned int searches            = 0;
+    const auto   relative_correction = [&]() {
       return last.correction_norm / std::max(last.iterate_norm, 1e-300);
     };
     for (; it <= parameters.max_iterations; ++it)
@@ -107,6 +115,7 @@ namespace pfem
               {
                 last = problem.halve_correction();
                 ++outcome.halvings;
+                step *= 0.5;
                 log(why + "; the correction halved");
                 why.clear();
                 --it; // the same iteration, at the halved iterate
@@ -116,11 +125,33 @@ namespace pfem
             break;
           }
         const double residual = assembly.residual_norm;
+        // The backtracking line search: the Newton direction du solves
+        // J du = -R, so d|R(u + a du)|^2/da = -2 |R|^2 < 0 at a = 0 whatever
+        // J's definiteness; halve a until |R| falls by Armijo's margin
+        // (a non-finite residual is an overshoot too).
+        if (it > 0 && searches < parameters.line_search_halvings &&
+            !(residual <= (1. - armijo * step) * accepted_residual))
+          {
+            std::ostringstream line;
+            line << std::setprecision(3) << "residual " << residual << " above "
+                 << accepted_residual << " at the step length " << step
+                 << "; the correction halved (line search)";
+            log(line.str());
+            last = problem.halve_correction();
+            ++searches;
+            ++outcome.line_search_halvings;
+            step *= 0.5;
+            --it;
+            continue;
+          }
         if (!std::isfinite(residual))
           {
             why = "the residual is not finite";
             break;
           }
+        accepted_residual = residual;
+        searches          = 0;
+        step              = 1.;
         if (it == 0)
           reference = std::max(residual, external_norm);
         const double       tol     = parameters.residual_tolerance * reference;
@@ -137,6 +168,8 @@ namespace pfem
                  << problem.linear_iterations() << " Krylov iterations so far";
             line << problem.describe_residual();
             log(line.str());
+            if (parameters.check_tangent)
+              log(problem.check_tangent());
           }
         // The residual cannot fall below the round-off of summing the
         // element forces: about eps times their magnitude (times a margin

@@ -132,6 +132,22 @@ namespace pfem
              "time step. The CSV counts them (newton_halvings). 0: "
              "the step fails at the first such correction.",
              &NewtonParameters::max_halvings)
+        .add("Line search halvings",
+             "0",
+             Patterns::Integer(0),
+             "A backtracking line search on the residual: a Newton "
+             "correction whose iterate does not lower the residual "
+             "norm (Armijo's test, |R(u + a du)| <= (1 - 1e-4 a) "
+             "|R(u)|) is halved and the iterate assembled again, at "
+             "most this many times in an iteration; then the last "
+             "halved iterate is taken. The Newton direction lowers "
+             "|R| for a small enough step even where the tangent is "
+             "indefinite (a softening damage law), so the search keeps "
+             "the consistent tangent from running away where a full "
+             "correction would invert elements far from the softening "
+             "zone. 0: off (every correction is taken whole, unless "
+             "it inverts an element: Maximum correction halvings).",
+             &NewtonParameters::line_search_halvings)
         .add("Log iterations",
              "false",
              Patterns::Bool(),
@@ -141,6 +157,24 @@ namespace pfem
              "iterations, halvings), failed tries included: to "
              "see why a step does not converge.",
              &NewtonParameters::log_iterations)
+        .add("Check tangent",
+             "false",
+             Patterns::Bool(),
+             "true, with Log iterations = true, on one rank: at each "
+             "Newton iteration (from the first correction on) the "
+             "columns of the assembled tangent for the DoFs of the "
+             "particle where the residual is largest are compared with "
+             "differences of the residual (its DoFs moved by 1e-8 of "
+             "the mean element size; the nearest of the central, "
+             "forward and backward differences counts, so that a "
+             "switch of a law's state on one side does not show), for the "
+             "whole assembly, the element terms and the "
+             "contributions (contact, loads) apart; the log gives the "
+             "largest difference relative to the column's largest "
+             "entry and the particle of its row. A tangent that misses "
+             "a term shows far above 1e-4. 6 dim + 3 extra assemblies "
+             "an iteration: for diagnosis only.",
+             &NewtonParameters::check_tangent)
         .add("Linear solver fallback",
              "direct",
              Patterns::Selection("direct|none"),

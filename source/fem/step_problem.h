@@ -141,12 +141,42 @@ namespace pfem
       std::string
         describe_residual() const override
       {
-        return largest_residual(system, cloud, space);
+        std::string text = largest_residual(system, cloud, space);
+        if (damage_switches > 0)
+          text += "; " + std::to_string(damage_switches) +
+                  " elements switched between growing and holding damage";
+        return text;
       }
       unsigned int
         linear_iterations() const override
       {
         return result.linear_iterations;
+      }
+      /// Newton/Check tangent (step_diagnostics.h), h 1e-8 of the mean
+      /// element size (truncation O(h^2) centrally, O(h) one-sided;
+      /// round-off eps |u| / h: below 1e-7 of a column on the tests'
+      /// inputs); assembles again at du after it.
+      std::string
+        check_tangent() override
+      {
+        double volume = 0.;
+        for (const auto &g : geometry)
+          volume += g.volume;
+        const double h =
+          1e-8 * std::pow(volume / std::max<std::size_t>(geometry.size(), 1),
+                          1. / dim);
+        std::string why;
+        const auto  assemble = [&](const AssemblyPart p) {
+          part = p;
+          return assemble_system(why);
+        };
+        std::string text =
+          (kind.secant_tangent ? "the secant damage tangent (by design not "
+                                 "the derivative where damage grows): " :
+                                 "") +
+          tangent_check(system, cloud, space, du, h, assemble, run.comm);
+        assemble(AssemblyPart::all);
+        return text;
       }
 
       void
@@ -250,6 +280,13 @@ namespace pfem
       /// the last assembly failed at an element with det F <= 0 (on any
       /// rank)
       bool inverted_ = false;
+      /// What assemble_system adds (the tangent check's parts).
+      AssemblyPart part = AssemblyPart::all;
+      /// For the log: whether each element's damage grows in the step at
+      /// the last full assembly, and how many switched since the one
+      /// before (a switch of state Newton's tangent cannot see coming).
+      std::vector<char> damage_grows;
+      unsigned int      damage_switches = 0;
     };
 
     template <int dim>
@@ -403,6 +440,7 @@ namespace pfem
                       ExcMessage("particle material index out of range"));
           cell_material[c]                = best;
           old_with_size[c].secant_tangent = kind.secant_tangent;
+          old_with_size[c].time_step      = kind.initial ? 0. : input.dt;
           // crack band of the element's reference volume: the current one
           // grows as a crack opens (less dissipation, measured)
           if (owned[c])
@@ -450,7 +488,9 @@ namespace pfem
       // threads, then added in cell order on this one, so that every sum
       // is the one of a serial run to the last bit whatever the number of
       // threads.
-      for (unsigned int first = 0; first < n_cells && ok; first += chunk)
+      const bool with_cells = part != AssemblyPart::contributions;
+      for (unsigned int first = 0; first < n_cells && ok && with_cells;
+           first += chunk)
         {
           const unsigned int last = std::min(first + chunk, n_cells);
           parallel::apply_to_subranges(
@@ -495,7 +535,7 @@ namespace pfem
       changes         = 0;
       stored_energy   = 0.;
       forces.follower = 0.;
-      if (ok)
+      if (ok && part != AssemblyPart::elements)
         for (auto *term : contributions)
           {
             term->assemble(view, du, /*with_matrix=*/true, system, forces);
@@ -511,6 +551,25 @@ namespace pfem
           return false;
         }
       system.compress(/*with_matrix=*/true);
+      if (part == AssemblyPart::all && run.newton.log_iterations)
+        {
+          const auto &old_states = *input.old_states;
+          const bool  first      = damage_grows.empty();
+          damage_grows.resize(n_cells, 0);
+          damage_switches = 0;
+          for (unsigned int c = 0; c < n_cells; ++c)
+            {
+              if (!owned[c])
+                continue;
+              const char grows =
+                new_states[c].internal[InternalVariable::damage] >
+                old_states[c].internal[InternalVariable::damage];
+              if (!first && grows != damage_grows[c])
+                ++damage_switches;
+              damage_grows[c] = grows;
+            }
+          damage_switches = Utilities::MPI::sum(damage_switches, run.comm);
+        }
       return true;
     }
 

@@ -5,6 +5,7 @@
 {"linear_iterations", "1", "1", "Krylov iterations summed over the Newton iterations of the step's converged solve (0: direct solver)"},
 {"linear_fallbacks", "1", "1", "Krylov solves of the step's converged solve that failed and were redone by the direct solver"},
 {"newton_halvings", "1", "1", "Newton corrections of the step's converged solve halved because the iterate inverted an element"},
+{"newton_line_searches", "1", "1", "Newton corrections of the step's converged solve halved by the line search because their iterate did not lower the residual (Newton/Line search halvings)"},
 {"step_cuts", "1", "1", "times the step's time step was halved because Newton failed"},
 {"particles", "1", "1", "particles in the cloud at the end of the step, free-flying ones included"},
 {"elements", "1", "1", "body elements of the step's mesh"},

@@ -106,9 +106,18 @@ namespace pfem
     const double kappa   = loading ? eps : kappa_t;
     double       d_prime = 0.;
     const double d_kappa = damage(kappa, l_soft, d_prime);
-    const double d       = std::max(d_t, d_kappa);
+    double       d       = std::max(d_t, d_kappa);
     if (!loading || d_t > d_kappa)
       d_prime = 0.;
+    // Damage viscosity (Duvaut-Lions): d relaxes towards max(d_t, d(kappa))
+    // over eta, backward Euler: d = (d_t + r d_inf) / (1 + r), r = dt / eta
+    const double eta = this->props.damage_viscosity;
+    if (eta > 0. && old_state.time_step > 0.)
+      {
+        const double r = old_state.time_step / eta;
+        d              = (d_t + r * d) / (1. + r);
+        d_prime *= r / (1. + r);
+      }
     // the damage the stress sees: a broken element keeps a floor of
     // stiffness (Residual stiffness), else its particles can float
     const double d_max = 1. - this->props.residual_stiffness;
@@ -194,6 +203,26 @@ namespace pfem
       const MaterialPointState<dim> &old_state,
       const MaterialPointState<dim> &new_state) const
   {
+    if (this->props.damage_viscosity > 0.)
+      {
+        // d lags d(kappa): the dissipation is the energy release rate
+        // times the growth of d, Y dd with Y = psi_0 - psi_c the energy
+        // (1 - d) psi_0 + d psi_c loses per unit of d (at the end of the
+        // step: first order in the step, as the trapezoid of the other
+        // branch is second)
+        const double d_old =
+          std::clamp(old_state.internal[InternalVariable::damage], 0., 1.);
+        const double d_new =
+          std::clamp(new_state.internal[InternalVariable::damage], 0., 1.);
+        if (!(d_new > d_old))
+          return 0.;
+        // per unit volume at t, as the caller multiplies by it
+        const double J_t = positive_determinant(old_state.deformation_gradient,
+                                                *this,
+                                                "det F_t");
+        return energy_release_rate(new_state.deformation_gradient) *
+               (d_new - d_old) / J_t;
+      }
     const double kappa_0 = onset();
     const double kappa_old =
       std::max(old_state.internal[InternalVariable::damage_history], kappa_0);
@@ -205,6 +234,19 @@ namespace pfem
     return softening_dissipation(kappa_new, kappa_0, l) -
            (kappa_old > kappa_0 ? softening_dissipation(kappa_old, kappa_0, l) :
                                   0.);
+  }
+
+  template <int dim>
+  double
+    IsotropicDamage<dim>::energy_release_rate(const Tensor<2, dim> &F) const
+  {
+    const double                  J = positive_determinant(F, *this, "det F");
+    const SymmetricTensor<2, dim> I = unit_symmetric_tensor<dim>();
+    const SymmetricTensor<2, dim> E = 0.5 * (symmetrize(transpose(F) * F) - I);
+    double Y = 0.5 * (lambda * trace(E) * trace(E) + 2. * mu * (E * E));
+    if (this->props.crushed_bulk && J < 1.)
+      Y -= 0.5 * crushed_bulk_modulus() * std::log(J) * std::log(J);
+    return Y;
   }
 
   template <int dim>

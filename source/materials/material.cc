@@ -200,6 +200,21 @@ namespace pfem
          "cannot be pressed to zero. The same as none in tension and "
          "before damage.",
          nullptr},
+        {"Damage viscosity",
+         "0",
+         Patterns::Double(0.).clone(),
+         "Damage laws: a relaxation time eta, s (Duvaut-Lions viscous "
+         "regularisation): the damage relaxes towards the law's d(kappa), "
+         "dd/dt = (d(kappa) - d) / eta, by backward Euler over the time step "
+         "(d = (d_t + r d(kappa)) / (1 + r), r = dt / eta), and the "
+         "softening part of the consistent tangent is scaled by r / (1 + r). "
+         "This smooths the kink where an element switches between growing "
+         "and holding damage, on which Newton can stall (doc/validation.md "
+         "9.7), at the price of a rate effect: damage lags the strain by "
+         "about eta. Keep eta well below the time a tool takes to cross an "
+         "element and show the result converged as eta falls. 0: the "
+         "rate-independent law.",
+         &MaterialProperties::damage_viscosity},
         {"Release damage",
          "0.99",
          Patterns::Double().clone(),

@@ -322,6 +322,7 @@ namespace pfem
     row.add("linear_iterations", s.result.linear_iterations);
     row.add("linear_fallbacks", s.result.linear_fallbacks);
     row.add("newton_halvings", s.result.newton_halvings);
+    row.add("newton_line_searches", s.result.newton_line_searches);
     row.add("step_cuts", s.cuts);
     row.add("particles", cloud.size());
     row.add("elements", s.topology.cells.size());

@@ -650,3 +650,96 @@ TEST(MaterialsDamage, CrushedBulkOutOfPlaneStress)
   std::cout << "crushed bulk sigma_zz: 2D " << szz << ", 3D "
             << new_3d.stress[2][2] << ", nu tr " << plain << " Pa\n";
 }
+
+// Damage viscosity (Duvaut-Lions, `Damage viscosity`): under a strain held
+// at 3 kappa_0 from a sound state, backward Euler relaxes d towards the
+// law's d_inf = d(3 kappa_0) as d_n = d_inf (1 - (1 + r)^-n), r = dt / eta
+// (closed form of the recursion d_n = (d_{n-1} + r d_inf) / (1 + r)); the
+// booked dissipation is Y (d_n - d_0) with Y = psi_0 = 1/2 S_bar : E at the
+// held strain (computed here from lambda, mu), to round-off; a viscosity
+// of 1e-12 s gives the rate-independent d in one step.
+TEST(MaterialsDamage, ViscousDamageRelaxesByBackwardEuler)
+{
+  const double       kappa_0 = ft / young, e = 3. * kappa_0;
+  MaterialProperties props      = properties("Simo-Ju damage", false);
+  const auto         sound      = create_material<3>(props);
+  props.damage_viscosity        = 1e-3;
+  const auto            viscous = create_material<3>(props);
+  const Tensor<2, 3>    f       = stretch<3>({{e, -nu * e, -nu * e}});
+  Tensor<2, 3>          P;
+  Tensor<4, 3>          A;
+  MaterialPointState<3> state, out;
+  state.element_size = element;
+  sound->evaluate(f, state, P, A, out);
+  const double d_inf = out.internal[InternalVariable::damage];
+  ASSERT_GT(d_inf, 0.1);
+  ASSERT_LT(d_inf, 0.9);
+
+  const double lambda = young * nu / ((1. + nu) * (1. - 2. * nu)),
+               mu     = young / (2. * (1. + nu));
+  const double tr = e * (1. - 2. * nu), EE = e * e * (1. + 2. * nu * nu);
+  const double psi0 = 0.5 * (lambda * tr * tr + 2. * mu * EE);
+
+  const double dt = 2.5e-4, r = dt / props.damage_viscosity;
+  state.time_step = dt;
+  double booked   = 0.;
+  for (unsigned int n = 1; n <= 20; ++n)
+    {
+      viscous->evaluate(f, state, P, A, out);
+      booked += viscous->dissipated_energy_density(state, out);
+      const double d = out.internal[InternalVariable::damage];
+      EXPECT_NEAR(d, d_inf * (1. - std::pow(1. + r, -double(n))), 1e-12)
+        << "step " << n;
+      state.internal = out.internal;
+    }
+  const double d_20 = state.internal[InternalVariable::damage];
+  EXPECT_NEAR(booked, psi0 * d_20, 1e-9 * psi0);
+
+  props.damage_viscosity     = 1e-12;
+  const auto            fast = create_material<3>(props);
+  MaterialPointState<3> fresh;
+  fresh.element_size = element;
+  fresh.time_step    = dt;
+  fast->evaluate(f, fresh, P, A, out);
+  EXPECT_NEAR(out.internal[InternalVariable::damage], d_inf, 1e-8);
+}
+
+// The consistent tangent with a damage viscosity: its softening term
+// scaled by r / (1 + r), against central differences (the tolerance of the
+// other tangents); the damage lies between d_t and the rate-independent d.
+TEST(MaterialsDamage, ViscousDamageTangent3D)
+{
+  for (const std::string model : {"Simo-Ju damage", "Drucker-Prager damage"})
+    {
+      MaterialProperties props  = properties(model, false);
+      const auto         sound  = create_material<3>(props);
+      props.damage_viscosity    = 1e-3;
+      const auto            law = create_material<3>(props);
+      MaterialPointState<3> state;
+      state.element_size                               = element;
+      state.time_step                                  = 2.5e-4;
+      state.internal[InternalVariable::damage_history] = 1.2e-4;
+      state.internal[InternalVariable::damage]         = 0.05;
+      Tensor<2, 3> f = unit_symmetric_tensor<3>();
+      f[0][0] += 2.8e-4;
+      f[1][1] += 0.2e-4;
+      f[0][1] += 0.3e-4;
+      f[1][0] += 0.1e-4;
+      f[2][2] -= 0.2e-4;
+      double       d     = 0.;
+      const double error = tangent_error(*law, f, state, d);
+      EXPECT_LT(error, fd_tolerance) << model;
+      Tensor<2, 3>          P;
+      Tensor<4, 3>          A;
+      MaterialPointState<3> out;
+      sound->evaluate(f, state, P, A, out);
+      const double d_rate_independent = out.internal[InternalVariable::damage];
+      EXPECT_GT(d, 0.05) << model;
+      EXPECT_LT(d, d_rate_independent) << model;
+      // backward Euler with r = 0.25
+      EXPECT_NEAR(d, (0.05 + 0.25 * d_rate_independent) / 1.25, 1e-12) << model;
+      std::cout << model << " viscous: d = " << d << " (rate-independent "
+                << d_rate_independent << "), relative tangent error " << error
+                << std::endl;
+    }
+}

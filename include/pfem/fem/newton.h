@@ -4,7 +4,8 @@
 // applies the correction; the driver owns the iteration, the convergence
 // test (relative residual, its round-off floor, the correction, a stable
 // active set), the halving of a correction whose iterate inverted an
-// element, and the log of each iteration.
+// element, the backtracking line search on the residual, and the log of
+// each iteration.
 #pragma once
 
 #include <pfem/fem/parameters.h>
@@ -76,6 +77,14 @@ namespace pfem
     {
       return 0;
     }
+    /// For the log (Newton/Check tangent): the Jacobian of the last
+    /// assembly against differences of the residual; the problem is
+    /// assembled again at its iterate afterwards. "" if it cannot say.
+    virtual std::string
+      check_tangent()
+    {
+      return "";
+    }
   };
 
   /// What the driver found.
@@ -86,6 +95,8 @@ namespace pfem
     std::string  failure;           ///< why not converged
     unsigned int iterations = 0;
     unsigned int halvings   = 0;
+    /// Corrections halved by the line search (Line search halvings).
+    unsigned int line_search_halvings = 0;
     /// Iterations in which the contributions' state changed.
     unsigned int active_set_iterations = 0;
     /// State changes of the accepted iterate's last iteration.

@@ -49,9 +49,16 @@ namespace pfem
     /// Maximum correction halvings: a Newton correction whose iterate
     /// inverts an element is halved, at most this many times in a step
     unsigned int max_halvings = 4;
+    /// Line search halvings: a Newton correction whose iterate has a
+    /// larger residual than the iterate before it (Armijo's test on |R|)
+    /// is halved, at most this many times in an iteration; 0: off
+    unsigned int line_search_halvings = 0;
     /// Log iterations = true: each Newton iteration's residual, correction
     /// and Krylov iterations go to the run's log (StepResult::newton_log)
     bool log_iterations = false;
+    /// Check tangent = true (with Log iterations): each iteration's tangent
+    /// against differences of the residual (step_diagnostics.h)
+    bool check_tangent = false;
 
     /// In subsection Newton (the caller enters it).
     static void

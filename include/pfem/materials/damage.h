@@ -75,6 +75,12 @@ namespace pfem
       strain_energy_density(
         const MaterialPointState<dim> &state) const override;
 
+    /// What the energy loses per unit of d at F, per unit reference volume:
+    /// 1/2 S_bar : E (- K (ln J)^2 / 2 for a crushed bulk in compression);
+    /// the dissipation of a viscous damage step is this times its dd.
+    double
+      energy_release_rate(const Tensor<2, dim> &F) const;
+
     /// nu (sigma_xx + sigma_yy) for the (1 - d) part; the crushed bulk's
     /// pressure is isotropic, so its sigma_zz is its in-plane stress.
     double

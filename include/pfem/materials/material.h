@@ -47,6 +47,9 @@ namespace pfem
     /// Crushed stiffness = bulk: a damaged element keeps the sound bulk
     /// modulus against compression (J < 1), d K min(ln J, 0) C^-1.
     bool crushed_bulk = false;
+    /// Damage viscosity eta, s (Duvaut-Lions): d relaxes towards the law's
+    /// d(kappa) over eta; 0: rate-independent.
+    double damage_viscosity = 0.;
 
     // ---- abrasive wear (§4.1, Eq. 22) ----
     /// Archard wear coefficient k_abr, - (0: the material does not wear).
@@ -124,6 +127,10 @@ namespace pfem
     /// step failed with the consistent tangent. Set by the mechanics before
     /// each evaluation; not stored on particles.
     bool secant_tangent = false;
+    /// The time step of the solve, s (0 for the initial state): the
+    /// damage viscosity's relaxation. Set by the mechanics before each
+    /// evaluation; not stored on particles.
+    double time_step = 0.;
     /// The transfer gave this new element a rebuilt F (the polar mean of
     /// its particles' stretches and rotations) because their mean F was
     /// inverted (transfer.h). Read by the transfer's report; not stored on

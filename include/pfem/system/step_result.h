@@ -34,6 +34,8 @@ namespace pfem
     /// Newton corrections halved because the iterate inverted an element
     /// (Newton/Maximum correction halvings).
     unsigned int newton_halvings = 0;
+    /// Corrections halved by the line search (Newton/Line search halvings).
+    unsigned int newton_line_searches = 0;
     /// With Newton/Log iterations: one line per Newton iteration of the
     /// step (of a failed try too), for the run's log.
     std::vector<std::string> newton_log;
