@@ -114,8 +114,16 @@ namespace pfem
             e.compress(VectorOperation::insert);
             system.matrix().vmult(Ke, e);
             K_columns.emplace_back(n);
+            double largest_entry = 0.;
             for (types::global_dof_index i = 0; i < n; ++i)
-              K_columns.back()[i] = Ke[i];
+              {
+                K_columns.back()[i] = Ke[i];
+                if (!system.prescribed(i))
+                  largest_entry = std::max(largest_entry, std::abs(Ke[i]));
+              }
+            // the parts are measured against the whole tangent's column
+            if (part == AssemblyPart::all)
+              column_scale.push_back(largest_entry);
           }
         double       worst = 0., scale_of_worst = 0.;
         unsigned int row_particle = where;
@@ -132,17 +140,11 @@ namespace pfem
             du[j]                      = u_j;
             if (!ok)
               break;
-            // the parts against the whole tangent's column
-            if (part == AssemblyPart::all)
-              {
-                double largest_entry = 0.;
-                for (types::global_dof_index i = 0; i < n; ++i)
-                  if (!system.prescribed(i))
-                    largest_entry =
-                      std::max(largest_entry, std::abs(K_columns[k][i]));
-                column_scale.push_back(largest_entry);
-              }
-            const double scale = column_scale[k];
+            // (none when the whole assembly failed: then the scale of
+            // this part's own column)
+            const double scale = k < column_scale.size() ?
+                                   column_scale[k] :
+                                   K_columns[k].linfty_norm();
             for (types::global_dof_index i = 0; i < n; ++i)
               {
                 if (system.prescribed(i))

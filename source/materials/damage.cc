@@ -237,16 +237,25 @@ namespace pfem
   }
 
   template <int dim>
+  typename IsotropicDamage<dim>::EnergyParts
+    IsotropicDamage<dim>::energy_parts(const Tensor<2, dim> &F) const
+  {
+    EnergyParts e;
+    e.J                             = positive_determinant(F, *this, "det F");
+    const SymmetricTensor<2, dim> I = unit_symmetric_tensor<dim>();
+    const SymmetricTensor<2, dim> E = 0.5 * (symmetrize(transpose(F) * F) - I);
+    e.sound = 0.5 * (lambda * trace(E) * trace(E) + 2. * mu * (E * E));
+    if (this->props.crushed_bulk && e.J < 1.)
+      e.crushed = 0.5 * crushed_bulk_modulus() * std::log(e.J) * std::log(e.J);
+    return e;
+  }
+
+  template <int dim>
   double
     IsotropicDamage<dim>::energy_release_rate(const Tensor<2, dim> &F) const
   {
-    const double                  J = positive_determinant(F, *this, "det F");
-    const SymmetricTensor<2, dim> I = unit_symmetric_tensor<dim>();
-    const SymmetricTensor<2, dim> E = 0.5 * (symmetrize(transpose(F) * F) - I);
-    double Y = 0.5 * (lambda * trace(E) * trace(E) + 2. * mu * (E * E));
-    if (this->props.crushed_bulk && J < 1.)
-      Y -= 0.5 * crushed_bulk_modulus() * std::log(J) * std::log(J);
-    return Y;
+    const EnergyParts e = energy_parts(F);
+    return e.sound - e.crushed;
   }
 
   template <int dim>
@@ -254,19 +263,11 @@ namespace pfem
     IsotropicDamage<dim>::strain_energy_density(
       const MaterialPointState<dim> &state) const
   {
-    const Tensor<2, dim>         &F = state.deformation_gradient;
-    const double                  J = positive_determinant(F, *this, "det F");
-    const SymmetricTensor<2, dim> I = unit_symmetric_tensor<dim>();
-    const SymmetricTensor<2, dim> E = 0.5 * (symmetrize(transpose(F) * F) - I);
-    const double d = std::clamp(state.internal[InternalVariable::damage],
+    const EnergyParts e = energy_parts(state.deformation_gradient);
+    const double      d = std::clamp(state.internal[InternalVariable::damage],
                                 0.,
                                 1. - this->props.residual_stiffness);
-    const double psi0 =
-      0.5 * (lambda * trace(E) * trace(E) + 2. * mu * (E * E));
-    double psi = (1. - d) * psi0;
-    if (this->props.crushed_bulk && J < 1.)
-      psi += d * 0.5 * crushed_bulk_modulus() * std::log(J) * std::log(J);
-    return psi / J;
+    return ((1. - d) * e.sound + d * e.crushed) / e.J;
   }
 
   template <int dim>

@@ -159,6 +159,16 @@ namespace pfem
   protected:
     using Material<dim>::lambda;
     using Material<dim>::mu;
+    /// The energies per unit reference volume at F of the sound rock,
+    /// 1/2 S_bar : E, and of the crushed bulk, K (ln J)^2 / 2 for J < 1
+    /// with Crushed stiffness = bulk (else 0), and J: the energy of a point
+    /// at damage d is (1 - d) sound + d crushed.
+    struct EnergyParts
+    {
+      double sound = 0., crushed = 0., J = 1.;
+    };
+    EnergyParts
+      energy_parts(const Tensor<2, dim> &F) const;
     /// The sound bulk modulus K = lambda + 2 mu / 3 that Crushed stiffness
     /// = bulk keeps against compression, Pa.
     double
