@@ -11,7 +11,8 @@
 // force of each disc, the groove, the discs' wear and the specific energy
 // of the cut.
 //
-// ctest runs 0.06 s (the discs enter the rock; about a minute); with the
+// ctest runs 0.085 s (the discs enter the rock and the first rock leaves;
+// about a minute); with the
 // argument "full" the program runs the input's 0.22 s, the discs crossing
 // the block (doc/results.md has that run). The program checks three laws on
 // the result and returns 1 when one fails: Archard's law per disc (Eq. 22),
@@ -174,7 +175,7 @@ int
   using namespace step3;
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const bool        full     = argc > 1 && std::string(argv[1]) == "full";
-  const double      end_time = full ? 0.22 : 0.06;
+  const double      end_time = full ? 0.22 : 0.085;
   const std::string input =
     std::string(PFEM_SOURCE_DIR) + "/examples/step-3/disc_cutter.prm";
   try

@@ -196,8 +196,16 @@ namespace pfem
           return surface_gap_of[p];
         const Point<dim>       &y       = cloud.position[p];
         double                  surface = -std::numeric_limits<double>::max();
+        double                  nearest = 0.;
         bool                    found   = false;
         std::vector<Point<dim>> fx(dim);
+        // The sign is the nearest facet's: behind it and over it, the node
+        // has penetrated by its height. A node behind some other facet's
+        // plane and over that facet is not inside the body when a nearer
+        // facet has it in front (a crease of a crushed groove's wall, a
+        // thin piece): taking the least signed value over all facets made
+        // such a node a penetration as deep as the far facet (measured
+        // beside the 17-inch disc's rim: -0.65 mm, 1e8 N).
         for (const unsigned int q : across[p])
           if (cloud.body[q] == body_a)
             for (unsigned int f = faces_at_start[q]; f < faces_at_start[q + 1];
@@ -206,12 +214,21 @@ namespace pfem
                 const auto &face = topology.boundary_faces[faces_at[f]];
                 for (unsigned int k = 0; k < dim; ++k)
                   fx[k] = cloud.position[face[k]];
-                double       distance = simplex::hull_distance<dim>({y}, fx);
+                const double distance = simplex::hull_distance<dim>({y}, fx);
                 const double height   = (y - fx[0]) * face_normal<dim>(fx);
-                if (height < 0. && distance <= -height * (1. + 1e-9))
-                  distance = height; // behind the facet, over it
-                if (!found || distance < surface)
-                  surface = distance;
+                // behind the facet, over it
+                const double signed_distance =
+                  (height < 0. && distance <= -height * (1. + 1e-9)) ?
+                    height :
+                    distance;
+                const double tie = 1e-12 * distance;
+                if (!found || distance < nearest - tie)
+                  {
+                    nearest = distance;
+                    surface = signed_distance;
+                  }
+                else if (distance <= nearest + tie)
+                  surface = std::min(surface, signed_distance);
                 found = true;
               }
         surface_gap_of[p]   = surface;
@@ -389,6 +406,37 @@ namespace pfem
               }
           if (!foot_inside)
             g0 = std::max(g0, surface_gap(cell[b_node], body_a));
+        }
+      // An edge-to-edge element (3D 2 + 2) whose feet lie outside its
+      // edges measures its gap between the two edge lines, which at a
+      // convex edge of a body (a disc's rounded rim) cross behind the
+      // surfaces: a negative gap (measured: -0.86 mm, J = -2.1, 1.7e8 N on
+      // a rock particle 0.6 mm outside the disc, in contact with nothing). There the gap is the least of its nodes' distances from
+      // the other body's surface, when that is larger. Between two plane
+      // surfaces (the patch test) both are the separation of the planes.
+      if (dim == 3 && s.n_b == 2 && !self)
+        {
+          bool feet_inside = true;
+          for (unsigned int k = 0; k <= dim; ++k)
+            {
+              const double w = g_normal * (n * grad[k]);
+              const double lambda = side_b[k] ? w : -w;
+              feet_inside = feet_inside && lambda >= -1e-12 &&
+                            lambda <= 1. + 1e-12;
+            }
+          if (!feet_inside)
+            {
+              double nearest = std::numeric_limits<double>::max();
+              for (unsigned int k = 0; k <= dim; ++k)
+                for (unsigned int m = 0; m <= dim; ++m)
+                  if (side_b[m] != side_b[k])
+                    {
+                      nearest = std::min(
+                        nearest, surface_gap(cell[k], cloud.body[cell[m]]));
+                      break;
+                    }
+              g0 = std::max(g0, nearest);
+            }
         }
       if (!(g0 < parameters.detection_distance * s.h) || g0 < -0.5 * s.h)
         return false;

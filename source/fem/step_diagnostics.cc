@@ -204,34 +204,21 @@ namespace pfem
     };
   }
 
-  template std::string
-    largest_residual(const LinearSystem<2> &,
-                     const ParticleCloud<2> &,
-                     const FESpace<2> &);
-  template std::string
-    largest_residual(const LinearSystem<3> &,
-                     const ParticleCloud<3> &,
-                     const FESpace<3> &);
-  template std::string
-    tangent_check(LinearSystem<2> &,
-                  const ParticleCloud<2> &,
-                  const FESpace<2> &,
-                  Vector<double> &,
-                  const double,
-                  const std::function<bool(AssemblyPart)> &,
-                  const MPI_Comm);
-  template std::string
-    tangent_check(LinearSystem<3> &,
-                  const ParticleCloud<3> &,
-                  const FESpace<3> &,
-                  Vector<double> &,
-                  const double,
-                  const std::function<bool(AssemblyPart)> &,
-                  const MPI_Comm);
-  template std::function<void(std::vector<Point<3>> &,
-                              std::vector<unsigned int> &)>
-    owned_dof_geometry(const FESpace<2> &, const ParticleCloud<2> &);
-  template std::function<void(std::vector<Point<3>> &,
-                              std::vector<unsigned int> &)>
-    owned_dof_geometry(const FESpace<3> &, const ParticleCloud<3> &);
+#define PFEM_INSTANTIATE(d)                                             \
+  template std::string largest_residual(const LinearSystem<d> &,        \
+                                        const ParticleCloud<d> &,       \
+                                        const FESpace<d> &);            \
+  template std::string tangent_check(LinearSystem<d> &,                 \
+                                     const ParticleCloud<d> &,          \
+                                     const FESpace<d> &,                \
+                                     Vector<double> &,                  \
+                                     const double,                      \
+                                     const std::function<bool(AssemblyPart)> &, \
+                                     const MPI_Comm);                   \
+  template std::function<void(std::vector<Point<3>> &,                  \
+                              std::vector<unsigned int> &)>             \
+    owned_dof_geometry(const FESpace<d> &, const ParticleCloud<d> &);
+  PFEM_INSTANTIATE(2)
+  PFEM_INSTANTIATE(3)
+#undef PFEM_INSTANTIATE
 } // namespace pfem

@@ -244,6 +244,21 @@ TEST(ContactLaw, CrossedGapPushesBack)
 
 namespace
 {
+  /// The contact elements between bodies 0 and 1 (both of bulk modulus
+  /// 1e9) of a mesh.
+  template <int dim>
+  std::vector<ContactElement<dim>>
+    detect_with(const ParticleCloud<dim> &cloud,
+                const MeshTopology<dim>  &topology,
+                const ContactParameters  &parameters,
+                ContactStatistics        &statistics)
+  {
+    Contact<dim> contact;
+    contact.set_parameters(parameters);
+    contact.setup_bodies(cloud, {1e9, 1e9});
+    return contact.detect(cloud, topology, statistics);
+  }
+
   template <int dim>
   void
     add_block(ParticleCloud<dim> &cloud,
@@ -284,11 +299,9 @@ namespace
 
     ContactParameters parameters;
     parameters.self_contact = false;
-    Contact<dim> contact;
-    contact.set_parameters(parameters);
-    contact.setup_bodies(cloud, {1e9, 1e9});
     ContactStatistics statistics;
-    const auto        elements = contact.detect(cloud, topology, statistics);
+    const auto        elements =
+      detect_with(cloud, topology, parameters, statistics);
     ASSERT_GT(elements.size(), 0u);
     double area = 0.;
     for (const auto &e : elements)
@@ -313,6 +326,35 @@ TEST(ContactDetection, GapBetweenNonMatchingBlocksIsTiledExactly3D)
 {
   check_gap_tiling<3>(6, 8);
 }
+
+namespace
+{
+  /// The contact elements of the given cells (from_cells, twice: the
+  /// second mesh has the surface normals of the first) between bodies 0
+  /// and 1, detected at 2.5 h_e; the number of interface cells is checked.
+  template <int dim>
+  std::vector<ContactElement<dim>>
+    detect_given_cells(
+      ParticleCloud<dim>                                  &cloud,
+      const std::vector<std::array<unsigned int, dim + 1>> &cells,
+      const unsigned int                                   n_interface,
+      const double minimum_facing = ContactParameters().minimum_facing)
+  {
+    AlphaShapeMesher<dim> mesher;
+    mesher.from_cells(cloud, cells);
+    const MeshTopology<dim> topology = mesher.from_cells(cloud, cells);
+    EXPECT_EQ(topology.interface_cells.size(), n_interface);
+    ContactParameters parameters;
+    parameters.self_contact       = false;
+    parameters.detection_distance = 2.5;
+    parameters.minimum_facing     = minimum_facing;
+    ContactStatistics statistics;
+    const auto        elements =
+      detect_with(cloud, topology, parameters, statistics);
+    EXPECT_GT(elements.size(), 0u) << statistics.rejected << " rejected";
+    return elements;
+  }
+} // namespace
 
 // A node beside a facet, level with the facet's plane, is not in contact
 // with it: a tip (body B) in a notch of block A, a distance delta from the
@@ -371,20 +413,7 @@ TEST(ContactDetection, NodeBesideAFacetLevelWithItIsNotPenetrating)
                      wall0 = id[9 * 21 + 12];
   cells.push_back({{top0, tip, top1}});
   cells.push_back({{wall0, top0, tip}});
-  AlphaShapeMesher<2> mesher;
-  // twice: the second has the surface normals of the first
-  mesher.from_cells(cloud, cells);
-  const MeshTopology<2> topology = mesher.from_cells(cloud, cells);
-  ASSERT_EQ(topology.interface_cells.size(), 2u);
-
-  ContactParameters parameters;
-  parameters.self_contact       = false;
-  parameters.detection_distance = 2.5;
-  Contact<2> contact;
-  contact.set_parameters(parameters);
-  contact.setup_bodies(cloud, {1e9, 1e9});
-  ContactStatistics statistics;
-  const auto        elements = contact.detect(cloud, topology, statistics);
+  const auto   elements = detect_given_cells<2>(cloud, cells, 2);
   unsigned int      over_top = 0;
   for (const auto &e : elements)
     if (std::abs(e.normal[1]) > 0.99)
@@ -396,7 +425,89 @@ TEST(ContactDetection, NodeBesideAFacetLevelWithItIsNotPenetrating)
       }
   // the element was formed, so the assertion above bites (the one on the
   // wall is refused: the tip's normal does not face the wall)
-  EXPECT_EQ(over_top, 1u) << statistics.rejected << " rejected";
+  EXPECT_EQ(over_top, 1u);
+}
+
+// Edge to edge at a convex edge: the 3D 2 + 2 element of the 17-inch
+// disc's rounded rim (doc/validation.md 9.7, step 33, coordinates in mm
+// from the run, shifted to the rock node a): a rock edge a-b running
+// down the groove's wall and a disc edge c-d along the rim. The two edge
+// lines cross behind the surfaces: their common normal gives a gap of
+// -0.86 mm (J = -2.1; Eq. 11's linear continuation then pushed a with
+// 1.7e8 N, the step's whole residual, and the step failed at every time
+// step), while the feet of the normal lie outside both edges and every
+// node is well clear of the other body. The element's gap must be the
+// least of its nodes' distances from the other body's surface, here each
+// body one tetrahedron, so the distances from the other tetrahedron.
+// The disc's node d also lies behind the plane of the rock's far face
+// (b, r2, r3) and over it, 4.2 mm deep, while the rock's nearer faces
+// have it 1.7 mm in front: a node's distance takes its sign from the
+// nearest facet (before, the least signed distance over the facets made
+// d a 4.2 mm penetration; beside the disc's rim such a node carried 1e8
+// N in step 34).
+TEST(ContactDetection, EdgesCrossingBehindAConvexEdgeAreNotPenetrating)
+{
+  ParticleCloud<3> cloud;
+  const double     h = 2.5; // the run's spacing, mm
+  // rock (body 0): a, b and two nodes below, on the side away from the disc
+  const std::vector<Point<3>> rock = {Point<3>(0., 0., 0.),
+                                      Point<3>(2.7805, -2.75743, 0.24456),
+                                      Point<3>(1.2, -2.5, 2.6),
+                                      Point<3>(0.4, -3.4, -1.2)};
+  // disc (body 1): c, d and two nodes above, towards the disc's inside
+  const std::vector<Point<3>> disc = {Point<3>(3.0395, 1.99652, 0.77834),
+                                      Point<3>(0.6117, 1.39312, 0.77834),
+                                      Point<3>(1.6, 3.9, -0.9),
+                                      Point<3>(2.2, 2.4, -2.4)};
+  for (const auto &x : rock)
+    cloud.add_particle(x, 0, 0, 1.16 * h);
+  for (const auto &x : disc)
+    cloud.add_particle(x, 1, 1, 1.16 * h);
+  const std::vector<std::array<unsigned int, 4>> cells = {{{0, 1, 2, 3}},
+                                                          {{4, 5, 6, 7}},
+                                                          {{0, 1, 4, 5}}};
+  // a lone tetrahedron's particle normals (the mean of its facets') are
+  // not those of a body's surface: the facing filter is left out here
+  const auto elements = detect_given_cells<3>(cloud, cells, 1, -2.);
+  ASSERT_EQ(elements.size(), 1u);
+  const ContactElement<3> &e = elements[0];
+
+  // the gap between the edge lines along their common normal n, by hand,
+  // n oriented from the rock's centroid towards the disc's: negative (the
+  // lines cross behind the surfaces), as the element had it before
+  Tensor<1, 3> n = cross_product_3d(rock[1] - rock[0], disc[1] - disc[0]);
+  Point<3>     rock_centre, disc_centre;
+  for (unsigned int k = 0; k < 4; ++k)
+    {
+      rock_centre += rock[k] / 4.;
+      disc_centre += disc[k] / 4.;
+    }
+  n /= n.norm();
+  if (n * (disc_centre - rock_centre) < 0.)
+    n = -n;
+  EXPECT_NEAR((disc[0] - rock[0]) * n, -0.864052, 1e-6);
+
+  // each node's distance from the other tetrahedron (the least over its
+  // four faces), the least of the four
+  double nearest = std::numeric_limits<double>::max();
+  for (unsigned int side = 0; side < 2; ++side)
+    {
+      const auto &own   = side == 0 ? rock : disc;
+      const auto &other = side == 0 ? disc : rock;
+      for (unsigned int k = 0; k < 2; ++k)
+        for (unsigned int f = 0; f < 4; ++f)
+          {
+            std::vector<Point<3>> face;
+            for (unsigned int m = 0; m < 4; ++m)
+              if (m != f)
+                face.push_back(other[m]);
+            nearest =
+              std::min(nearest, simplex::hull_distance<3>({own[k]}, face));
+          }
+    }
+  EXPECT_GT(nearest, 0.5);
+  EXPECT_NEAR(e.gap0, nearest, 1e-12);
+  EXPECT_GT(e.gap0 / e.prior_gap, 0.);
 }
 
 // The distance between two small simplices against distances worked by
