@@ -211,8 +211,11 @@ namespace pfem
          "This smooths the kink where an element switches between growing "
          "and holding damage, on which Newton can stall (doc/validation.md "
          "9.7), at the price of a rate effect: damage lags the strain by "
-         "about eta. Keep eta well below the time a tool takes to cross an "
-         "element and show the result converged as eta falls. 0: the "
+         "about eta, and where a tool crushes rock the force is sensitive "
+         "to that lag: on the chisel of doc/validation.md 9.6 (time step "
+         "0.125 ms, an element crossed in 2.5 ms) eta = 0.1 ms raised the "
+         "mean cutting force 5 times and eta = 0.01 ms still 1.85 times. "
+         "Show any force converged as eta falls before reading it. 0: the "
          "rate-independent law.",
          &MaterialProperties::damage_viscosity},
         {"Release damage",
