@@ -218,9 +218,8 @@ namespace pfem
                 const double height   = (y - fx[0]) * face_normal<dim>(fx);
                 // behind the facet, over it
                 const double signed_distance =
-                  (height < 0. && distance <= -height * (1. + 1e-9)) ?
-                    height :
-                    distance;
+                  (height < 0. && distance <= -height * (1. + 1e-9)) ? height :
+                                                                       distance;
                 const double tie = 1e-12 * distance;
                 if (!found || distance < nearest - tie)
                   {
@@ -411,18 +410,19 @@ namespace pfem
       // edges measures its gap between the two edge lines, which at a
       // convex edge of a body (a disc's rounded rim) cross behind the
       // surfaces: a negative gap (measured: -0.86 mm, J = -2.1, 1.7e8 N on
-      // a rock particle 0.6 mm outside the disc, in contact with nothing). There the gap is the least of its nodes' distances from
-      // the other body's surface, when that is larger. Between two plane
-      // surfaces (the patch test) both are the separation of the planes.
+      // a rock particle 0.6 mm outside the disc, in contact with nothing).
+      // There the gap is the least of its nodes' distances from the other
+      // body's surface, when that is larger. Between two plane surfaces (the
+      // patch test) both are the separation of the planes.
       if (dim == 3 && s.n_b == 2 && !self)
         {
           bool feet_inside = true;
           for (unsigned int k = 0; k <= dim; ++k)
             {
-              const double w = g_normal * (n * grad[k]);
+              const double w      = g_normal * (n * grad[k]);
               const double lambda = side_b[k] ? w : -w;
-              feet_inside = feet_inside && lambda >= -1e-12 &&
-                            lambda <= 1. + 1e-12;
+              feet_inside =
+                feet_inside && lambda >= -1e-12 && lambda <= 1. + 1e-12;
             }
           if (!feet_inside)
             {
@@ -431,8 +431,9 @@ namespace pfem
                 for (unsigned int m = 0; m <= dim; ++m)
                   if (side_b[m] != side_b[k])
                     {
-                      nearest = std::min(
-                        nearest, surface_gap(cell[k], cloud.body[cell[m]]));
+                      nearest =
+                        std::min(nearest,
+                                 surface_gap(cell[k], cloud.body[cell[m]]));
                       break;
                     }
               g0 = std::max(g0, nearest);

@@ -204,19 +204,20 @@ namespace pfem
     };
   }
 
-#define PFEM_INSTANTIATE(d)                                             \
-  template std::string largest_residual(const LinearSystem<d> &,        \
-                                        const ParticleCloud<d> &,       \
-                                        const FESpace<d> &);            \
-  template std::string tangent_check(LinearSystem<d> &,                 \
-                                     const ParticleCloud<d> &,          \
-                                     const FESpace<d> &,                \
-                                     Vector<double> &,                  \
-                                     const double,                      \
-                                     const std::function<bool(AssemblyPart)> &, \
-                                     const MPI_Comm);                   \
-  template std::function<void(std::vector<Point<3>> &,                  \
-                              std::vector<unsigned int> &)>             \
+#define PFEM_INSTANTIATE(d)                                       \
+  template std::string largest_residual(const LinearSystem<d> &,  \
+                                        const ParticleCloud<d> &, \
+                                        const FESpace<d> &);      \
+  template std::string tangent_check(                             \
+    LinearSystem<d> &,                                            \
+    const ParticleCloud<d> &,                                     \
+    const FESpace<d> &,                                           \
+    Vector<double> &,                                             \
+    const double,                                                 \
+    const std::function<bool(AssemblyPart)> &,                    \
+    const MPI_Comm);                                              \
+  template std::function<void(std::vector<Point<3>> &,            \
+                              std::vector<unsigned int> &)>       \
     owned_dof_geometry(const FESpace<d> &, const ParticleCloud<d> &);
   PFEM_INSTANTIATE(2)
   PFEM_INSTANTIATE(3)

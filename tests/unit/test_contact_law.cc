@@ -300,8 +300,7 @@ namespace
     ContactParameters parameters;
     parameters.self_contact = false;
     ContactStatistics statistics;
-    const auto        elements =
-      detect_with(cloud, topology, parameters, statistics);
+    const auto elements = detect_with(cloud, topology, parameters, statistics);
     ASSERT_GT(elements.size(), 0u);
     double area = 0.;
     for (const auto &e : elements)
@@ -335,9 +334,9 @@ namespace
   template <int dim>
   std::vector<ContactElement<dim>>
     detect_given_cells(
-      ParticleCloud<dim>                                  &cloud,
+      ParticleCloud<dim>                                   &cloud,
       const std::vector<std::array<unsigned int, dim + 1>> &cells,
-      const unsigned int                                   n_interface,
+      const unsigned int                                    n_interface,
       const double minimum_facing = ContactParameters().minimum_facing)
   {
     AlphaShapeMesher<dim> mesher;
@@ -349,8 +348,7 @@ namespace
     parameters.detection_distance = 2.5;
     parameters.minimum_facing     = minimum_facing;
     ContactStatistics statistics;
-    const auto        elements =
-      detect_with(cloud, topology, parameters, statistics);
+    const auto elements = detect_with(cloud, topology, parameters, statistics);
     EXPECT_GT(elements.size(), 0u) << statistics.rejected << " rejected";
     return elements;
   }
@@ -414,7 +412,7 @@ TEST(ContactDetection, NodeBesideAFacetLevelWithItIsNotPenetrating)
   cells.push_back({{top0, tip, top1}});
   cells.push_back({{wall0, top0, tip}});
   const auto   elements = detect_given_cells<2>(cloud, cells, 2);
-  unsigned int      over_top = 0;
+  unsigned int over_top = 0;
   for (const auto &e : elements)
     if (std::abs(e.normal[1]) > 0.99)
       {
