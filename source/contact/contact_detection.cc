@@ -391,20 +391,32 @@ namespace pfem
       // two are the same and the elements tile the gap exactly.
       const double g_normal = 1. / d;
       double       g0       = g_normal;
-      if (s.n_b == 1 && !self)
+      // the barycentric coordinates of the foot of the normal in each
+      // node's side (B: the shares w_I; A: minus them), and the two bodies
+      std::array<double, dim + 1> lambda;
+      unsigned int                body_of_side[2] = {0, 0};
+      for (unsigned int k = 0; k <= dim; ++k)
         {
-          unsigned int b_node = 0, body_a = 0;
-          bool         foot_inside = true;
+          const double w          = g_normal * (n * grad[k]);
+          lambda[k]               = side_b[k] ? w : -w;
+          body_of_side[side_b[k]] = cloud.body[cell[k]];
+        }
+      // the foot lies in the nodes of that side (the upper bound checked too
+      // or not: a facet's coordinates sum to 1, so the lower one decides)
+      const auto feet_inside = [&](const bool side, const bool upper) {
+        for (unsigned int k = 0; k <= dim; ++k)
+          if (side_b[k] == side &&
+              !(lambda[k] >= -1e-12 && (!upper || lambda[k] <= 1. + 1e-12)))
+            return false;
+        return true;
+      };
+      if (s.n_b == 1 && !self && !feet_inside(false, false))
+        {
+          unsigned int b_node = 0;
           for (unsigned int k = 0; k <= dim; ++k)
             if (side_b[k])
               b_node = k;
-            else
-              {
-                body_a      = cloud.body[cell[k]];
-                foot_inside = foot_inside && g_normal * (n * grad[k]) <= 1e-12;
-              }
-          if (!foot_inside)
-            g0 = std::max(g0, surface_gap(cell[b_node], body_a));
+          g0 = std::max(g0, surface_gap(cell[b_node], body_of_side[0]));
         }
       // An edge-to-edge element (3D 2 + 2) whose feet lie outside its
       // edges measures its gap between the two edge lines, which at a
@@ -414,30 +426,14 @@ namespace pfem
       // There the gap is the least of its nodes' distances from the other
       // body's surface, when that is larger. Between two plane surfaces (the
       // patch test) both are the separation of the planes.
-      if (dim == 3 && s.n_b == 2 && !self)
+      if (dim == 3 && s.n_b == 2 && !self &&
+          !(feet_inside(false, true) && feet_inside(true, true)))
         {
-          bool feet_inside = true;
+          double nearest = std::numeric_limits<double>::max();
           for (unsigned int k = 0; k <= dim; ++k)
-            {
-              const double w      = g_normal * (n * grad[k]);
-              const double lambda = side_b[k] ? w : -w;
-              feet_inside =
-                feet_inside && lambda >= -1e-12 && lambda <= 1. + 1e-12;
-            }
-          if (!feet_inside)
-            {
-              double nearest = std::numeric_limits<double>::max();
-              for (unsigned int k = 0; k <= dim; ++k)
-                for (unsigned int m = 0; m <= dim; ++m)
-                  if (side_b[m] != side_b[k])
-                    {
-                      nearest =
-                        std::min(nearest,
-                                 surface_gap(cell[k], cloud.body[cell[m]]));
-                      break;
-                    }
-              g0 = std::max(g0, nearest);
-            }
+            nearest =
+              std::min(nearest, surface_gap(cell[k], body_of_side[!side_b[k]]));
+          g0 = std::max(g0, nearest);
         }
       if (!(g0 < parameters.detection_distance * s.h) || g0 < -0.5 * s.h)
         return false;
@@ -459,10 +455,9 @@ namespace pfem
       // contact zone).
       for (unsigned int k = 0; k <= dim; ++k)
         {
-          e.share[k]          = g_normal * (n * grad[k]);
-          const double lambda = side_b[k] ? e.share[k] : -e.share[k];
-          if (lambda < -maximum_foot_offset ||
-              lambda > 1. + maximum_foot_offset)
+          e.share[k] = side_b[k] ? lambda[k] : -lambda[k];
+          if (lambda[k] < -maximum_foot_offset ||
+              lambda[k] > 1. + maximum_foot_offset)
             return false;
         }
       return true;
